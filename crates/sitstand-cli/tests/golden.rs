@@ -16,8 +16,11 @@ use sha2::{Digest, Sha256};
 
 const DIGESTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/digests.txt");
 
-fn run(args: &[&str]) {
+/// Runs sitstand in `root`; paths are given relative to it, so that none written into an output
+/// (a motion's source path) depends on the temporary folder.
+fn run(root: &Path, args: &[&str]) {
     let o = Command::new(env!("CARGO_BIN_EXE_sitstand"))
+        .current_dir(root)
         .args(args)
         .output()
         .expect("the binary runs");
@@ -27,10 +30,6 @@ fn run(args: &[&str]) {
         args.join(" "),
         String::from_utf8_lossy(&o.stderr)
     );
-}
-
-fn p(path: &Path) -> &str {
-    path.to_str().unwrap()
 }
 
 /// Every regular file under `dir`, relative path → SHA-256 (hex).
@@ -54,85 +53,113 @@ fn digests(dir: &Path, prefix: &str, out: &mut BTreeMap<String, String>) {
 
 /// The fixed runs; each writes into its own folder under `root`.
 fn run_all(root: &Path) -> BTreeMap<String, String> {
-    let d = |name: &str| root.join(name);
     // A sensitivity run, then reproduce into the same folder: the report reads its results.
-    run(&[
-        "sensitivity",
-        "--trials",
-        "3",
-        "--seed",
-        "7",
-        "--quiet",
-        "--out",
-        p(&d("reproduce")),
-    ]);
-    run(&["reproduce", "--out", p(&d("reproduce"))]);
-    run(&[
-        "movement",
-        "--hip-x-cm",
-        "14",
-        "--trunk-deg",
-        "11",
-        "--out",
-        p(&d("movement_j1")),
-    ]);
-    run(&[
-        "movement",
-        "--hip-x-cm",
-        "24",
-        "--trunk-deg",
-        "40",
-        "--objective",
-        "stress-squared",
-        "--out",
-        p(&d("movement_j2")),
-    ]);
-    run(&[
-        "sweep",
-        "--param",
-        "movement.duration_s=1:2:0.5",
-        "--trials",
-        "2",
-        "--quiet",
-        "--out",
-        p(&d("sweep")),
-    ]);
-    run(&[
-        "sweep",
-        "--param",
-        "chair.seat_height_m=0.4:0.45:0.05",
-        "--param",
-        "body.mass_kg=60:70:10",
-        "--quiet",
-        "--out",
-        p(&d("sweep2")),
-    ]);
-    run(&[
-        "advise",
-        "--height-m",
-        "1.6",
-        "--mass-kg",
-        "60",
-        "--max-hip-flexion-deg",
-        "100",
-        "--trials",
-        "3",
-        "--out",
-        p(&d("advise")),
-    ]);
-    run(&[
-        "export-opensim",
-        "--hip-x-cm",
-        "16",
-        "--trunk-deg",
-        "17",
-        "--time-step-s",
-        "0.01",
-        "--out",
-        p(&d("export")),
-    ]);
-    let motion = d("export").join("motion.mot");
-    run(&["analyze", "--motion", p(&motion), "--out", p(&d("analyze"))]);
+    run(
+        root,
+        &[
+            "sensitivity",
+            "--trials",
+            "3",
+            "--seed",
+            "7",
+            "--quiet",
+            "--out",
+            "reproduce",
+        ],
+    );
+    run(root, &["reproduce", "--out", "reproduce"]);
+    run(
+        root,
+        &[
+            "movement",
+            "--hip-x-cm",
+            "14",
+            "--trunk-deg",
+            "11",
+            "--out",
+            "movement_j1",
+        ],
+    );
+    run(
+        root,
+        &[
+            "movement",
+            "--hip-x-cm",
+            "24",
+            "--trunk-deg",
+            "40",
+            "--objective",
+            "stress-squared",
+            "--out",
+            "movement_j2",
+        ],
+    );
+    run(
+        root,
+        &[
+            "sweep",
+            "--param",
+            "movement.duration_s=1:2:0.5",
+            "--trials",
+            "2",
+            "--quiet",
+            "--out",
+            "sweep",
+        ],
+    );
+    run(
+        root,
+        &[
+            "sweep",
+            "--param",
+            "chair.seat_height_m=0.4:0.45:0.05",
+            "--param",
+            "body.mass_kg=60:70:10",
+            "--quiet",
+            "--out",
+            "sweep2",
+        ],
+    );
+    run(
+        root,
+        &[
+            "advise",
+            "--height-m",
+            "1.6",
+            "--mass-kg",
+            "60",
+            "--max-hip-flexion-deg",
+            "100",
+            "--trials",
+            "3",
+            "--out",
+            "advise",
+        ],
+    );
+    run(
+        root,
+        &[
+            "export-opensim",
+            "--hip-x-cm",
+            "16",
+            "--trunk-deg",
+            "17",
+            "--time-step-s",
+            "0.01",
+            "--out",
+            "export",
+        ],
+    );
+    run(
+        root,
+        &[
+            "analyze",
+            "--motion",
+            "export/motion.mot",
+            "--out",
+            "analyze",
+        ],
+    );
     let mut out = BTreeMap::new();
     for name in [
         "reproduce",
@@ -144,7 +171,7 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
         "export",
         "analyze",
     ] {
-        digests(&d(name), name, &mut out);
+        digests(&root.join(name), name, &mut out);
     }
     out
 }
