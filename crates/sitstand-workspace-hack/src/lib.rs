@@ -1,0 +1,1 @@
+//! No code: a dependency that unifies features across the workspace (see its Cargo.toml).
