@@ -1,18 +1,49 @@
 #!/usr/bin/env bash
-# The project's whole test suite: formatting, lints, Rust tests, OpenSim interoperability.
+# The project's whole test suite, stage by stage; each stage prints a banner and its time, and a
+# table of all stage times closes the run. What it needs and how long each stage takes: README.md.
+#
+#   SITSTAND_SKIP_OPENSIM=1   skip the OpenSim stage (e.g. offline: it needs PyPI once)
+#   SITSTAND_SKIP_BROWSER=1   skip the headless-Chromium stage
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo fmt --all -- --check
-cargo clippy --workspace --all-targets -- -D warnings
-cargo test --workspace --release
-# report.html in a browser (tests/browser): Debian's headless Chromium driven by playwright-core
-# from npm (which never downloads a browser); Chromium is installed when missing.
-command -v chromium >/dev/null || (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium)
-cargo build --release
-(cd tests/browser && npm ci --no-audit --no-fund && npm test)
+
+times=()
+stage() {
+  local name=$1
+  shift
+  local start=$SECONDS
+  printf '\n=== %s\n' "$name"
+  "$@"
+  local took=$((SECONDS - start))
+  times+=("$(printf '%5d s  %s' "$took" "$name")")
+  printf '=== %s: %d s\n' "$name" "$took"
+}
+
+# The main command and this one build each dependency once, with one feature set.
+stage "feature sets (cargo tree; no compilation)" python3 scripts/check_features.py
+stage "formatting (cargo fmt --check)" cargo fmt --all -- --check
+# Clippy type-checks every crate once more in check mode (no code generation): lints need it.
+stage "lints (cargo clippy -D warnings)" cargo clippy --workspace --all-targets -- -D warnings
+stage "Rust tests (cargo test --workspace --release)" cargo test --workspace --release
+# The binary the browser test runs: already built by the test stage's profile and features.
+stage "binary (cargo build --release)" cargo build --release
+
+browser() {
+  # report.html in a browser (tests/browser): Debian's headless Chromium driven by playwright-core
+  # from npm (which never downloads a browser); Chromium is installed when missing.
+  command -v chromium >/dev/null || (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium)
+  (cd tests/browser && npm ci --no-audit --no-fund && npm test)
+}
+if [[ "${SITSTAND_SKIP_BROWSER:-0}" != 1 ]]; then
+  stage "report in headless Chromium (tests/browser)" browser
+fi
+
 # OpenSim interoperability (docs/opensim.md): OpenSim 4.6 loads sitstand's exports and its
 # inverse dynamics agrees with sitstand's to 1e-3 N·m. Creates .venv-osim (opensim from PyPI,
-# ~72 MB) when missing. SITSTAND_SKIP_OPENSIM=1 skips this step (e.g. offline).
+# ~72 MB) when missing.
 if [[ "${SITSTAND_SKIP_OPENSIM:-0}" != 1 ]]; then
-  tests/opensim/run.sh
+  stage "OpenSim interoperability (tests/opensim)" tests/opensim/run.sh
 fi
+
+printf '\n=== all stages passed in %d s\n' "$SECONDS"
+printf '%s\n' "${times[@]}"
