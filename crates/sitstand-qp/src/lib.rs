@@ -69,34 +69,41 @@
 //!
 //! # Method
 //!
-//! 1. **Semismooth Newton** on the scaled dual, from the warm start if any: solve
-//!    `(Â_F Â_Fᵀ) d = ∇g` (3×3 Cholesky; a tiny Levenberg–Marquardt shift if singular, e.g.
-//!    dependent rows), then a **damped exact line search**: `t ↦ g(λ + t d)` is concave piecewise
-//!    quadratic with a piecewise-linear derivative, whose breakpoints are walked in order to its
-//!    root, capped at the Newton point `t = 1`. With the right active set the step lands
-//!    exactly on the solution: realistic frames converge in 2–5 iterations to rounding level.
-//!    If the derivative stays positive past the last breakpoint, the dual is unbounded along
-//!    `d` — a Farkas ray, so the problem is probably infeasible: go to 3.
-//! 2. If a warm-started run fails, **restart from λ = 0**: a warm start never changes the
-//!    answer, only the iteration count. If the cold run stalls just short of the tolerance (huge
-//!    multipliers lose digits in `Aᵀλ`), a **primal correction** of the free variables
-//!    (least-norm `δ` with `A_F δ = b − A x`) finishes it.
-//! 3. **Least violation, certified**: Wolfe's minimum-norm-point algorithm (Wolfe 1976) on the
-//!    polytope `b − Z`, whose linear-minimisation oracle is the box vertex
-//!    `x_i = hi_i if (Aᵀy)_i > 0 else lo_i`. Its stopping test `‖y‖² − yᵀv` *is* the gap of the
-//!    certificate above, and on the right face the affine step lands exactly, so it stops
-//!    finitely with `‖r‖ − lower_bound ≤` [`Settings::residual_gap`]`·‖r‖`. Then:
+//! One module per method under `src/solver/` (named in brackets below); `solver/mod.rs` runs
+//! the steps in this order, `solver/scaled.rs` holds the scaled problem of *Scaling*,
+//! `solver/linalg.rs` the small dense linear algebra (3×3 Cholesky, norms, tolerance tests) and
+//! `solver/assemble.rs` turns an iterate into a [`Solution`] with its multipliers and status.
+//!
+//! 1. **Semismooth Newton** (`solver/newton.rs`) on the scaled dual, from the warm start if
+//!    any: solve `(Â_F Â_Fᵀ) d = ∇g` (3×3 Cholesky; a tiny Levenberg–Marquardt shift if
+//!    singular, e.g. dependent rows), then a **damped exact line search**: `t ↦ g(λ + t d)` is
+//!    concave piecewise quadratic with a piecewise-linear derivative, whose breakpoints are
+//!    walked in order to its root, capped at the Newton point `t = 1`. With the right active
+//!    set the step lands exactly on the solution: realistic frames converge in 2–5 iterations
+//!    to rounding level. If the derivative stays positive past the last breakpoint, the dual is
+//!    unbounded along `d` — a Farkas ray, so the problem is probably infeasible: go to 3.
+//! 2. If a warm-started run fails, **restart from λ = 0** (`solver/mod.rs`): a warm start never
+//!    changes the answer, only the iteration count. If the cold run stalls just short of the
+//!    tolerance (huge multipliers lose digits in `Aᵀλ`), a **primal correction**
+//!    (`solver/primal_correction.rs`) of the free variables (least-norm `δ` with
+//!    `A_F δ = b − A x`) finishes it.
+//! 3. **Least violation, certified** (`solver/least_violation.rs`): Wolfe's minimum-norm-point
+//!    algorithm (Wolfe 1976) on the polytope `b − Z`, whose linear-minimisation oracle is the
+//!    box vertex `x_i = hi_i if (Aᵀy)_i > 0 else lo_i`. Its stopping test `‖y‖² − yᵀv` *is* the
+//!    gap of the certificate above, and on the right face the affine step lands exactly, so it
+//!    stops finitely with `‖r‖ − lower_bound ≤` [`Settings::residual_gap`]`·‖r‖`. Then:
 //!    - the residual meets the tolerance: the problem is feasible after all (Newton failed on it,
 //!      typically because `b` sits on the boundary of `Z`): a **primal active-set method**
-//!      (exact, finite, working in `x` so huge multipliers cost no digits) from the
-//!      least-violation point; failing that, the **proximal point** on the dual (the
-//!      augmented-Lagrangian method: `λ_{k+1} = argmax g(λ) − ½‖λ − λ_k‖²_K`, strongly concave
-//!      subproblems, same Newton), then a Newton polish;
+//!      (`solver/active_set.rs`; exact, finite, working in `x` so huge multipliers cost no
+//!      digits) from the least-violation point; failing that, the **proximal point**
+//!      (`solver/proximal.rs`) on the dual (the augmented-Lagrangian method:
+//!      `λ_{k+1} = argmax g(λ) − ½‖λ − λ_k‖²_K`, strongly concave subproblems, same Newton),
+//!      then a Newton polish;
 //!    - otherwise infeasible: Newton on the **relaxed problem** `A x = b − r*`, started on the
-//!      optimal ray (far enough along `r*` that every variable of the exposed face
-//!      `(Aᵀr*)_i ≠ 0` is at its bound), gives the least-objective point among the
-//!      least-violation ones and multipliers that certify it (with the same active-set and
-//!      proximal fallbacks).
+//!      optimal ray (`face_start` in `solver/least_violation.rs`: far enough along `r*` that
+//!      every variable of the exposed face `(Aᵀr*)_i ≠ 0` is at its bound), gives the
+//!      least-objective point among the least-violation ones and multipliers that certify it
+//!      (with the same active-set and proximal fallbacks).
 //!
 //! Nothing allocates, formats or locks (a test counts allocations); `Problem`, `Solution` and
 //! [`Solver`] are `Copy` stack values.
