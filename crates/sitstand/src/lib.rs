@@ -8,8 +8,10 @@
 //! [`config`] → [`body`] → [`posture`] → [`trajectory`] → [`dynamics`] → [`muscle`] and
 //! [`optim`] (static optimisation) → [`contact`] → [`study`] (the nominal study), [`sensitivity`],
 //! [`whatif`] (sweeps, advice) → [`output`] and [`interop`] (OpenSim files).
-//! No module uses a module later in the chain; the identifiers of [`joint`] and
-//! [`muscle::Muscle`] are shared by all, and [`paper`] holds the paper's numbers for comparison only.
+//! No module uses a module later in the chain. The identifiers [`joint::Joint`] and
+//! [`muscle_id::Muscle`] live in leaf modules ([`joint`], [`muscle_id`]) that every stage may use,
+//! from the configuration on ([`muscle`] re-exports `Muscle`); [`paper`] holds the paper's numbers
+//! for comparison only.
 //!
 //! Units are SI inside (m, kg, s, N, rad); degrees appear only at the edges (configuration,
 //! CSV headers, printed tables), and every such name says so (`hip_flexion_deg`).
@@ -21,6 +23,7 @@ pub mod dynamics;
 pub mod interop;
 pub mod joint;
 pub mod muscle;
+pub mod muscle_id;
 pub mod optim;
 pub mod output;
 pub mod paper;

@@ -229,7 +229,7 @@ pub const SENSITIVITY_OPTIMAL_J1: f64 = 6617.0;
 pub const SENSITIVITY_OPTIMAL_J2: f64 = 5850.0;
 
 /// Moment arms of Table 1 (m, sitstand's signs: positive = extension / plantarflexion),
-/// `[muscle][joint]` in [`crate::muscle::Muscle::ALL`] × [`crate::joint::Joint::ALL`] order.
+/// `[muscle][joint]` in [`crate::muscle_id::Muscle::ALL`] × [`crate::joint::Joint::ALL`] order.
 pub const TABLE1_MOMENT_ARMS_M: [[f64; 3]; 8] = [
     [-0.022, 0.0, 0.0],
     [0.027, 0.0, 0.0],

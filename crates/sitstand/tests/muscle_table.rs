@@ -383,7 +383,7 @@ fn unknown_and_duplicate_groups_are_rejected() {
         &[
             "group 'gluteus_medius'",
             "field 'muscle'",
-            "unknown muscle group",
+            "unknown variant `gluteus_medius`, expected one of `iliopsoas`,",
         ],
     );
     let r = load_modified(|v| {
@@ -446,7 +446,7 @@ fn wrong_joints_or_term_order_is_rejected() {
         &[
             "group 'hamstrings'",
             "field 'joints[1]'",
-            "unknown joint 'elbow'",
+            "unknown variant `elbow`, expected one of `hip`, `knee`, `ankle`",
         ],
     );
     let r = load_modified(|v| {
@@ -472,7 +472,8 @@ fn non_numbers_and_out_of_range_numbers_are_errors() {
         &[
             "group 'soleus'",
             "field 'coefficients[1]'",
-            "expected a number, found null",
+            "invalid type: null, expected f64",
+            "at line",
         ],
     );
     let r = load_modified(|v| group_mut(v, "soleus")["optimal_fibre_length_m"] = "NaN".into());
@@ -481,7 +482,7 @@ fn non_numbers_and_out_of_range_numbers_are_errors() {
         &[
             "group 'soleus'",
             "field 'optimal_fibre_length_m'",
-            "found a string",
+            "invalid type: string \"NaN\"",
         ],
     );
     // JSON has no NaN or infinity; 1e999 overflows f64 and a bare NaN is not JSON at all.
@@ -527,7 +528,7 @@ fn other_malformations_are_errors() {
             .unwrap()
             .remove("coefficients");
     });
-    expect_error(r, &["group 'iliopsoas'", "field 'coefficients'", "missing"]);
+    expect_error(r, &["group 'iliopsoas'", "missing field `coefficients`"]);
     let r = load_modified(|v| group_mut(v, "iliopsoas")["coeficients"] = serde_json::json!([1.0]));
     expect_error(
         r,
@@ -551,7 +552,10 @@ fn other_malformations_are_errors() {
     let r = load_modified(|v| v["fit"]["domain_rad"]["knee"] = serde_json::json!([1.0, 0.5]));
     expect_error(r, &["field 'fit.domain_rad.knee'", "low < high"]);
     let r = load_modified(|v| v["groups"] = serde_json::json!({}));
-    expect_error(r, &["field 'groups'", "expected an array"]);
+    expect_error(
+        r,
+        &["field 'groups'", "invalid type: map, expected a sequence"],
+    );
     let r = load_modified(|v| {
         group_mut(v, "soleus")["fit_error"]["sts_region"]["rms"] = 0.5.into();
     });

@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::joint::Joint;
-use crate::muscle::Muscle;
+use crate::muscle_id::Muscle;
 
 /// A complete, validated study description.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -3,7 +3,7 @@
 use super::error::ConfigError;
 use super::scenario::*;
 use crate::joint::Joint;
-use crate::muscle::Muscle;
+use crate::muscle_id::Muscle;
 
 /// Largest number of seat-off postures a grid may hold.
 pub const MAX_POSTURES: usize = 20_000_000;
