@@ -181,6 +181,8 @@
 //!
 //! `cargo run --release -p sitstand-qp --example compare_clarabel` prints these figures;
 //! `cargo bench -p sitstand-qp --bench frame_qp` is the criterion version;
+//! `cargo run --release -p sitstand-qp --example best_of` the best-of-N timing of the same set
+//! (for comparisons on a loaded machine);
 //! `cargo run --release -p sitstand-qp --example stress -- 20000` runs the random comparison at
 //! scale; `cargo test -p sitstand-qp --release` runs the property tests (fixed seeds).
 //!
