@@ -7,7 +7,8 @@
 //! Data flows one way:
 //! [`config`] → [`body`] → [`posture`] → [`trajectory`] → [`dynamics`] → [`muscle`] and
 //! [`optim`] (static optimisation) → [`contact`] → [`study`] (the nominal study), [`sensitivity`],
-//! [`whatif`] (sweeps, advice) → [`output`] and [`interop`] (OpenSim files).
+//! [`whatif`] (sweeps, advice) → [`output`] and [`interop`] (OpenSim files) → [`recording`]
+//! (measured recordings end to end).
 //! No module uses a module later in the chain; the identifiers of [`joint`] and
 //! [`muscle::Muscle`] are shared by all, and [`paper`] holds the paper's numbers for comparison only.
 //!
@@ -25,6 +26,7 @@ pub mod optim;
 pub mod output;
 pub mod paper;
 pub mod posture;
+pub mod recording;
 pub mod sensitivity;
 pub mod study;
 pub mod trajectory;

@@ -400,6 +400,69 @@ pub struct AnalyzeConfig {
     /// Order of the composite (forward + backward) filter: 2, 4, 6 or 8.
     pub filter_order: u32,
     pub filter_padding: FilterPadding,
+    /// Which model's coordinates the recording holds; `auto` recognises them by column names.
+    /// Left out of the serialised scenario (and its digest) at its default.
+    #[serde(default, skip_serializing_if = "CoordinateSetChoice::is_auto")]
+    pub coordinate_set: CoordinateSetChoice,
+    /// Which orientation of the recording the one-segment HAT takes. Left out of the serialised
+    /// scenario (and its digest) at its default.
+    #[serde(default, skip_serializing_if = "HatReference::is_default")]
+    pub hat_reference: HatReference,
+}
+
+/// The coordinate set of a recording (`analyze.coordinate_set`; docs/measured.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CoordinateSetChoice {
+    /// Recognised from the column names.
+    #[default]
+    Auto,
+    /// Hip, knee and ankle angles only (sitstand's own exports): the HAT lean follows from a flat
+    /// foot.
+    Legs,
+    /// OpenSim's gait10dof18musc (planar: pelvis_tilt, lumbar_extension, legs).
+    Gait10dof18musc,
+    /// OpenSim's gait2392 (23 coordinates, no arms).
+    Gait2392,
+    /// Rajagopal 2015/2016 and RajagopalLaiUhlrich 2023 (identical coordinate names).
+    Rajagopal,
+    /// OpenCap's Lai–Uhlrich models (arms without wrists).
+    Opencap,
+}
+
+impl CoordinateSetChoice {
+    pub fn is_auto(&self) -> bool {
+        *self == CoordinateSetChoice::Auto
+    }
+}
+
+/// The orientation the one-segment HAT (head, arms, trunk) takes from a full-body recording
+/// (`analyze.hat_reference`; docs/measured.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HatReference {
+    /// The direction from the hip joints to the centre of mass of pelvis, torso, head and arms of
+    /// the recording's model family (pelvis tilt and lumbar flexion weighted by their share).
+    #[default]
+    HatCom,
+    /// The pelvis alone (pelvis tilt).
+    Pelvis,
+    /// The torso (pelvis tilt + lumbar flexion).
+    Torso,
+}
+
+impl HatReference {
+    pub fn is_default(&self) -> bool {
+        *self == HatReference::HatCom
+    }
+
+    pub fn key(&self) -> &'static str {
+        match self {
+            HatReference::HatCom => "hat_com",
+            HatReference::Pelvis => "pelvis",
+            HatReference::Torso => "torso",
+        }
+    }
 }
 
 impl AnalyzeConfig {

@@ -8,6 +8,8 @@
 //! - [`gait10dof18musc`]: a movement in the coordinates of OpenSim's gait10dof18musc model;
 //! - [`filter`]: zero-lag Butterworth low-pass and finite-difference derivatives;
 //! - [`measured`]: measured joint angles → joint states for [`crate::study::detail::detail_from_states`];
+//! - [`osim_read`]: mass and leg geometry of a (scaled) OpenSim model;
+//! - [`grf`]: ground reactions (force plates) from an external-loads file;
 //! - [`export`]: the files of `sitstand export-opensim`.
 //!
 //! Conventions are documented in `docs/opensim.md`.
@@ -15,7 +17,9 @@
 pub mod export;
 pub mod filter;
 pub mod gait10dof18musc;
+pub mod grf;
 pub mod mapping;
 pub mod measured;
 pub mod osim;
+pub mod osim_read;
 pub mod sto;

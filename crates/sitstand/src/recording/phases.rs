@@ -1,0 +1,304 @@
+//! Rises in a recording: seat-off and the end of each rise, from the kinematics or from the
+//! ground reaction under the feet.
+//!
+//! **Kinematic rule** (after OpenCap's sit-to-stand segmentation, which finds rises in the pelvis
+//! height and bounds them where the upward speed crosses 0.1 m/s; see
+//! `../shared/design/real-recordings.md`). Signal: the height of the hip joint centre of
+//! sitstand's planar leg, y_h(t), from the filtered joint angles (the mean of both legs when both
+//! are recorded), with its analytic rate v = ẏ_h and acceleration a = ÿ_h.
+//!
+//! 1. Candidate rises are the runs of frames with v > v₀ = 0.1 m/s. Two runs are one rise when
+//!    the hip does not sink by more than 3 cm between them (a hesitation, not a sit-back).
+//! 2. Seat-off is where the upward speed starts: from the up-crossing t_c of v₀ (linear
+//!    interpolation between frames), the tangent is followed back to zero speed,
+//!    t_so = t_c − v₀ / a(t_c) — exact for a speed that grows linearly from rest, as it does at
+//!    the start of the paper's cosine movements (error ≈ ω² t_c³ / 3 ≈ 10⁻³ s) — and clamped to
+//!    the last frame at which v ≤ 0 before it (and to the recording's start).
+//! 3. The end of the rise mirrors it: from the down-crossing t_e of v₀, t_end = t_e + v₀ / |a(t_e)|,
+//!    clamped to the next frame with v ≤ 0 (and to the recording's end).
+//! 4. A candidate is a rise when the hip rises by at least 0.12 m from seat-off to its end
+//!    (OpenCap's minimum prominence of the pelvis-height peak).
+//!
+//! Frame indices are those nearest to the times.
+//!
+//! **Force rule** (when a ground-reaction file is given). The seat's share of the body weight is
+//! what the feet do not carry: S(t) = M (g + ÿ_com) − Σ F_y, with M the body mass, ÿ_com the
+//! vertical acceleration of the planar model's centre of mass and F_y the plates' vertical forces.
+//! Seat-off is where S, falling, crosses 5 % of body weight for the last time before the kinematic
+//! seat-off + 0.3 s, followed along its tangent to zero: t_so = t_c + S(t_c) / |Ṡ(t_c)| (exact for
+//! a seat unloading linearly). When S never exceeds the threshold in the second before, the
+//! kinematic seat-off stands and the rise says so.
+
+use serde::Serialize;
+
+/// Upward hip speed bounding a rise (m/s; OpenCap's threshold).
+pub const RISE_SPEED_M_PER_S: f64 = 0.1;
+/// Least rise of the hip from seat-off to standing (m; OpenCap's minimum prominence).
+pub const MIN_RISE_M: f64 = 0.12;
+/// Largest sink of the hip between two upward runs that are still one rise (m).
+pub const MAX_HESITATION_SINK_M: f64 = 0.03;
+/// Seat share (fraction of body weight) below which the seat is unloaded.
+pub const SEAT_SHARE_THRESHOLD: f64 = 0.05;
+
+/// How a rise's seat-off was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeatOffRule {
+    /// The hip's upward speed (kinematics).
+    HipSpeed,
+    /// The seat's share of body weight from the ground reaction.
+    SeatShare,
+    /// Given (`--from-s`/`--to-s`).
+    Given,
+}
+
+/// One rise.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Rise {
+    pub seat_off_s: f64,
+    pub end_s: f64,
+    pub seat_off_frame: usize,
+    pub end_frame: usize,
+    pub rule: SeatOffRule,
+    /// The kinematic seat-off, when another rule decided.
+    pub hip_speed_seat_off_s: Option<f64>,
+    /// Hip rise from seat-off to the end (m) and the peak upward hip speed (m/s).
+    pub hip_rise_m: f64,
+    pub peak_hip_speed_m_per_s: f64,
+    /// The recording starts or ends inside the rise (its start or end is the recording's).
+    pub starts_at_recording_start: bool,
+    pub ends_at_recording_end: bool,
+}
+
+/// The largest upward movement of the hip in a recording without a rise (for the message).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct NoRise {
+    pub largest_hip_rise_m: f64,
+    pub peak_hip_speed_m_per_s: f64,
+}
+
+fn nearest(time: &[f64], t: f64) -> usize {
+    let i = time.partition_point(|&x| x < t);
+    if i == 0 {
+        0
+    } else if i >= time.len() {
+        time.len() - 1
+    } else if t - time[i - 1] <= time[i] - t {
+        i - 1
+    } else {
+        i
+    }
+}
+
+fn lerp(a: f64, b: f64, s: f64) -> f64 {
+    a + (b - a) * s
+}
+
+/// Rises found from the hip's height `y`, upward speed `v` and acceleration `a` at `time`.
+pub fn kinematic_rises(
+    time: &[f64],
+    y: &[f64],
+    v: &[f64],
+    a: &[f64],
+) -> Result<Vec<Rise>, NoRise> {
+    let n = time.len();
+    let v0 = RISE_SPEED_M_PER_S;
+    // Runs of v > v0.
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if v[i] > v0 {
+            let start = i;
+            while i + 1 < n && v[i + 1] > v0 {
+                i += 1;
+            }
+            runs.push((start, i));
+        }
+        i += 1;
+    }
+    // Merge hesitations.
+    let mut merged: Vec<(usize, usize)> = Vec::new();
+    for r in runs {
+        if let Some(last) = merged.last_mut() {
+            let sink = y[last.1..=r.0].iter().fold(f64::INFINITY, |m, &x| m.min(x));
+            if y[last.1] - sink <= MAX_HESITATION_SINK_M {
+                last.1 = r.1;
+                continue;
+            }
+        }
+        merged.push(r);
+    }
+    let mut rises = Vec::new();
+    let mut best = NoRise {
+        largest_hip_rise_m: 0.0,
+        peak_hip_speed_m_per_s: v.iter().fold(0.0f64, |m, &x| m.max(x)),
+    };
+    for (i0, i1) in merged {
+        // Seat-off.
+        let (start_s, starts_at_start) = if i0 == 0 {
+            (time[0], true)
+        } else {
+            let s = (v0 - v[i0 - 1]) / (v[i0] - v[i0 - 1]);
+            let tc = lerp(time[i0 - 1], time[i0], s);
+            let ac = lerp(a[i0 - 1], a[i0], s);
+            let still = (0..i0).rev().find(|&k| v[k] <= 0.0).map_or(time[0], |k| time[k]);
+            let t = if ac > 0.0 { tc - v0 / ac } else { tc };
+            (t.max(still).max(time[0]), false)
+        };
+        // End of the rise.
+        let (end_s, ends_at_end) = if i1 == n - 1 {
+            (time[n - 1], true)
+        } else {
+            let s = (v[i1] - v0) / (v[i1] - v[i1 + 1]);
+            let te = lerp(time[i1], time[i1 + 1], s);
+            let ae = lerp(a[i1], a[i1 + 1], s);
+            let still = (i1 + 1..n)
+                .find(|&k| v[k] <= 0.0)
+                .map_or(time[n - 1], |k| time[k]);
+            let t = if ae < 0.0 { te + v0 / -ae } else { te };
+            (t.min(still).min(time[n - 1]), false)
+        };
+        let (f0, f1) = (nearest(time, start_s), nearest(time, end_s));
+        let rise_m = y[f1] - y[f0];
+        let peak = v[i0..=i1].iter().fold(0.0f64, |m, &x| m.max(x));
+        best.largest_hip_rise_m = best.largest_hip_rise_m.max(rise_m);
+        if rise_m >= MIN_RISE_M {
+            rises.push(Rise {
+                seat_off_s: start_s,
+                end_s,
+                seat_off_frame: f0,
+                end_frame: f1,
+                rule: SeatOffRule::HipSpeed,
+                hip_speed_seat_off_s: None,
+                hip_rise_m: rise_m,
+                peak_hip_speed_m_per_s: peak,
+                starts_at_recording_start: starts_at_start,
+                ends_at_recording_end: ends_at_end,
+            });
+        }
+    }
+    if rises.is_empty() {
+        Err(best)
+    } else {
+        Ok(rises)
+    }
+}
+
+/// Moves a rise's seat-off to where the seat share `share` (fraction of body weight, per frame)
+/// falls to zero (the force rule), when it can be found; returns whether it could.
+pub fn seat_off_from_share(rise: &mut Rise, time: &[f64], share: &[f64]) -> bool {
+    let th = SEAT_SHARE_THRESHOLD;
+    let last = nearest(time, rise.seat_off_s + 0.3);
+    let first = nearest(time, rise.seat_off_s - 1.0);
+    // The last down-crossing of the threshold in [first, last].
+    let Some(i) = (first + 1..=last)
+        .rev()
+        .find(|&i| share[i - 1] > th && share[i] <= th)
+    else {
+        return false;
+    };
+    let s = (share[i - 1] - th) / (share[i - 1] - share[i]);
+    let tc = lerp(time[i - 1], time[i], s);
+    let slope = (share[i] - share[i - 1]) / (time[i] - time[i - 1]);
+    let t = if slope < 0.0 { tc + th / -slope } else { tc };
+    let t = t.min(time[last]);
+    rise.hip_speed_seat_off_s = Some(rise.seat_off_s);
+    rise.seat_off_s = t.max(time[0]);
+    rise.seat_off_frame = nearest(time, rise.seat_off_s);
+    rise.rule = SeatOffRule::SeatShare;
+    true
+}
+
+/// One rise between two given times (`--from-s`/`--to-s`).
+pub fn given_rise(time: &[f64], y: &[f64], v: &[f64], from_s: f64, to_s: f64) -> Rise {
+    let (f0, f1) = (nearest(time, from_s), nearest(time, to_s));
+    Rise {
+        seat_off_s: time[f0],
+        end_s: time[f1],
+        seat_off_frame: f0,
+        end_frame: f1,
+        rule: SeatOffRule::Given,
+        hip_speed_seat_off_s: None,
+        hip_rise_m: y[f1] - y[f0],
+        peak_hip_speed_m_per_s: v[f0..=f1].iter().fold(0.0f64, |m, &x| m.max(x)),
+        starts_at_recording_start: f0 == 0,
+        ends_at_recording_end: f1 + 1 == time.len(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// A hip that sits, rises along a cosine from t0 for `dur` s by 0.4 m, stands, sits down.
+    fn signal(t0: f64, dur: f64, dt: f64, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        let w = PI / dur;
+        let mut time = Vec::new();
+        let (mut y, mut v, mut a) = (Vec::new(), Vec::new(), Vec::new());
+        for i in 0..n {
+            let t = i as f64 * dt;
+            time.push(t);
+            let u = t - t0;
+            if u <= 0.0 {
+                y.push(0.5);
+                v.push(0.0);
+                a.push(0.0);
+            } else if u < dur {
+                y.push(0.5 + 0.2 * (1.0 - (w * u).cos()));
+                v.push(0.2 * w * (w * u).sin());
+                a.push(0.2 * w * w * (w * u).cos());
+            } else {
+                y.push(0.9);
+                v.push(0.0);
+                a.push(0.0);
+            }
+        }
+        (time, y, v, a)
+    }
+
+    #[test]
+    fn seat_off_and_end_of_a_cosine_rise_within_a_millisecond() {
+        let (t, y, v, a) = signal(1.0, 1.55, 0.01, 400);
+        let r = kinematic_rises(&t, &y, &v, &a).unwrap();
+        assert_eq!(r.len(), 1);
+        assert!((r[0].seat_off_s - 1.0).abs() < 1e-3, "{:?}", r[0]);
+        assert!((r[0].end_s - 2.55).abs() < 1e-3, "{:?}", r[0]);
+        assert_eq!((r[0].seat_off_frame, r[0].end_frame), (100, 255));
+        assert!(!r[0].starts_at_recording_start && !r[0].ends_at_recording_end);
+    }
+
+    #[test]
+    fn a_rise_from_the_first_frame_to_the_last() {
+        let (t, y, v, a) = signal(0.0, 1.55, 0.01, 156);
+        let r = kinematic_rises(&t, &y, &v, &a).unwrap();
+        assert_eq!((r[0].seat_off_frame, r[0].end_frame), (0, 155));
+    }
+
+    #[test]
+    fn no_rise_in_a_small_bob() {
+        let (t, mut y, mut v, a) = signal(1.0, 1.0, 0.01, 300);
+        for i in 0..300 {
+            y[i] = 0.5 + (y[i] - 0.5) * 0.2;
+            v[i] *= 0.9;
+        }
+        let e = kinematic_rises(&t, &y, &v, &a).unwrap_err();
+        assert!(e.largest_hip_rise_m < MIN_RISE_M && e.largest_hip_rise_m > 0.05, "{e:?}");
+    }
+
+    #[test]
+    fn the_seat_share_moves_seat_off_to_where_the_seat_unloads() {
+        let (t, y, v, a) = signal(1.0, 1.55, 0.01, 400);
+        let mut r = kinematic_rises(&t, &y, &v, &a).unwrap()[0];
+        // The seat unloads linearly from 60 % of body weight over 0.5 s, to zero at 0.98 s.
+        let share: Vec<f64> = t
+            .iter()
+            .map(|&x| (0.6 * (0.98 - x) / 0.5).clamp(0.0, 0.6))
+            .collect();
+        assert!(seat_off_from_share(&mut r, &t, &share));
+        assert!((r.seat_off_s - 0.98).abs() < 1e-9, "{r:?}");
+        assert_eq!(r.rule, SeatOffRule::SeatShare);
+        assert_eq!(r.seat_off_frame, 98);
+        assert!(r.hip_speed_seat_off_s.is_some());
+    }
+}
