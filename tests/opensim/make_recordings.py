@@ -6,10 +6,9 @@ posture to standing, for sitstand's body) placed on a full-body OpenSim model's 
 pelvis tilt and lumbar flexion added, embedded between a seated phase and a standing phase, and
 repeated:
 
-    per repetition: seated 0.5 s | trunk leans forward 0.6 s (legs still, the seat unloading) |
-                    seat-off, rise (cosine, 1.55 s) | standing 0.6 s | sitting down (the rise
-                    reversed, 1.55 s) | leaning back 0.6 s
-    then seated 0.5 s.
+    seated 0.3 s | per repetition: trunk leans forward 0.5 s (legs still, the seat unloading) |
+    seat-off, rise (cosine, 1.55 s) | standing 0.4 s | sitting down (the rise reversed, 1.55 s) |
+    leaning back 0.5 s | seated 0.3 s (moving to the next repetition's seated posture).
 
 Two repetitions, each from its own seat-off posture; the left leg's posture differs from the
 right's (hip further behind its ankle), the trunk is shared. 100 Hz.
@@ -32,7 +31,8 @@ Files (--out DIR):
   rajagopal_lai_uhlrich2023.mot    legacy header, degrees (RajagopalLaiUhlrich2023.osim)
   opencap.mot                      OpenCap's layout: legacy header, radians, no wrist or
                                    knee_angle_beta columns (RajagopalLaiUhlrich2023.osim)
-  legs_rise.mot, legs_rise_grf.mot the rise alone on sitstand's exported model (legs only), and
+  legs_rise.mot, legs_rise_grf.mot the rise alone on sitstand's exported model (legs only; version-3
+                                   header, full precision), and
                                    the ground reaction under each foot from OpenSim's
                                    InverseDynamicsSolver at the exact (analytic) accelerations,
                                    feet freed by planar joints
@@ -111,24 +111,42 @@ def profile(values, s):
     return Segments(*[(v * s[0], v * s[1], v * s[2]) for v in values])
 
 
+def min_jerk(t, duration):
+    """(u, u', u'') of the minimum-jerk ramp u = 10 r^3 - 15 r^4 + 6 r^5, r = t / T, from 0 to 1
+    with zero speed and acceleration at both ends."""
+    r = min(max(t / duration, 0.0), 1.0)
+    return (10 * r**3 - 15 * r**4 + 6 * r**5,
+            (30 * r**2 - 60 * r**3 + 30 * r**4) / duration,
+            (60 * r - 180 * r**2 + 120 * r**3) / duration**2)
+
+
+def ramp(a, b, u):
+    """Segments moving from seat-off values a to b along a ramp u = (u, u', u'')."""
+    return Segments(*[(x + (y - x) * u[0], (y - x) * u[1], (y - x) * u[2]) for x, y in zip(a, b)])
+
+
 def timeline(postures):
-    """Frames (time, Segments, seat share in [0, 1]) and the truth of each repetition."""
+    """Frames (time, Segments, seat share in [0, 1]) and the truth of each repetition.
+
+    Seated phases hold the seat-off legs with the trunk LEAN_BACK_DEG more upright; the forward
+    lean and the lean back are minimum-jerk ramps (no speed or acceleration at either end), so
+    at seat-off only the paper's own start of the cosine changes the accelerations; between
+    repetitions the seated posture moves to the next one along a minimum-jerk ramp."""
     phases, truth = [], []
+    back = math.radians(LEAN_BACK_DEG)
+    seated_of = []
     for k, (q_r, q_l, names) in enumerate(postures):
         phi_so, a_r, b_r = lean_of(q_r)
         _, a_l, b_l = lean_of(q_l)
         so = (phi_so, a_r, b_r, a_l, b_l)
-        back = math.radians(LEAN_BACK_DEG)
+        seated = (phi_so - back,) + so[1:]
+        seated_of.append(seated)
 
-        def legs_still(phi, so=so):
-            return Segments(phi, *[(v, 0.0, 0.0) for v in so[1:]])
+        def sit(t, seated=seated):
+            return ramp(seated, seated, (0.0, 0.0, 0.0)), 1.0
 
-        def seated(t, so=so, back=back):
-            return legs_still((so[0] - back, 0.0, 0.0)), 1.0
-
-        def lean(t, so=so, back=back):
-            s, sd, sdd = cosine(t, LEAN_S)  # trunk from phi_so - back (s = 1) to phi_so (s = 0)
-            return legs_still((so[0] - back * s, -back * sd, -back * sdd)), 1.0 - t / LEAN_S
+        def lean(t, so=so, seated=seated):
+            return ramp(seated, so, min_jerk(t, LEAN_S)), 1.0 - t / LEAN_S
 
         def rise(t, so=so):
             return profile(so, cosine(t, RISE_S)), 0.0
@@ -140,15 +158,19 @@ def timeline(postures):
             s, sd, sdd = cosine(t, RISE_S)
             return profile(so, (1.0 - s, -sd, -sdd)), 0.0
 
-        def lean_back(t, so=so, back=back):
-            s, sd, sdd = cosine(t, LEAN_S)
-            return legs_still((so[0] - back * (1.0 - s), back * sd, back * sdd)), t / LEAN_S
+        def lean_back(t, so=so, seated=seated):
+            return ramp(so, seated, min_jerk(t, LEAN_S)), t / LEAN_S
 
         if k == 0:
-            phases.append((SIT_S, seated))
+            phases.append((SIT_S, sit))
+        else:
+            def shift(t, a=seated_of[k - 1], b=seated):
+                return ramp(a, b, min_jerk(t, SIT_S)), 1.0
+            phases.append((SIT_S, shift))
         phases += [(LEAN_S, lean), (RISE_S, rise), (STAND_S, stand), (RISE_S, sit_down),
-                   (LEAN_S, lean_back), (SIT_S, seated)]
+                   (LEAN_S, lean_back)]
         truth.append({"repetition": k + 1, **names})
+    phases.append((SIT_S, sit))
     # Frame i at i / RATE_HZ; a phase owns [start, start + duration), the last one its end too.
     bounds, t = [], 0.0
     for d, f in phases:
@@ -452,11 +474,14 @@ def main():
         free = free_the_feet(legs_model, os.path.join(tmp, "free_feet.osim"))
         frames, reps = timeline(postures[:1])
         seat_off, end = reps[0]["seat_off_s"], reps[0]["end_of_rise_s"]
-        rise = [(round(t - seat_off, 9), s, sh) for t, s, sh in frames
-                if seat_off - 1e-9 <= t <= end + 1e-9]
-        write_motion(os.path.join(args.out, "legs_rise.mot"), legs_motion_rows(rise), LEGS, True, True)
+        # The rise alone, its last frame included (in the timeline that frame is standing's).
+        so0 = lean_of(postures[0][0]) + lean_of(postures[0][1])[1:]
+        rise = [(i / RATE_HZ, profile(so0, cosine(i / RATE_HZ, RISE_S)), 0.0)
+                for i in range(int(round(RISE_S * RATE_HZ)) + 1)]
+        # Full precision (TimeSeriesTable's writer): the residual check resolves 1e-6 body weight.
+        write_motion(os.path.join(args.out, "legs_rise.mot"), legs_motion_rows(rise), LEGS, True, False)
         write_table(os.path.join(args.out, "legs_rise_grf.mot"), GRF_LABELS,
-                    [(t, [r[c] for c in GRF_LABELS]) for t, r in grf_rows(free, rise, 0.0)], False, True)
+                    [(t, [r[c] for c in GRF_LABELS]) for t, r in grf_rows(free, rise, 0.0)], False, False)
         rise_reps = [dict(reps[0], seat_off_s=0.0, end_of_rise_s=round(end - seat_off, 9))]
         record("legs_rise.mot", rise_reps)
         one = [f for f in frames if f[0] <= end + STAND_S + 1e-9]

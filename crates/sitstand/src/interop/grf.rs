@@ -148,7 +148,12 @@ pub fn ground_reactions(table: &StoTable, layout: &Layout) -> Result<GroundReact
                 missing,
             });
         }
-        let (fx, fy, px, py) = (got[0].unwrap(), got[1].unwrap(), got[2].unwrap(), got[3].unwrap());
+        let (fx, fy, px, py) = (
+            got[0].unwrap(),
+            got[1].unwrap(),
+            got[2].unwrap(),
+            got[3].unwrap(),
+        );
         for label in [format!("{p}_px"), format!("{p}_py"), format!("{p}_pz")] {
             if let Some(c) = col(&label) {
                 if let Some(i) = c.iter().position(|v| v.abs() > 10.0) {
@@ -234,7 +239,11 @@ mod tests {
     use super::*;
 
     fn table(labels: &[&str], rows: &[Vec<f64>]) -> (StoTable, Layout) {
-        let mut t = StoTable::new("grf", Some(false), labels.iter().map(|s| s.to_string()).collect());
+        let mut t = StoTable::new(
+            "grf",
+            Some(false),
+            labels.iter().map(|s| s.to_string()).collect(),
+        );
         for (i, r) in rows.iter().enumerate() {
             t.push_row(i as f64 * 0.01, r);
         }
@@ -251,11 +260,24 @@ mod tests {
     #[test]
     fn opensim_classic_names_and_cop_sides() {
         let labels = [
-            "ground_force_vx", "ground_force_vy", "ground_force_vz", "ground_force_px",
-            "ground_force_py", "ground_force_pz", "1_ground_force_vx", "1_ground_force_vy",
-            "1_ground_force_vz", "1_ground_force_px", "1_ground_force_py", "1_ground_force_pz",
-            "ground_torque_x", "ground_torque_y", "ground_torque_z", "1_ground_torque_x",
-            "1_ground_torque_y", "1_ground_torque_z",
+            "ground_force_vx",
+            "ground_force_vy",
+            "ground_force_vz",
+            "ground_force_px",
+            "ground_force_py",
+            "ground_force_pz",
+            "1_ground_force_vx",
+            "1_ground_force_vy",
+            "1_ground_force_vz",
+            "1_ground_force_px",
+            "1_ground_force_py",
+            "1_ground_force_pz",
+            "ground_torque_x",
+            "ground_torque_y",
+            "ground_torque_z",
+            "1_ground_torque_x",
+            "1_ground_torque_y",
+            "1_ground_torque_z",
         ];
         let row = vec![
             10.0, 300.0, 0.0, 0.1, 0.0, -0.1, -5.0, 320.0, 0.0, 0.12, 0.0, 0.09, 0.0, 0.0, 2.0,
@@ -275,11 +297,20 @@ mod tests {
     #[test]
     fn addbiomechanics_names_say_the_side() {
         let labels = [
-            "ground_force_calcn_r_vx", "ground_force_calcn_r_vy", "ground_force_calcn_r_px",
-            "ground_force_calcn_r_py", "ground_force_calcn_r_mz", "ground_force_calcn_l_vx",
-            "ground_force_calcn_l_vy", "ground_force_calcn_l_px", "ground_force_calcn_l_py",
+            "ground_force_calcn_r_vx",
+            "ground_force_calcn_r_vy",
+            "ground_force_calcn_r_px",
+            "ground_force_calcn_r_py",
+            "ground_force_calcn_r_mz",
+            "ground_force_calcn_l_vx",
+            "ground_force_calcn_l_vy",
+            "ground_force_calcn_l_px",
+            "ground_force_calcn_l_py",
         ];
-        let (t, l) = table(&labels, &[vec![1.0, 100.0, 0.2, 0.0, 3.0, 2.0, 90.0, 0.1, 0.0]]);
+        let (t, l) = table(
+            &labels,
+            &[vec![1.0, 100.0, 0.2, 0.0, 3.0, 2.0, 90.0, 0.1, 0.0]],
+        );
         let g = ground_reactions(&t, &l).unwrap();
         assert_eq!(g.plates[0].side, PlateSide::Right);
         assert_eq!(g.plates[1].side, PlateSide::Left);
@@ -289,7 +320,10 @@ mod tests {
     #[test]
     fn bad_force_files_say_what_is_wrong() {
         let (t, l) = table(&["knee_angle_r"], &[vec![1.0]]);
-        assert!(matches!(ground_reactions(&t, &l), Err(GrfError::NoPlates { line: 6, .. })));
+        assert!(matches!(
+            ground_reactions(&t, &l),
+            Err(GrfError::NoPlates { line: 6, .. })
+        ));
         let (t, l) = table(&["f_vx", "f_vy", "f_px"], &[vec![1.0, 2.0, 3.0]]);
         let e = ground_reactions(&t, &l).unwrap_err();
         assert!(e.to_string().contains("no f_py"), "{e}");
@@ -299,15 +333,30 @@ mod tests {
         );
         let e = ground_reactions(&t, &l).unwrap_err();
         assert!(
-            matches!(e, GrfError::Millimetres { line: 8, column: 4, .. }),
+            matches!(
+                e,
+                GrfError::Millimetres {
+                    line: 8,
+                    column: 4,
+                    ..
+                }
+            ),
             "{e}"
         );
         let (t, l) = table(
-            &["r_f_vx", "r_f_vy", "r_f_px", "r_f_py", "R_g_vx", "R_g_vy", "R_g_px", "R_g_py"],
+            &[
+                "r_f_vx", "r_f_vy", "r_f_px", "r_f_py", "R_g_vx", "R_g_vy", "R_g_px", "R_g_py",
+            ],
             &[vec![0.0; 8]],
         );
-        assert!(matches!(ground_reactions(&t, &l), Err(GrfError::SameSide { .. })));
+        assert!(matches!(
+            ground_reactions(&t, &l),
+            Err(GrfError::SameSide { .. })
+        ));
         let (t, l) = table(&["f_vx", "f_vy", "f_px", "f_py"], &[vec![0.0; 4]]);
-        assert_eq!(ground_reactions(&t, &l).unwrap().plates[0].side, PlateSide::Both);
+        assert_eq!(
+            ground_reactions(&t, &l).unwrap().plates[0].side,
+            PlateSide::Both
+        );
     }
 }

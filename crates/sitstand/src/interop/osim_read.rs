@@ -255,16 +255,17 @@ pub fn read_osim(source: &str) -> Result<OsimBody, OsimError> {
         .and_then(|j| child(j, "objects"))
         .map(|o| o.children().filter(|n| n.is_element()).collect())
         .unwrap_or_default();
-    let find = |label: &'static str, pred: &dyn Fn(&str) -> bool| -> Result<JointFrames, OsimError> {
-        let j = joints
-            .iter()
-            .find(|j| j.attribute("name").is_some_and(pred))
-            .ok_or(OsimError::MissingJoint(label))?;
-        read_joint(*j).map_err(|message| OsimError::Joint {
-            joint: j.attribute("name").unwrap_or("").to_string(),
-            message,
-        })
-    };
+    let find =
+        |label: &'static str, pred: &dyn Fn(&str) -> bool| -> Result<JointFrames, OsimError> {
+            let j = joints
+                .iter()
+                .find(|j| j.attribute("name").is_some_and(pred))
+                .ok_or(OsimError::MissingJoint(label))?;
+            read_joint(*j).map_err(|message| OsimError::Joint {
+                joint: j.attribute("name").unwrap_or("").to_string(),
+                message,
+            })
+        };
     let hip = find("hip_r", &|n| n == "hip_r")?;
     let knee = find("knee_r", &|n| n.contains("knee_r") && !n.contains("patell"))?;
     let ankle = find("ankle_r", &|n| n == "ankle_r")?;
@@ -361,9 +362,14 @@ mod tests {
         let old = leg("").replace("40600", "30000");
         assert_eq!(read_osim(&old), Err(OsimError::OldFormat(30000)));
         let no_ankle = leg("").replace("ankle_r", "foot_r");
-        assert_eq!(read_osim(&no_ankle), Err(OsimError::MissingJoint("ankle_r")));
+        assert_eq!(
+            read_osim(&no_ankle),
+            Err(OsimError::MissingJoint("ankle_r"))
+        );
         assert!(matches!(read_osim("not xml"), Err(OsimError::Xml(_))));
-        let bad = leg(r#"<SpatialTransform><TransformAxis name="translation1"><coordinates>knee_angle_r</coordinates><axis>1 0 0</axis><StepFunction name="function"/></TransformAxis></SpatialTransform>"#);
+        let bad = leg(
+            r#"<SpatialTransform><TransformAxis name="translation1"><coordinates>knee_angle_r</coordinates><axis>1 0 0</axis><StepFunction name="function"/></TransformAxis></SpatialTransform>"#,
+        );
         let e = read_osim(&bad).unwrap_err();
         assert!(e.to_string().contains("StepFunction"), "{e}");
     }

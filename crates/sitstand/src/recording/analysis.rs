@@ -67,7 +67,9 @@ pub enum RecordingError {
     Grf(GrfError),
     #[error("line {line}: {source}")]
     GrfSignal { line: usize, source: MotionError },
-    #[error("the force file covers {first_s} to {last_s} s; rise {rise} needs {from_s} to {to_s} s")]
+    #[error(
+        "the force file covers {first_s} to {last_s} s; rise {rise} needs {from_s} to {to_s} s"
+    )]
     GrfRange {
         rise: usize,
         first_s: f64,
@@ -102,7 +104,9 @@ impl RecordingError {
     pub fn in_force_file(&self) -> bool {
         matches!(
             self,
-            RecordingError::Grf(_) | RecordingError::GrfSignal { .. } | RecordingError::GrfRange { .. }
+            RecordingError::Grf(_)
+                | RecordingError::GrfSignal { .. }
+                | RecordingError::GrfRange { .. }
         )
     }
 }
@@ -241,20 +245,22 @@ fn resample(
 ) -> Result<Plates, RecordingError> {
     let gt = &grf.time_s;
     let n = gt.len();
-    let dt = if n > 1 { (gt[n - 1] - gt[0]) / (n - 1) as f64 } else { 0.0 };
+    let dt = if n > 1 {
+        (gt[n - 1] - gt[0]) / (n - 1) as f64
+    } else {
+        0.0
+    };
     let smooth = |x: &[f64]| -> Result<Vec<f64>, RecordingError> {
         match filter {
-            Some(f) => {
-                crate::interop::filter::smooth_and_differentiate(x, dt, Some(f))
-                    .map(|d| d.value)
-                    .map_err(|e| RecordingError::GrfSignal {
+            Some(f) => crate::interop::filter::smooth_and_differentiate(x, dt, Some(f))
+                .map(|d| d.value)
+                .map_err(|e| RecordingError::GrfSignal {
+                    line: layout.first_row_line,
+                    source: MotionError::Filter {
                         line: layout.first_row_line,
-                        source: MotionError::Filter {
-                            line: layout.first_row_line,
-                            source: e,
-                        },
-                    })
-            }
+                        source: e,
+                    },
+                }),
             None => Ok(x.to_vec()),
         }
     };
@@ -271,7 +277,11 @@ fn resample(
                 }
                 let k = gt.partition_point(|&x| x <= t).clamp(1, n.max(2) - 1);
                 let (t0, t1) = (gt[k - 1], gt[k.min(n - 1)]);
-                let s = if t1 > t0 { ((t - t0) / (t1 - t0)).clamp(0.0, 1.0) } else { 0.0 };
+                let s = if t1 > t0 {
+                    ((t - t0) / (t1 - t0)).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
                 let l = |v: &[f64]| v[k - 1] + (v[k.min(n - 1)] - v[k - 1]) * s;
                 [l(&fx), l(&fy), l(&mz)]
             })
@@ -311,7 +321,11 @@ fn ankle_in_lab(
             let s = (body.thigh.length_m + body.shank.length_m)
                 / (len(fam.knee_from_hip_m) + len(fam.ankle_from_knee_m));
             let sc = |v: [f64; 2]| [v[0] * s, v[1] * s];
-            (sc(fam.hip_in_pelvis_m), sc(fam.knee_from_hip_m), sc(fam.ankle_from_knee_m))
+            (
+                sc(fam.hip_in_pelvis_m),
+                sc(fam.knee_from_hip_m),
+                sc(fam.ankle_from_knee_m),
+            )
         }
     };
     // A body vector v turned by the body's counter-clockwise pitch ψ.
@@ -422,20 +436,37 @@ pub fn analyze_recording(
     let v = mean(&|l| &l.hip_vertical_velocity_m_per_s);
     let a = mean(&|l| &l.hip_vertical_acceleration_m_per_s2);
     let mut rises = if options.from_s.is_some() || options.to_s.is_some() {
-        let (from, to) = (options.from_s.unwrap_or(time[0]), options.to_s.unwrap_or(time[n - 1]));
+        let (from, to) = (
+            options.from_s.unwrap_or(time[0]),
+            options.to_s.unwrap_or(time[n - 1]),
+        );
         let ok = from >= time[0] - 1e-9 && to <= time[n - 1] + 1e-9 && to > from;
-        let r = given_rise(time, &y, &v, from, to);
-        if !ok || r.end_frame < r.seat_off_frame + 5 {
+        let r = ok.then(|| given_rise(time, &y, &v, from, to));
+        let Some(r) = r.filter(|r| r.end_frame >= r.seat_off_frame + 5) else {
             return Err(RecordingError::Window {
                 from_s: from,
                 to_s: to,
                 first_s: time[0],
                 last_s: time[n - 1],
             });
-        }
+        };
         vec![r]
     } else {
-        kinematic_rises(time, &y, &v, &a).map_err(RecordingError::NoRise)?
+        // The joints' angular speed and its rate: the largest over the legs.
+        let (mut w, mut wd) = (vec![0.0; n], vec![0.0; n]);
+        for l in &kin.legs {
+            for (i, s) in l.states.iter().enumerate() {
+                let sp = s.velocities.0.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if sp >= w[i] {
+                    w[i] = sp;
+                    let dot: f64 = (0..3)
+                        .map(|j| s.velocities.0[j] * s.accelerations.0[j])
+                        .sum();
+                    wd[i] = if sp > 0.0 { dot / sp } else { 0.0 };
+                }
+            }
+        }
+        kinematic_rises(time, &y, &v, &a, &w, &wd).map_err(RecordingError::NoRise)?
     };
     // Ground reaction.
     let mut plates_info = Vec::new();
@@ -534,7 +565,9 @@ pub fn analyze_recording(
                 let mut v: Vec<f64> = f[f0..=f1].iter().map(|x| x.to_degrees()).collect();
                 let (lo, hi) = v
                     .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                        (a.min(x), b.max(x))
+                    });
                 FootPitch {
                     median_deg: median(&mut v),
                     min_deg: lo,
@@ -576,17 +609,23 @@ pub fn analyze_recording(
                         (Some((side, prefix, load)), Some(ankles)) => {
                             let share = if *side == PlateSide::Both { 0.5 } else { 1.0 };
                             let m = (f1 - f0 + 1) as f64;
-                            let mean = |c: usize| ankles[f0..=f1].iter().map(|a| a[c]).sum::<f64>() / m;
+                            let mean =
+                                |c: usize| ankles[f0..=f1].iter().map(|a| a[c]).sum::<f64>() / m;
                             let am = [mean(0), mean(1)];
                             let sd = |c: usize| {
-                                (ankles[f0..=f1].iter().map(|a| (a[c] - am[c]).powi(2)).sum::<f64>() / m)
+                                (ankles[f0..=f1]
+                                    .iter()
+                                    .map(|a| (a[c] - am[c]).powi(2))
+                                    .sum::<f64>()
+                                    / m)
                                     .sqrt()
                             };
                             let frames: Vec<Residual> = (f0..=f1)
                                 .zip(&detail.frames)
                                 .map(|(i, fd)| {
                                     let s = &leg.states[i];
-                                    let ps = pose(&body, &s.angles, &s.velocities, &s.accelerations);
+                                    let ps =
+                                        pose(&body, &s.angles, &s.velocities, &s.accelerations);
                                     let [fx, fy, mo] = load[i].map(|v| v * share);
                                     let m_ankle = mo - (am[0] * fy - am[1] * fx);
                                     let bu = bottom_up(&body, &ps, [fx, fy], m_ankle);

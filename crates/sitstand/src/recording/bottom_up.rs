@@ -127,7 +127,10 @@ impl ResidualSummary {
         }
         let n = residuals.len().max(1) as f64;
         let corr = [0, 1, 2].map(|j| {
-            let a: Vec<f64> = residuals.iter().map(|r| r.bottom_up_moments_nm[j]).collect();
+            let a: Vec<f64> = residuals
+                .iter()
+                .map(|r| r.bottom_up_moments_nm[j])
+                .collect();
             let b: Vec<f64> = residuals.iter().map(|r| r.top_down_moments_nm[j]).collect();
             correlation(&a, &b)
         });
@@ -161,10 +164,34 @@ mod tests {
         let mut f = Vector2::zeros();
         let mut m = 0.0;
         for (mass, inertia, c, acc, alpha) in [
-            (hat.mass_kg, hat.inertia_kg_m2, p.hat_com.pos, p.hat_com.acc, p.hat.accel),
-            (body.thigh.mass_kg, body.thigh.inertia_kg_m2, p.thigh_com.pos, p.thigh_com.acc, p.thigh.accel),
-            (body.shank.mass_kg, body.shank.inertia_kg_m2, p.shank_com.pos, p.shank_com.acc, p.shank.accel),
-            (body.foot.mass_kg, 0.0, ankle + Vector2::new(body.foot.com_x_m, 0.0), Vector2::zeros(), 0.0),
+            (
+                hat.mass_kg,
+                hat.inertia_kg_m2,
+                p.hat_com.pos,
+                p.hat_com.acc,
+                p.hat.accel,
+            ),
+            (
+                body.thigh.mass_kg,
+                body.thigh.inertia_kg_m2,
+                p.thigh_com.pos,
+                p.thigh_com.acc,
+                p.thigh.accel,
+            ),
+            (
+                body.shank.mass_kg,
+                body.shank.inertia_kg_m2,
+                p.shank_com.pos,
+                p.shank_com.acc,
+                p.shank.accel,
+            ),
+            (
+                body.foot.mass_kg,
+                0.0,
+                ankle + Vector2::new(body.foot.com_x_m, 0.0),
+                Vector2::zeros(),
+                0.0,
+            ),
         ] {
             let d = mass * (acc - g);
             f += d;
@@ -185,7 +212,10 @@ mod tests {
         let (f, m) = consistent_grf(&body, &p);
         let bu = bottom_up(&body, &p, f, m);
         for j in 0..3 {
-            assert!((bu.moments_nm[j] - top.moments_nm[j]).abs() < 1e-9, "{j}: {bu:?} {top:?}");
+            assert!(
+                (bu.moments_nm[j] - top.moments_nm[j]).abs() < 1e-9,
+                "{j}: {bu:?} {top:?}"
+            );
         }
         for k in 0..2 {
             assert!((bu.hip_force_n[k] - top.hip_force_n[k]).abs() < 1e-9);

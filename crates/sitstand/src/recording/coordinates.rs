@@ -367,7 +367,8 @@ mod tests {
         s.split_whitespace().map(String::from).collect()
     }
 
-    const LEGS: &str = "hip_flexion_r knee_angle_r ankle_angle_r hip_flexion_l knee_angle_l ankle_angle_l";
+    const LEGS: &str =
+        "hip_flexion_r knee_angle_r ankle_angle_r hip_flexion_l knee_angle_l ankle_angle_l";
 
     #[test]
     fn sets_are_recognised_by_their_columns() {
@@ -397,12 +398,20 @@ mod tests {
     #[test]
     fn full_body_sets_need_pelvis_and_lumbar() {
         let a = Scenario::paper_default().analyze;
-        let e = mapping(&labels(&format!("pelvis_tilt {LEGS} arm_flex_r wrist_flex_r")), &a).unwrap_err();
+        let e = mapping(
+            &labels(&format!("pelvis_tilt {LEGS} arm_flex_r wrist_flex_r")),
+            &a,
+        )
+        .unwrap_err();
         assert!(
             matches!(&e, MappingError::Missing { set: "rajagopal", column, .. } if column == "lumbar_extension"),
             "{e}"
         );
-        let e = mapping(&labels(&format!("{LEGS} hip_adduction_r lumbar_extension")), &a).unwrap_err();
+        let e = mapping(
+            &labels(&format!("{LEGS} hip_adduction_r lumbar_extension")),
+            &a,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("'pelvis_tilt'"), "{e}");
     }
 
@@ -433,7 +442,10 @@ mod tests {
             &forced.analyze,
         )
         .unwrap();
-        assert_eq!((m.set, m.chosen_by), (CoordinateSet::Opencap, "analyze.coordinate_set"));
+        assert_eq!(
+            (m.set, m.chosen_by),
+            (CoordinateSet::Opencap, "analyze.coordinate_set")
+        );
         assert_eq!(m.legs[0].joints[1].sign, 1.0);
     }
 }

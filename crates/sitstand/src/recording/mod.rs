@@ -26,5 +26,7 @@ pub mod person;
 pub mod phases;
 pub mod segments;
 
-pub use analysis::{analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput};
+pub use analysis::{
+    analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
+};
 pub use person::{person, Person};

@@ -66,8 +66,7 @@ pub fn person(
 ) -> Result<Person, ConfigError> {
     let a = &base.anthropometry;
     let estimated = model.map(|(_, m)| {
-        (m.thigh_length_m + m.shank_length_m)
-            / (a.thigh.length_fraction + a.shank.length_fraction)
+        (m.thigh_length_m + m.shank_length_m) / (a.thigh.length_fraction + a.shank.length_fraction)
     });
     let height = height_m.or(estimated);
     let mass = mass_kg.or(model.map(|(_, m)| m.total_mass_kg));

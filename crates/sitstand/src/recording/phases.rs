@@ -14,8 +14,13 @@
 //!    t_so = t_c − v₀ / a(t_c) — exact for a speed that grows linearly from rest, as it does at
 //!    the start of the paper's cosine movements (error ≈ ω² t_c³ / 3 ≈ 10⁻³ s) — and clamped to
 //!    the last frame at which v ≤ 0 before it (and to the recording's start).
-//! 3. The end of the rise mirrors it: from the down-crossing t_e of v₀, t_end = t_e + v₀ / |a(t_e)|,
-//!    clamped to the next frame with v ≤ 0 (and to the recording's end).
+//! 3. The end of the rise is where the body stops moving, not the hip: near standing the hip
+//!    barely rises while the joints still turn (the leg straightens under it). From the hip's
+//!    last frame above v₀, the end is where the joints' angular speed ω = max over legs of
+//!    ‖(θ̇_h, θ̇_k, θ̇_a)‖ falls below ω₀ = 0.2 rad/s (11°/s), followed along its tangent to zero:
+//!    t_end = t_c + ω₀ / |ω̇(t_c)| with ω̇ = θ̇·θ̈ / ‖θ̇‖ — exact for joint speeds falling linearly
+//!    to rest, as at the end of the paper's cosine movements — clamped to the frame where ω is
+//!    least before it rises again (and to the recording's end).
 //! 4. A candidate is a rise when the hip rises by at least 0.12 m from seat-off to its end
 //!    (OpenCap's minimum prominence of the pelvis-height peak).
 //!
@@ -35,6 +40,8 @@ use serde::Serialize;
 pub const RISE_SPEED_M_PER_S: f64 = 0.1;
 /// Least rise of the hip from seat-off to standing (m; OpenCap's minimum prominence).
 pub const MIN_RISE_M: f64 = 0.12;
+/// Joint angular speed below which the body has stopped (rad/s): the end of a rise.
+pub const STOP_SPEED_RAD_PER_S: f64 = 0.2;
 /// Largest sink of the hip between two upward runs that are still one rise (m).
 pub const MAX_HESITATION_SINK_M: f64 = 0.03;
 /// Seat share (fraction of body weight) below which the seat is unloaded.
@@ -94,12 +101,15 @@ fn lerp(a: f64, b: f64, s: f64) -> f64 {
     a + (b - a) * s
 }
 
-/// Rises found from the hip's height `y`, upward speed `v` and acceleration `a` at `time`.
+/// Rises found from the hip's height `y`, upward speed `v` and acceleration `a`, and the joints'
+/// angular speed `w` and its rate `wd`, at `time`.
 pub fn kinematic_rises(
     time: &[f64],
     y: &[f64],
     v: &[f64],
     a: &[f64],
+    w: &[f64],
+    wd: &[f64],
 ) -> Result<Vec<Rise>, NoRise> {
     let n = time.len();
     let v0 = RISE_SPEED_M_PER_S;
@@ -133,6 +143,7 @@ pub fn kinematic_rises(
         largest_hip_rise_m: 0.0,
         peak_hip_speed_m_per_s: v.iter().fold(0.0f64, |m, &x| m.max(x)),
     };
+    let merged_starts: Vec<usize> = merged.iter().map(|r| r.0).collect();
     for (i0, i1) in merged {
         // Seat-off.
         let (start_s, starts_at_start) = if i0 == 0 {
@@ -141,22 +152,31 @@ pub fn kinematic_rises(
             let s = (v0 - v[i0 - 1]) / (v[i0] - v[i0 - 1]);
             let tc = lerp(time[i0 - 1], time[i0], s);
             let ac = lerp(a[i0 - 1], a[i0], s);
-            let still = (0..i0).rev().find(|&k| v[k] <= 0.0).map_or(time[0], |k| time[k]);
+            let still = (0..i0)
+                .rev()
+                .find(|&k| v[k] <= 0.0)
+                .map_or(time[0], |k| time[k]);
             let t = if ac > 0.0 { tc - v0 / ac } else { tc };
             (t.max(still).max(time[0]), false)
         };
-        // End of the rise.
-        let (end_s, ends_at_end) = if i1 == n - 1 {
-            (time[n - 1], true)
-        } else {
-            let s = (v[i1] - v0) / (v[i1] - v[i1 + 1]);
-            let te = lerp(time[i1], time[i1 + 1], s);
-            let ae = lerp(a[i1], a[i1 + 1], s);
-            let still = (i1 + 1..n)
-                .find(|&k| v[k] <= 0.0)
-                .map_or(time[n - 1], |k| time[k]);
-            let t = if ae < 0.0 { te + v0 / -ae } else { te };
-            (t.min(still).min(time[n - 1]), false)
+        // End of the rise: the joints stop.
+        let w0 = STOP_SPEED_RAD_PER_S;
+        let next_run = merged_starts.iter().copied().find(|&s| s > i1).unwrap_or(n);
+        let (end_s, ends_at_end) = match (i1..next_run.min(n)).find(|&k| w[k] < w0) {
+            None => (time[next_run.min(n) - 1], next_run >= n),
+            Some(0) => (time[0], false),
+            Some(k) => {
+                let s = (w[k - 1] - w0) / (w[k - 1] - w[k]);
+                let tc = lerp(time[k - 1], time[k], s);
+                let rate = lerp(wd[k - 1], wd[k], s);
+                // The least ω before it rises again.
+                let mut m = k;
+                while m + 1 < n && w[m + 1] <= w[m] {
+                    m += 1;
+                }
+                let t = if rate < 0.0 { tc + w0 / -rate } else { tc };
+                (t.min(time[m]), false)
+            }
         };
         let (f0, f1) = (nearest(time, start_s), nearest(time, end_s));
         let rise_m = y[f1] - y[f0];
@@ -231,36 +251,48 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
-    /// A hip that sits, rises along a cosine from t0 for `dur` s by 0.4 m, stands, sits down.
-    fn signal(t0: f64, dur: f64, dt: f64, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+    /// A hip that sits, rises along a cosine from t0 for `dur` s by 0.4 m, stands, sits down;
+    /// the joints turn with the same cosine (amplitude 2 rad).
+    #[allow(clippy::type_complexity)]
+    fn signal(
+        t0: f64,
+        dur: f64,
+        dt: f64,
+        n: usize,
+    ) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
         let w = PI / dur;
         let mut time = Vec::new();
-        let (mut y, mut v, mut a) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut y, mut v, mut a, mut om, mut omd) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for i in 0..n {
             let t = i as f64 * dt;
             time.push(t);
             let u = t - t0;
-            if u <= 0.0 {
-                y.push(0.5);
+            if u <= 0.0 || u >= dur {
+                y.push(if u <= 0.0 { 0.5 } else { 0.9 });
                 v.push(0.0);
                 a.push(0.0);
-            } else if u < dur {
-                y.push(0.5 + 0.2 * (1.0 - (w * u).cos()));
-                v.push(0.2 * w * (w * u).sin());
-                a.push(0.2 * w * w * (w * u).cos());
+                om.push(0.0);
+                omd.push(0.0);
             } else {
-                y.push(0.9);
-                v.push(0.0);
-                a.push(0.0);
+                // The hip's height flattens near standing: y = 0.5 + 0.4 sin²(π u / 2T)^…
+                let s = (1.0 - (w * u).cos()) / 2.0;
+                y.push(0.5 + 0.4 * (2.0 * s - s * s));
+                let sd = w * (w * u).sin() / 2.0;
+                let sdd = w * w * (w * u).cos() / 2.0;
+                v.push(0.4 * (2.0 - 2.0 * s) * sd);
+                a.push(0.4 * ((2.0 - 2.0 * s) * sdd - 2.0 * sd * sd));
+                om.push(2.0 * sd.abs());
+                omd.push(2.0 * sdd * sd.signum());
             }
         }
-        (time, y, v, a)
+        (time, y, v, a, om, omd)
     }
 
     #[test]
     fn seat_off_and_end_of_a_cosine_rise_within_a_millisecond() {
-        let (t, y, v, a) = signal(1.0, 1.55, 0.01, 400);
-        let r = kinematic_rises(&t, &y, &v, &a).unwrap();
+        let (t, y, v, a, w, wd) = signal(1.0, 1.55, 0.01, 400);
+        let r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap();
         assert_eq!(r.len(), 1);
         assert!((r[0].seat_off_s - 1.0).abs() < 1e-3, "{:?}", r[0]);
         assert!((r[0].end_s - 2.55).abs() < 1e-3, "{:?}", r[0]);
@@ -270,26 +302,29 @@ mod tests {
 
     #[test]
     fn a_rise_from_the_first_frame_to_the_last() {
-        let (t, y, v, a) = signal(0.0, 1.55, 0.01, 156);
-        let r = kinematic_rises(&t, &y, &v, &a).unwrap();
+        let (t, y, v, a, w, wd) = signal(0.0, 1.55, 0.01, 156);
+        let r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap();
         assert_eq!((r[0].seat_off_frame, r[0].end_frame), (0, 155));
     }
 
     #[test]
     fn no_rise_in_a_small_bob() {
-        let (t, mut y, mut v, a) = signal(1.0, 1.0, 0.01, 300);
+        let (t, mut y, mut v, a, w, wd) = signal(1.0, 1.0, 0.01, 300);
         for i in 0..300 {
             y[i] = 0.5 + (y[i] - 0.5) * 0.2;
             v[i] *= 0.9;
         }
-        let e = kinematic_rises(&t, &y, &v, &a).unwrap_err();
-        assert!(e.largest_hip_rise_m < MIN_RISE_M && e.largest_hip_rise_m > 0.05, "{e:?}");
+        let e = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap_err();
+        assert!(
+            e.largest_hip_rise_m < MIN_RISE_M && e.largest_hip_rise_m > 0.05,
+            "{e:?}"
+        );
     }
 
     #[test]
     fn the_seat_share_moves_seat_off_to_where_the_seat_unloads() {
-        let (t, y, v, a) = signal(1.0, 1.55, 0.01, 400);
-        let mut r = kinematic_rises(&t, &y, &v, &a).unwrap()[0];
+        let (t, y, v, a, w, wd) = signal(1.0, 1.55, 0.01, 400);
+        let mut r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap()[0];
         // The seat unloads linearly from 60 % of body weight over 0.5 s, to zero at 0.98 s.
         let share: Vec<f64> = t
             .iter()

@@ -194,7 +194,8 @@ pub fn kinematics(
             }
             _ => (vec![h, k, d], None),
         };
-        let diff: Vec<Differentiated> = theta.iter().map(|x| smooth(x)).collect::<Result<_, _>>()?;
+        let diff: Vec<Differentiated> =
+            theta.iter().map(|x| smooth(x)).collect::<Result<_, _>>()?;
         let states: Vec<JointState> = (0..n)
             .map(|i| JointState {
                 time_s: t[i],
