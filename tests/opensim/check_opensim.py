@@ -201,8 +201,9 @@ def check_gait_model(export, gait_model, failures):
 
 
 def peak_hjcf(outdir):
-    with open(os.path.join(outdir, "movement.json"), encoding="utf-8") as f:
-        return json.load(f)["peak_hjcf_n_per_kg"]
+    """Peak HJCF (N/kg) of the right leg in the first rise of an `analyze` output."""
+    with open(os.path.join(outdir, "rise_1", "movement.json"), encoding="utf-8") as f:
+        return json.load(f)["legs"][0]["peak_hjcf_n_per_kg"]
 
 
 def check_analyze_reads_opensim_files(export, sitstand, failures):

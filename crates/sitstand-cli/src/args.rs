@@ -79,19 +79,9 @@ pub enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// Analyse measured joint angles from an OpenSim motion (.mot) or storage (.sto) file:
-    /// filter, differentiate, inverse dynamics, static optimisation, contact force.
-    Analyze {
-        /// The motion file (columns and filter: the scenario's `analyze` table).
-        #[arg(long)]
-        motion: PathBuf,
-        #[arg(long)]
-        config: Option<PathBuf>,
-        #[arg(long, value_enum, default_value_t = ObjectiveArg::ActivationSquared)]
-        objective: ObjectiveArg,
-        #[arg(long)]
-        out: PathBuf,
-    },
+    /// Analyse recordings (OpenSim motion .mot or storage .sto files: full-body models, OpenCap,
+    /// sitstand's exports): every rise, both legs, muscle forces and hip contact force.
+    Analyze(AnalyzeArgs),
     /// What-if: the whole study repeated while one or two configuration values step through a
     /// range (writes sweep.csv, sweep.json and a figure per parameter).
     Sweep(SweepArgs),
@@ -196,6 +186,53 @@ pub struct AdviseArgs {
     pub fixed_hip_offset: bool,
     #[arg(long)]
     pub config: Option<PathBuf>,
+    #[arg(long)]
+    pub out: PathBuf,
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// `sitstand analyze`.
+#[derive(Debug, clap::Args)]
+pub struct AnalyzeArgs {
+    /// Motion files, or folders of them (every .mot/.sto inside, recursively; NAME_grf.mot or
+    /// NAME_grf.sto beside NAME.mot is its force file). Writes one folder per recording under
+    /// --out, and recordings.csv and recordings.html.
+    #[arg(value_name = "FILES_OR_FOLDERS")]
+    pub inputs: Vec<std::path::PathBuf>,
+    /// One motion file, its results straight into --out (instead of FILES_OR_FOLDERS).
+    #[arg(long, conflicts_with = "inputs")]
+    pub motion: Option<PathBuf>,
+    /// Ground reactions (OpenSim external-loads .mot/.sto, one or two plates) for one recording:
+    /// bottom-up inverse dynamics beside sitstand's, and the residual.
+    #[arg(long)]
+    pub grf: Option<PathBuf>,
+    /// A scaled OpenSim model of the person (total mass; thigh and shank from joint centres).
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Body height, m (default: the scenario's, or estimated from --model).
+    #[arg(long)]
+    pub height_m: Option<f64>,
+    /// Body mass, kg (default: the scenario's, or --model's).
+    #[arg(long)]
+    pub mass_kg: Option<f64>,
+    /// Analyse one rise from this time (s) instead of finding the rises.
+    #[arg(long, allow_hyphen_values = true)]
+    pub from_s: Option<f64>,
+    /// … to this time (s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub to_s: Option<f64>,
+    /// Random parameter sets for the interval of each peak contact force (default: the
+    /// scenario's sensitivity.trials; 0 = none).
+    #[arg(long)]
+    pub trials: Option<u32>,
+    /// No per-rise figures (the recordings page keeps its own).
+    #[arg(long)]
+    pub no_figures: bool,
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::ActivationSquared)]
+    pub objective: ObjectiveArg,
     #[arg(long)]
     pub out: PathBuf,
     #[arg(long)]

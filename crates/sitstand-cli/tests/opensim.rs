@@ -35,9 +35,20 @@ fn write(path: &Path, text: &str) -> PathBuf {
     path.to_path_buf()
 }
 
+/// The frames of `movement`'s (`DIR/frames.csv`) or of `analyze`'s first rise, right leg
+/// (`DIR/rise_1/frames_right.csv`).
+fn frames_file(dir: &Path) -> PathBuf {
+    let m = dir.join("frames.csv");
+    if m.exists() {
+        m
+    } else {
+        dir.join("rise_1/frames_right.csv")
+    }
+}
+
 /// frames.csv as (header, rows of numbers; `true`/`false` as 1/0).
 fn frames(dir: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut r = csv::Reader::from_path(dir.join("frames.csv")).unwrap();
+    let mut r = csv::Reader::from_path(frames_file(dir)).unwrap();
     let header = r.headers().unwrap().iter().map(String::from).collect();
     let rows = r
         .records()
@@ -115,8 +126,20 @@ fn listing(dir: &Path) -> Vec<String> {
     out
 }
 
+/// `movement`'s movement.json, or the right leg of `analyze`'s first rise.
 fn movement_json(dir: &Path) -> serde_json::Value {
-    serde_json::from_slice(&std::fs::read(dir.join("movement.json")).unwrap()).unwrap()
+    let read = |f: PathBuf| -> serde_json::Value {
+        serde_json::from_slice(&std::fs::read(f).unwrap()).unwrap()
+    };
+    if dir.join("movement.json").exists() {
+        read(dir.join("movement.json"))
+    } else {
+        read(dir.join("rise_1/movement.json"))["legs"][0].clone()
+    }
+}
+
+fn recording_json(dir: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(dir.join("recording.json")).unwrap()).unwrap()
 }
 
 const MOMENTS: [&str; 3] = [
@@ -287,11 +310,35 @@ fn analyze_on_the_exported_motion_reproduces_movement() {
         - 1.0)
         .abs();
     assert!(rel < 1e-5, "{rel}");
-    assert_eq!(j["source"]["lowpass"]["cutoff_hz"], 6.0);
-    assert_eq!(j["source"]["frames"], 1551);
-    // The same files as `sitstand movement`.
-    assert_eq!(listing(&a6), listing(&movement));
-    assert!(listing(&a6).contains(&"frames.csv".to_string()));
+    let rec = recording_json(&a6);
+    assert_eq!(rec["lowpass"]["cutoff_hz"], 6.0);
+    assert_eq!(rec["frames"], 1551);
+    assert_eq!(rec["coordinate_set"], "legs");
+    assert_eq!(
+        rec["rises"].as_array().unwrap().len(),
+        1,
+        "the export is one rise"
+    );
+    assert_eq!(j["frames"], 1551, "every frame is the rise's");
+    // The files of `sitstand movement` for each leg of the rise.
+    let files = listing(&a6);
+    for f in [
+        "recording.json",
+        "kinematics.csv",
+        "rise_1/frames_right.csv",
+        "rise_1/frames_left.csv",
+        "rise_1/movement.json",
+        "rise_1/body.json",
+        "rise_1/muscles.json",
+        "rise_1/figures/fig6_movement.svg",
+    ] {
+        assert!(files.contains(&f.to_string()), "{f}: {files:?}");
+    }
+    // Both legs alike in the export.
+    assert_eq!(
+        std::fs::read(a6.join("rise_1/frames_right.csv")).unwrap(),
+        std::fs::read(a6.join("rise_1/frames_left.csv")).unwrap()
+    );
 }
 
 /// Gaussian noise of standard deviation `sd` (deterministic: xorshift64* and Box–Muller).
@@ -386,22 +433,54 @@ fn either_header_version_and_the_rajagopal_knee_sign_give_the_same_analysis() {
     let out = tmp.path().join("v3");
     ok(&["analyze", "--motion", p(&v3), "--out", p(&out)]);
     assert_eq!(
-        std::fs::read(out.join("frames.csv")).unwrap(),
-        std::fs::read(base.join("frames.csv")).unwrap()
+        std::fs::read(frames_file(&out)).unwrap(),
+        std::fs::read(frames_file(&base)).unwrap()
     );
-    // The motion on gait10dof18musc has the same right-leg columns (plus pelvis and lumbar).
+    // The motion on gait10dof18musc puts the HAT on the pelvis (pelvis_tilt = −lean,
+    // lumbar_extension = 0): read with the pelvis as the HAT's reference it is the same movement;
+    // with the default reference (the HAT's centre of mass, 7° behind the pelvis frame's
+    // vertical in that model) the trunk leans 7° less.
+    let pelvis = write(
+        &tmp.path().join("pelvis.toml"),
+        "[analyze]\nhat_reference = \"pelvis\"\n",
+    );
     let out = tmp.path().join("gait");
     ok(&[
         "analyze",
         "--motion",
         p(&export.join("motion_gait10dof18musc.mot")),
+        "--config",
+        p(&pelvis),
         "--out",
         p(&out),
     ]);
-    assert_eq!(
-        std::fs::read(out.join("frames.csv")).unwrap(),
-        std::fs::read(base.join("frames.csv")).unwrap()
+    assert_eq!(recording_json(&out)["coordinate_set"], "gait10dof18musc");
+    let (header, _) = frames(&base);
+    let numeric: Vec<&str> = header
+        .iter()
+        .map(String::as_str)
+        .filter(|c| !["unmet_joint", "unmet_moment_nm", "feasible"].contains(c))
+        .collect();
+    assert!(
+        max_diff(&out, &base, &numeric) < 1e-6,
+        "{}",
+        max_diff(&out, &base, &numeric)
     );
+    let com = tmp.path().join("gait_com");
+    ok(&[
+        "analyze",
+        "--motion",
+        p(&export.join("motion_gait10dof18musc.mot")),
+        "--out",
+        p(&com),
+    ]);
+    let lean = |d: &Path| {
+        movement_json(d)["seat_off_posture"]["trunk_deg"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!((lean(&out) - 17.0).abs() < 1e-3, "{}", lean(&out));
+    assert!((lean(&com) - (17.0 - 7.04)).abs() < 1e-3, "{}", lean(&com));
     // Rajagopal's knee_angle_r is positive in flexion.
     let mut t = StoTable::parse(&legacy).unwrap();
     for side in ["r", "l"] {
@@ -416,6 +495,7 @@ fn either_header_version_and_the_rajagopal_knee_sign_give_the_same_analysis() {
         &tmp.path().join("rajagopal.mot"),
         &t.to_sto_string().unwrap(),
     );
+    // Read with gait10dof18musc's sign the knee flexes backwards: analysed, with a warning.
     let o = ok(&[
         "analyze",
         "--motion",
@@ -442,8 +522,8 @@ fn either_header_version_and_the_rajagopal_knee_sign_give_the_same_analysis() {
         p(&out),
     ]);
     assert_eq!(
-        std::fs::read(out.join("frames.csv")).unwrap(),
-        std::fs::read(base.join("frames.csv")).unwrap()
+        std::fs::read(frames_file(&out)).unwrap(),
+        std::fs::read(frames_file(&base)).unwrap()
     );
 }
 
@@ -464,7 +544,12 @@ fn bad_motion_files_name_line_and_column_and_write_nothing() {
         (
             "missing column",
             good.replace("knee_angle_r", "knee_flexion_r") + &body,
-            "line 7: no column 'knee_angle_r' (configuration key analyze.knee_flexion_column)",
+            "motion file '",
+        ),
+        (
+            "missing column (named)",
+            good.replace("knee_angle_r", "knee_flexion_r") + &body,
+            "line 7: no column 'knee_angle_r' (configuration key analyze.knee_flexion_column",
         ),
         (
             "NaN",
@@ -491,12 +576,26 @@ fn bad_motion_files_name_line_and_column_and_write_nothing() {
         assert!(err.contains(expected), "{what}: {err}");
         assert!(!out.exists(), "{what}: nothing is written");
     }
-    // The good file itself is fine.
+    // The good file itself is fine, but too short for a rise to be found: it is analysed as one
+    // given with --from-s/--to-s.
     let file = write(&tmp.path().join("good.mot"), &(good.to_string() + &body));
+    let o = sitstand(&[
+        "analyze",
+        "--motion",
+        p(&file),
+        "--out",
+        p(&tmp.path().join("good")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("good.mot': no rise found"));
     ok(&[
         "analyze",
         "--motion",
         p(&file),
+        "--from-s",
+        "0",
+        "--to-s",
+        "0.05",
         "--out",
         p(&tmp.path().join("good")),
     ]);

@@ -383,7 +383,7 @@ fn bad_and_implausible_recordings_say_what_is_wrong() {
     no_lumbar.0.labels[i] = "lumbar_ext".into();
     let e = run(&s, &no_lumbar, None, &options()).unwrap_err();
     assert!(
-        matches!(&e, RecordingError::Columns(MappingError::Missing { column, set: "opencap", .. }) if column == "lumbar_extension"),
+        matches!(&e, RecordingError::Columns { source: MappingError::Missing { column, set: "opencap", .. }, .. } if column == "lumbar_extension"),
         "{e}"
     );
     // A foot far from flat: the ankle 25° more dorsiflexed (radians in this file).

@@ -1,94 +1,419 @@
-//! `sitstand analyze`: measured joint angles from an OpenSim motion or storage file, filtered and
-//! differentiated, through inverse dynamics, static optimisation and contact force; writes what
-//! `sitstand movement` writes. See docs/opensim.md.
+//! `sitstand analyze`: recordings (OpenSim motion or storage files of full-body models, OpenCap,
+//! or sitstand's exports) through the recording analysis of the library
+//! (`sitstand::recording`): every rise, both legs, with the checks and the paper's map. One
+//! recording with `--motion FILE` (its folder is `--out`), or many (`FILES_OR_FOLDERS…`: one
+//! folder each under `--out`, analysed in parallel, plus `recordings.csv` and
+//! `recordings.html`). See docs/measured.md.
 
-use std::path::Path;
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::Ordering;
 
-use sitstand::body::BodyModel;
-use sitstand::config::Objective;
-use sitstand::interop::filter::Padding;
-use sitstand::interop::measured::{measured_motion, AnalyzeSettings};
-use sitstand::interop::sto::StoTable;
-use sitstand::joint::Joint;
-use sitstand::study::detail::detail_from_states;
+use rayon::prelude::*;
 
-use super::movement_files::{movement_output, print_outcome};
-use crate::common::{commit, load_scenario, load_table, Failure, Result};
+use sitstand::interop::osim_read::read_osim;
+use sitstand::interop::sto::{Layout, StoTable};
+use sitstand::muscle::table::MuscleTable;
+use sitstand::output::OutputSet;
+use sitstand::recording::analysis::{
+    analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
+};
+use sitstand::recording::{person, Person};
 
-pub fn run(config: Option<&Path>, motion: &Path, objective: Objective, out: &Path) -> Result<()> {
-    let scenario = load_scenario(config)?;
-    let table = load_table(&scenario)?;
-    let shown = motion.display();
-    let text = std::fs::read_to_string(motion)
-        .map_err(|e| Failure::Input(format!("cannot read motion file '{shown}': {e}")))?;
-    let (sto, layout) = StoTable::parse_with_layout(&text)
-        .map_err(|e| Failure::Input(format!("motion file '{shown}', {e}")))?;
-    let settings = AnalyzeSettings::from_config(&scenario.analyze);
-    let measured = measured_motion(&sto, &layout, &settings)
-        .map_err(|e| Failure::Input(format!("motion file '{shown}', {e}")))?;
-    for w in &measured.warnings {
-        eprintln!("sitstand: warning: {w}");
-    }
-    let body = BodyModel::from_scenario(&scenario);
-    let detail = detail_from_states(&scenario, &body, &table, &measured.states, objective);
-    let first = measured.states[0].angles;
-    let columns: serde_json::Map<String, serde_json::Value> = Joint::ALL
-        .iter()
-        .map(|&j| {
-            let s = settings.mapping.get(j);
-            (
-                j.angle_name().to_string(),
-                serde_json::json!({ "column": s.column, "sign": s.sign }),
-            )
-        })
-        .collect();
-    let source = serde_json::json!({
-        "motion_file": motion.display().to_string(),
-        "table_name": sto.name,
-        "in_degrees": sto.in_degrees,
-        "columns": columns,
-        "frames": measured.states.len(),
-        "first_time_s": measured.states[0].time_s,
-        "last_time_s": measured.states[measured.states.len() - 1].time_s,
-        "sample_rate_hz": measured.sample_rate_hz,
-        "lowpass": settings.filter.map(|f| serde_json::json!({
-            "kind": "zero-lag Butterworth (forward + backward), gain 1/(1 + (f/cutoff)^order)",
-            "cutoff_hz": f.cutoff_hz,
-            "order": f.order,
-            "padding": padding_name(f.padding),
-            "padding_samples": measured.padding_samples,
-        })),
-        "derivatives": "fourth-order finite differences (docs/opensim.md)",
-        "first_frame_angles_deg": {
-            "hip": first.hip().to_degrees(),
-            "knee": first.knee().to_degrees(),
-            "ankle": first.ankle().to_degrees(),
+use super::recording_files::{recording_output, rows, RiseRow, Source};
+use super::recordings_page::page;
+use crate::args::AnalyzeArgs;
+use crate::common::{
+    commit, interrupt_flag, load_scenario, load_table, progress_bar, set_threads, Failure, Result,
+};
+
+/// One recording to analyse.
+#[derive(Debug, Clone)]
+struct Job {
+    name: String,
+    motion: PathBuf,
+    grf: Option<PathBuf>,
+}
+
+fn read_table(path: &Path, what: &str) -> Result<(StoTable, Layout)> {
+    let shown = path.display();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Failure::Input(format!("cannot read {what} file '{shown}': {e}")))?;
+    StoTable::parse_with_layout(&text)
+        .map_err(|e| Failure::Input(format!("{what} file '{shown}', {e}")))
+}
+
+/// The message of an analysis error, naming the file it is about.
+fn describe(e: &RecordingError, job: &Job) -> String {
+    let (what, path) = if e.in_force_file() {
+        ("force", job.grf.as_deref().unwrap_or(&job.motion))
+    } else {
+        ("motion", job.motion.as_path())
+    };
+    let text = e.to_string();
+    let sep = if text.starts_with("line ") {
+        ", "
+    } else {
+        ": "
+    };
+    format!("{what} file '{}'{sep}{text}", path.display())
+}
+
+/// What one recording gives: its files, its rows, its warnings and a line to print.
+struct Done {
+    files: OutputSet,
+    rows: Vec<RiseRow>,
+    warnings: Vec<String>,
+    line: String,
+}
+
+fn analyse(
+    job: &Job,
+    person: &Person,
+    table: &MuscleTable,
+    options: &AnalysisOptions,
+    figures: bool,
+) -> Result<Done> {
+    let motion = read_table(&job.motion, "motion")?;
+    let grf = job
+        .grf
+        .as_deref()
+        .map(|g| read_table(g, "force"))
+        .transpose()?;
+    let a: RecordingAnalysis = analyze_recording(
+        person,
+        table,
+        &RecordingInput {
+            motion: &motion.0,
+            motion_layout: &motion.1,
+            grf: grf.as_ref().map(|(t, l)| (t, l)),
         },
-        "warnings": measured.warnings,
-    });
-    let files = movement_output(&scenario, &table, &body, &detail, Some(source))?;
-    commit(&files, out)?;
-    println!(
-        "analysed {} frames at {:.1} Hz from '{shown}'; {}",
-        measured.states.len(),
-        measured.sample_rate_hz,
-        match settings.filter {
-            Some(f) => format!(
-                "low-pass {} Hz, zero-lag order {}, {} padding",
-                f.cutoff_hz,
-                f.order,
-                padding_name(f.padding)
-            ),
-            None => "no filtering".into(),
-        }
+        options,
+    )
+    .map_err(|e| Failure::Input(describe(&e, job)))?;
+    let motion_file = job.motion.display().to_string();
+    let grf_file = job.grf.as_ref().map(|g| g.display().to_string());
+    let source = Source {
+        name: &job.name,
+        motion_file: &motion_file,
+        grf_file: grf_file.as_deref(),
+        table_name: &motion.0.name,
+        in_degrees: motion.0.in_degrees,
+    };
+    let files = recording_output(&source, person, table, &a, figures)?;
+    let r = rows(&source, &a);
+    let mass = a.body.mass_kg;
+    let mut line = format!(
+        "{}: {} ({}), {} frames at {:.1} Hz, {} rise(s)",
+        job.name,
+        a.mapping.set.key(),
+        a.mapping.chosen_by,
+        a.kinematics.time_s.len(),
+        a.kinematics.sample_rate_hz,
+        a.rises.len()
     );
-    print_outcome(&detail, &body);
+    for rise in &a.rises {
+        line.push_str(&format!(
+            "\n  rise {}: seat-off {:.2} s ({}; {} earlier frames left out: the seat carries part of the body there), end {:.2} s;",
+            rise.index,
+            rise.phase.seat_off_s,
+            serde_json::to_value(rise.phase.rule).unwrap().as_str().unwrap_or(""),
+            rise.frames_before_seat_off,
+            rise.phase.end_s
+        ));
+        for leg in &rise.legs {
+            let o = &leg.detail.outcome;
+            line.push_str(&format!(
+                " {} {}",
+                leg.side.key(),
+                if o.feasible {
+                    format!("peak HJCF {:.1} N/kg", o.peak_hjcf_n / mass)
+                } else {
+                    format!("not solvable in {} frames", o.infeasible_frames)
+                }
+            ));
+        }
+    }
+    let warnings = a
+        .warnings
+        .iter()
+        .chain(a.rises.iter().flat_map(|r| r.warnings.iter()))
+        .cloned()
+        .collect();
+    Ok(Done {
+        files,
+        rows: r,
+        warnings,
+        line,
+    })
+}
+
+fn is_motion(p: &Path) -> bool {
+    p.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("mot") || e.eq_ignore_ascii_case("sto"))
+}
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
+    let entries = std::fs::read_dir(dir)
+        .map_err(|e| Failure::Input(format!("cannot read folder '{}': {e}", dir.display())))?;
+    let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+    paths.sort();
+    for p in paths {
+        if p.is_dir() {
+            walk(&p, out)?;
+        } else if is_motion(&p) {
+            out.push(p);
+        }
+    }
     Ok(())
 }
 
-fn padding_name(p: Padding) -> &'static str {
-    match p {
-        Padding::Even => "even",
-        Padding::Odd => "odd",
+fn stem(p: &Path) -> String {
+    p.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+/// The recordings of FILES_OR_FOLDERS: motion files, each with its `NAME_grf` force file when
+/// one lies beside it; names from the file stems, made unique.
+fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
+    let mut files = Vec::new();
+    for i in inputs {
+        if i.is_dir() {
+            walk(i, &mut files)?;
+        } else if i.is_file() {
+            files.push(i.clone());
+        } else {
+            return Err(Failure::Input(format!(
+                "'{}' is neither a file nor a folder",
+                i.display()
+            )));
+        }
     }
+    let mut seen = BTreeSet::new();
+    files.retain(|f| seen.insert(f.clone()));
+    let (forces, motions): (Vec<PathBuf>, Vec<PathBuf>) =
+        files.into_iter().partition(|f| stem(f).ends_with("_grf"));
+    let mut jobs: Vec<Job> = Vec::new();
+    let mut names = BTreeSet::new();
+    for m in &motions {
+        let grf = forces
+            .iter()
+            .find(|g| g.parent() == m.parent() && stem(g) == format!("{}_grf", stem(m)))
+            .cloned();
+        let mut name = stem(m);
+        if names.contains(&name) {
+            let parent = m
+                .parent()
+                .and_then(|p| p.file_name())
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            name = format!("{parent}_{name}");
+        }
+        let base = name.clone();
+        let mut k = 2;
+        while names.contains(&name) {
+            name = format!("{base}-{k}");
+            k += 1;
+        }
+        names.insert(name.clone());
+        jobs.push(Job {
+            name,
+            motion: m.clone(),
+            grf,
+        });
+    }
+    for g in &forces {
+        if !jobs.iter().any(|j| j.grf.as_ref() == Some(g)) {
+            return Err(Failure::Input(format!(
+                "force file '{}' has no motion file beside it (expected '{}.mot' or '.sto' in the same folder)",
+                g.display(),
+                stem(g).trim_end_matches("_grf")
+            )));
+        }
+    }
+    if jobs.is_empty() {
+        return Err(Failure::Input(
+            "no motion files (.mot or .sto) in the given files and folders".into(),
+        ));
+    }
+    Ok(jobs)
+}
+
+/// The person of `--height-m`, `--mass-kg` and `--model`.
+fn the_person(a: &AnalyzeArgs) -> Result<Person> {
+    let base = load_scenario(a.config.as_deref())?;
+    let model = match &a.model {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                Failure::Input(format!("cannot read model file '{}': {e}", path.display()))
+            })?;
+            Some((
+                path.display().to_string(),
+                read_osim(&text)
+                    .map_err(|e| Failure::Input(format!("model file '{}': {e}", path.display())))?,
+            ))
+        }
+        None => None,
+    };
+    person(
+        &base,
+        a.height_m,
+        a.mass_kg,
+        model.as_ref().map(|(p, m)| (p.as_str(), m)),
+    )
+    .map_err(|e| {
+        Failure::Input(format!(
+            "the person (--height-m, --mass-kg{}): {e}",
+            if a.model.is_some() { ", --model" } else { "" }
+        ))
+    })
+}
+
+pub fn run(a: AnalyzeArgs) -> Result<()> {
+    let person = the_person(&a)?;
+    let table = load_table(&person.scenario)?;
+    set_threads(a.threads)?;
+    let trials = a.trials.unwrap_or(person.scenario.sensitivity.trials);
+    if trials > 10_000 {
+        return Err(Failure::Input(format!(
+            "--trials {trials} is out of range; allowed: 0..=10000"
+        )));
+    }
+    for (name, v) in [("--from-s", a.from_s), ("--to-s", a.to_s)] {
+        if v.is_some_and(|v| !v.is_finite()) {
+            return Err(Failure::Input(format!(
+                "{name} must be a finite time in seconds"
+            )));
+        }
+    }
+    let options = AnalysisOptions {
+        objective: a.objective.into(),
+        trials,
+        from_s: a.from_s,
+        to_s: a.to_s,
+        paper_map: true,
+    };
+    let figures = !a.no_figures;
+    match (&a.motion, a.inputs.is_empty()) {
+        (Some(m), true) => {
+            let job = Job {
+                name: stem(m),
+                motion: m.clone(),
+                grf: a.grf.clone(),
+            };
+            let done = analyse(&job, &person, &table, &options, figures)?;
+            commit(&done.files, &a.out)?;
+            for w in &done.warnings {
+                eprintln!("sitstand: warning: {}: {w}", job.name);
+            }
+            println!("{}", done.line);
+            Ok(())
+        }
+        (None, false) => batch(&a, &person, &table, &options, figures),
+        _ => Err(Failure::Input(
+            "give the recordings as FILES_OR_FOLDERS, or one with --motion FILE".into(),
+        )),
+    }
+}
+
+fn batch(
+    a: &AnalyzeArgs,
+    person: &Person,
+    table: &MuscleTable,
+    options: &AnalysisOptions,
+    figures: bool,
+) -> Result<()> {
+    let mut jobs = collect(&a.inputs)?;
+    if let Some(g) = &a.grf {
+        if jobs.len() != 1 {
+            return Err(Failure::Input(format!(
+                "--grf is for one recording ({} given); name force files NAME_grf.mot beside NAME.mot instead",
+                jobs.len()
+            )));
+        }
+        jobs[0].grf = Some(g.clone());
+    }
+    let stop = interrupt_flag();
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| Failure::Runtime(format!("cannot create '{}': {e}", a.out.display())))?;
+    // Each recording is written under a staging folder first; nothing lands in --out unless
+    // every recording succeeds.
+    let staging = a
+        .out
+        .join(format!(".sitstand-staging-{}", std::process::id()));
+    let bar = progress_bar("recordings", jobs.len() as u64, false);
+    let results: Vec<Result<(Vec<RiseRow>, Vec<String>, String)>> = jobs
+        .par_iter()
+        .map(|job| {
+            if stop.load(Ordering::SeqCst) {
+                return Err(Failure::Interrupted);
+            }
+            let done = analyse(job, person, table, options, figures)?;
+            done.files.commit(&staging.join(&job.name)).map_err(|e| {
+                Failure::Runtime(format!("cannot write '{}': {e}", staging.display()))
+            })?;
+            bar.inc(1);
+            Ok((done.rows, done.warnings, done.line))
+        })
+        .collect();
+    bar.finish_and_clear();
+    let failures: Vec<&Failure> = results.iter().filter_map(|r| r.as_ref().err()).collect();
+    if !failures.is_empty() {
+        let _ = std::fs::remove_dir_all(&staging);
+        if stop.load(Ordering::SeqCst) {
+            return Err(Failure::Interrupted);
+        }
+        let input = failures.iter().any(|f| matches!(f, Failure::Input(_)));
+        let text = failures
+            .iter()
+            .map(|f| f.message())
+            .collect::<Vec<_>>()
+            .join("\nsitstand: error: ");
+        let text = format!(
+            "{text}\nsitstand: error: {} of {} recordings failed; nothing was written",
+            failures.len(),
+            jobs.len()
+        );
+        return Err(if input {
+            Failure::Input(text)
+        } else {
+            Failure::Runtime(text)
+        });
+    }
+    let mut all_rows = Vec::new();
+    let mut warnings = Vec::new();
+    for (job, r) in jobs.iter().zip(results) {
+        let (rows, w, line) = r.expect("failures handled above");
+        all_rows.extend(rows);
+        for w in w {
+            eprintln!("sitstand: warning: {}: {w}", job.name);
+            warnings.push((job.name.clone(), w));
+        }
+        println!("{line}");
+    }
+    for job in &jobs {
+        let dest = a.out.join(&job.name);
+        if dest.exists() {
+            std::fs::remove_dir_all(&dest).map_err(|e| {
+                Failure::Runtime(format!("cannot replace '{}': {e}", dest.display()))
+            })?;
+        }
+        std::fs::rename(staging.join(&job.name), &dest).map_err(|e| {
+            Failure::Runtime(format!(
+                "cannot move the results into '{}': {e}",
+                dest.display()
+            ))
+        })?;
+    }
+    let _ = std::fs::remove_dir_all(&staging);
+    let files = page(&all_rows, &warnings)?;
+    commit(&files, &a.out)?;
+    eprintln!(
+        "wrote {} recording folder(s) under {}",
+        jobs.len(),
+        a.out.display()
+    );
+    Ok(())
 }

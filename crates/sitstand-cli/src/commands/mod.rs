@@ -7,6 +7,8 @@ mod export_opensim;
 mod movement;
 mod movement_files;
 mod muscles;
+mod recording_files;
+mod recordings_page;
 mod reproduce;
 mod sensitivity;
 mod sweep;
@@ -64,12 +66,7 @@ pub fn run(cli: Cli) -> Result<()> {
             time_step_s,
             out: &out,
         }),
-        Command::Analyze {
-            motion,
-            config,
-            objective,
-            out,
-        } => analyze::run(config.as_deref(), &motion, objective.into(), &out),
+        Command::Analyze(a) => analyze::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Advise(a) => advise::run(a),
         Command::Config { config } => config::run(config.as_deref()),

@@ -59,8 +59,8 @@ pub struct AnalysisOptions {
 /// Why a recording cannot be analysed. [`RecordingError::in_force_file`] tells which file.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RecordingError {
-    #[error("{0}")]
-    Columns(MappingError),
+    #[error("line {line}: {source}")]
+    Columns { line: usize, source: MappingError },
     #[error("{0}")]
     Motion(MotionError),
     #[error("{0}")]
@@ -410,7 +410,12 @@ pub fn analyze_recording(
     let scenario = &person.scenario;
     let body = BodyModel::from_scenario(scenario);
     let contact = HipContactModel::from_scenario(scenario);
-    let map = mapping(&input.motion.labels, &scenario.analyze).map_err(RecordingError::Columns)?;
+    let map = mapping(&input.motion.labels, &scenario.analyze).map_err(|source| {
+        RecordingError::Columns {
+            line: input.motion_layout.labels_line,
+            source,
+        }
+    })?;
     let settings = ReadSettings {
         hat_reference: scenario.analyze.hat_reference,
         filter: low_pass(person),

@@ -241,11 +241,11 @@ pub struct Mapping {
 pub enum MappingError {
     #[error("no coordinate set recognised: no hip_flexion_r/l, knee_angle_r/l or ankle_angle_r/l columns (set analyze.coordinate_set and the analyze.*_column keys for other names); the file has: {available}")]
     Unrecognised { available: String },
-    #[error("the {set} coordinate set needs column '{column}' ({why}); the file has: {available}")]
+    #[error("no column '{column}' ({why}; coordinate set {set}); the file has: {available}")]
     Missing {
         set: &'static str,
         column: String,
-        why: &'static str,
+        why: String,
         available: String,
     },
 }
@@ -321,18 +321,23 @@ pub fn mapping(labels: &[String], analyze: &AnalyzeConfig) -> Result<Mapping, Ma
         }
     }
     if legs.is_empty() {
-        let missing = right
+        let (j, missing) = Joint::ALL
             .iter()
-            .find(|c| !has(&c.column))
-            .map_or_else(|| right[0].column.clone(), |c| c.column.clone());
+            .zip(&right)
+            .find(|(_, c)| !has(&c.column))
+            .map(|(j, c)| (*j, c.column.clone()))
+            .unwrap_or((Joint::Hip, right[0].column.clone()));
         return Err(MappingError::Missing {
             set: set.key(),
             column: missing,
-            why: "hip, knee and ankle angles of at least one leg, right (_r) or left (_l)",
+            why: format!(
+                "configuration key analyze.{}_column; hip, knee and ankle of at least one leg, right (_r) or left (_l), are needed",
+                j.angle_name()
+            ),
             available: available(),
         });
     }
-    let trunk = |column: &str, why: &'static str| -> Result<Option<Column>, MappingError> {
+    let trunk = |column: &str, why: &str| -> Result<Option<Column>, MappingError> {
         if set == CoordinateSet::Legs {
             return Ok(None);
         }
@@ -340,7 +345,7 @@ pub fn mapping(labels: &[String], analyze: &AnalyzeConfig) -> Result<Mapping, Ma
             return Err(MappingError::Missing {
                 set: set.key(),
                 column: column.to_string(),
-                why,
+                why: why.to_string(),
                 available: available(),
             });
         }
@@ -352,7 +357,10 @@ pub fn mapping(labels: &[String], analyze: &AnalyzeConfig) -> Result<Mapping, Ma
     Ok(Mapping {
         set,
         chosen_by,
-        pelvis_forward_tilt: trunk("pelvis_tilt", "the pelvis orientation, for every segment's")?,
+        pelvis_forward_tilt: trunk(
+            "pelvis_tilt",
+            "the pelvis orientation, which every segment's starts from",
+        )?,
         lumbar_flexion: trunk("lumbar_extension", "the torso orientation, for the HAT's")?,
         legs,
         overrides,

@@ -1,0 +1,533 @@
+//! The files of one analysed recording (docs/measured.md):
+//!
+//! ```text
+//! recording.json            source, columns and signs, body, phases, warnings, each rise's summary
+//! kinematics.csv            every frame: segment leans, sitstand's angles, hip height, foot pitch
+//! rise_K/frames_right.csv   the rise, frame by frame (as `sitstand movement`'s frames.csv), per leg
+//! rise_K/frames_left.csv
+//! rise_K/movement.json      the rise: phases, per leg its peaks, interval, seat-off posture in the
+//!                           paper's terms beside the synthetic movements, residual; asymmetry
+//! rise_K/residual_LEG.csv   with a force file: bottom-up and top-down moments, the residual
+//! rise_K/body.json, muscles.json, figures/ (the right leg's, or the only one's)
+//! ```
+//!
+//! and one row per rise and leg for `recordings.csv`.
+
+use serde::Serialize;
+
+use sitstand::contact::HipContactModel;
+use sitstand::muscle::table::MuscleTable;
+use sitstand::muscle::MuscleParameters;
+use sitstand::output::{body_json, csv_bytes, frames_csv, muscles_json, num, OutputSet};
+use sitstand::recording::analysis::{LegRise, RecordingAnalysis, RiseAnalysis};
+use sitstand::recording::Person;
+
+use super::movement_files::detail_summary;
+use crate::common::{Failure, Result};
+
+/// Where a recording came from.
+#[derive(Debug, Clone)]
+pub struct Source<'a> {
+    pub name: &'a str,
+    pub motion_file: &'a str,
+    pub grf_file: Option<&'a str>,
+    pub table_name: &'a str,
+    pub in_degrees: Option<bool>,
+}
+
+/// One row of `recordings.csv`: a rise of one leg.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct RiseRow {
+    pub recording: String,
+    pub motion_file: String,
+    pub coordinate_set: String,
+    pub repetition: usize,
+    pub leg: String,
+    pub seat_off_s: f64,
+    pub end_of_rise_s: f64,
+    pub rise_time_s: f64,
+    pub seat_off_rule: String,
+    pub frames_analysed: usize,
+    pub frames_solved: usize,
+    pub frames_before_seat_off_excluded: usize,
+    pub seat_off_hip_x_cm: f64,
+    pub seat_off_trunk_deg: f64,
+    pub seat_off_hip_height_m: f64,
+    pub seat_off_hip_flexion_deg: f64,
+    pub seat_off_knee_flexion_deg: f64,
+    pub seat_off_ankle_dorsiflexion_deg: f64,
+    pub peak_hip_extension_moment_nm_per_kg: f64,
+    pub peak_knee_extension_moment_nm_per_kg: f64,
+    pub peak_ankle_plantarflexion_moment_nm_per_kg: f64,
+    pub feasible: bool,
+    pub peak_hjcf_n: f64,
+    pub peak_hjcf_n_per_kg: f64,
+    pub peak_hjcf_body_weights: f64,
+    pub peak_hjcf_time_s: f64,
+    pub interval_trials: Option<u32>,
+    pub interval_solved_trials: Option<u32>,
+    pub peak_hjcf_p05_n: Option<f64>,
+    pub peak_hjcf_p95_n: Option<f64>,
+    pub asymmetry_peak_hjcf_percent: Option<f64>,
+    pub foot_pitch_median_deg: Option<f64>,
+    pub foot_pitch_range_deg: Option<f64>,
+    pub residual_max_force_body_weights: Option<f64>,
+    pub residual_rms_hip_nm_per_kg: Option<f64>,
+    pub residual_rms_knee_nm_per_kg: Option<f64>,
+    pub residual_rms_ankle_nm_per_kg: Option<f64>,
+    pub synthetic_at_posture_peak_hjcf_n_per_kg: Option<f64>,
+    pub synthetic_at_posture_rejections: Option<String>,
+    pub nearest_synthetic_hip_x_cm: Option<f64>,
+    pub nearest_synthetic_trunk_deg: Option<f64>,
+    pub nearest_synthetic_seat_off_hip_flexion_deg: Option<f64>,
+    pub nearest_synthetic_peak_hjcf_n_per_kg: Option<f64>,
+    pub warnings: usize,
+}
+
+impl RiseRow {
+    /// Column names and values, in order.
+    fn fields(&self) -> Vec<(&'static str, String)> {
+        let o = |v: Option<f64>| v.map_or(String::new(), num);
+        vec![
+            ("recording", self.recording.clone()),
+            ("motion_file", self.motion_file.clone()),
+            ("coordinate_set", self.coordinate_set.clone()),
+            ("repetition", self.repetition.to_string()),
+            ("leg", self.leg.clone()),
+            ("seat_off_s", num(self.seat_off_s)),
+            ("end_of_rise_s", num(self.end_of_rise_s)),
+            ("rise_time_s", num(self.rise_time_s)),
+            ("seat_off_rule", self.seat_off_rule.clone()),
+            ("frames_analysed", self.frames_analysed.to_string()),
+            ("frames_solved", self.frames_solved.to_string()),
+            (
+                "frames_before_seat_off_excluded",
+                self.frames_before_seat_off_excluded.to_string(),
+            ),
+            ("seat_off_hip_x_cm", num(self.seat_off_hip_x_cm)),
+            ("seat_off_trunk_deg", num(self.seat_off_trunk_deg)),
+            ("seat_off_hip_height_m", num(self.seat_off_hip_height_m)),
+            (
+                "seat_off_hip_flexion_deg",
+                num(self.seat_off_hip_flexion_deg),
+            ),
+            (
+                "seat_off_knee_flexion_deg",
+                num(self.seat_off_knee_flexion_deg),
+            ),
+            (
+                "seat_off_ankle_dorsiflexion_deg",
+                num(self.seat_off_ankle_dorsiflexion_deg),
+            ),
+            (
+                "peak_hip_extension_moment_nm_per_kg",
+                num(self.peak_hip_extension_moment_nm_per_kg),
+            ),
+            (
+                "peak_knee_extension_moment_nm_per_kg",
+                num(self.peak_knee_extension_moment_nm_per_kg),
+            ),
+            (
+                "peak_ankle_plantarflexion_moment_nm_per_kg",
+                num(self.peak_ankle_plantarflexion_moment_nm_per_kg),
+            ),
+            ("feasible", self.feasible.to_string()),
+            ("peak_hjcf_n", num(self.peak_hjcf_n)),
+            ("peak_hjcf_n_per_kg", num(self.peak_hjcf_n_per_kg)),
+            ("peak_hjcf_body_weights", num(self.peak_hjcf_body_weights)),
+            ("peak_hjcf_time_s", num(self.peak_hjcf_time_s)),
+            (
+                "interval_trials",
+                self.interval_trials
+                    .map_or(String::new(), |x| x.to_string()),
+            ),
+            (
+                "interval_solved_trials",
+                self.interval_solved_trials
+                    .map_or(String::new(), |x| x.to_string()),
+            ),
+            ("peak_hjcf_p05_n", o(self.peak_hjcf_p05_n)),
+            ("peak_hjcf_p95_n", o(self.peak_hjcf_p95_n)),
+            (
+                "asymmetry_peak_hjcf_percent",
+                o(self.asymmetry_peak_hjcf_percent),
+            ),
+            ("foot_pitch_median_deg", o(self.foot_pitch_median_deg)),
+            ("foot_pitch_range_deg", o(self.foot_pitch_range_deg)),
+            (
+                "residual_max_force_body_weights",
+                o(self.residual_max_force_body_weights),
+            ),
+            (
+                "residual_rms_hip_nm_per_kg",
+                o(self.residual_rms_hip_nm_per_kg),
+            ),
+            (
+                "residual_rms_knee_nm_per_kg",
+                o(self.residual_rms_knee_nm_per_kg),
+            ),
+            (
+                "residual_rms_ankle_nm_per_kg",
+                o(self.residual_rms_ankle_nm_per_kg),
+            ),
+            (
+                "synthetic_at_posture_peak_hjcf_n_per_kg",
+                o(self.synthetic_at_posture_peak_hjcf_n_per_kg),
+            ),
+            (
+                "synthetic_at_posture_rejections",
+                self.synthetic_at_posture_rejections
+                    .clone()
+                    .unwrap_or_default(),
+            ),
+            (
+                "nearest_synthetic_hip_x_cm",
+                o(self.nearest_synthetic_hip_x_cm),
+            ),
+            (
+                "nearest_synthetic_trunk_deg",
+                o(self.nearest_synthetic_trunk_deg),
+            ),
+            (
+                "nearest_synthetic_seat_off_hip_flexion_deg",
+                o(self.nearest_synthetic_seat_off_hip_flexion_deg),
+            ),
+            (
+                "nearest_synthetic_peak_hjcf_n_per_kg",
+                o(self.nearest_synthetic_peak_hjcf_n_per_kg),
+            ),
+            ("warnings", self.warnings.to_string()),
+        ]
+    }
+
+    /// The CSV header.
+    pub fn header() -> Vec<String> {
+        RiseRow::default()
+            .fields()
+            .into_iter()
+            .map(|(k, _)| k.to_string())
+            .collect()
+    }
+
+    /// The row's CSV fields.
+    pub fn values(&self) -> Vec<String> {
+        self.fields().into_iter().map(|(_, v)| v).collect()
+    }
+}
+
+fn deg(v: f64) -> String {
+    num(v.to_degrees())
+}
+
+fn kinematics_csv(a: &RecordingAnalysis) -> Vec<u8> {
+    let k = &a.kinematics;
+    let mut header: Vec<String> = [
+        "time_s",
+        "rise",
+        "hat_lean_deg",
+        "pelvis_lean_deg",
+        "torso_lean_deg",
+    ]
+    .map(String::from)
+    .to_vec();
+    for l in &k.legs {
+        let s = l.side.key();
+        for c in [
+            "hip_flexion_deg",
+            "knee_flexion_deg",
+            "ankle_dorsiflexion_deg",
+            "hip_height_m",
+            "hip_behind_ankle_cm",
+            "foot_pitch_deg",
+        ] {
+            header.push(format!("{s}_{c}"));
+        }
+    }
+    let mut rise_of = vec![String::new(); k.time_s.len()];
+    for r in &a.rises {
+        for slot in &mut rise_of[r.phase.seat_off_frame..=r.phase.end_frame] {
+            *slot = r.index.to_string();
+        }
+    }
+    let opt = |v: &Option<Vec<f64>>, i: usize| v.as_ref().map_or(String::new(), |v| deg(v[i]));
+    let rows = (0..k.time_s.len()).map(|i| {
+        let mut r = vec![
+            num(k.time_s[i]),
+            rise_of[i].clone(),
+            deg(k.hat_lean_rad[i]),
+            opt(&k.pelvis_lean_rad, i),
+            opt(&k.torso_lean_rad, i),
+        ];
+        for l in &k.legs {
+            let q = l.states[i].angles;
+            r.extend([deg(q.hip()), deg(q.knee()), deg(q.ankle())]);
+            r.push(num(l.hip_height_m[i]));
+            r.push(num(100.0 * l.hip_behind_ankle_m[i]));
+            r.push(opt(&l.foot_pitch_rad, i));
+        }
+        r
+    });
+    csv_bytes(&header, rows)
+}
+
+fn residual_csv(leg: &LegRise) -> Option<Vec<u8>> {
+    let r = leg.residual.as_ref()?;
+    let moments = ["hip_extension", "knee_extension", "ankle_plantarflexion"];
+    let mut header = vec!["time_s".to_string()];
+    for m in moments {
+        header.push(format!("bottom_up_{m}_moment_nm"));
+    }
+    for m in moments {
+        header.push(format!("top_down_{m}_moment_nm"));
+    }
+    header.push("residual_force_x_n".into());
+    header.push("residual_force_y_n".into());
+    for m in moments {
+        header.push(format!("residual_{m}_moment_nm"));
+    }
+    let rows = r.frames.iter().map(|f| {
+        let mut v = vec![num(f.time_s)];
+        v.extend(f.bottom_up_moments_nm.iter().map(|&x| num(x)));
+        v.extend(f.top_down_moments_nm.iter().map(|&x| num(x)));
+        v.extend(f.force_n.iter().map(|&x| num(x)));
+        v.extend(f.moments_nm.iter().map(|&x| num(x)));
+        v
+    });
+    Some(csv_bytes(&header, rows))
+}
+
+fn leg_json(leg: &LegRise, mass: f64) -> serde_json::Value {
+    let mut v = detail_summary(&leg.detail, mass);
+    let o = v.as_object_mut().expect("an object");
+    // The measured movement has no grid posture: its seat-off posture is measured.
+    for k in [
+        "hip_x_cm",
+        "trunk_deg",
+        "seat_off_angles_deg",
+        "adopted",
+        "reject_reason",
+        "normal",
+    ] {
+        o.remove(k);
+    }
+    o.insert("leg".into(), serde_json::json!(leg.side.key()));
+    o.insert("frames".into(), serde_json::json!(leg.detail.frames.len()));
+    o.insert(
+        "seat_off_posture".into(),
+        serde_json::to_value(leg.seat_off).unwrap(),
+    );
+    o.insert(
+        "foot_pitch_deg".into(),
+        serde_json::to_value(leg.foot_pitch).unwrap(),
+    );
+    o.insert(
+        "peak_hjcf_interval".into(),
+        serde_json::to_value(leg.interval).unwrap(),
+    );
+    o.insert(
+        "residual".into(),
+        leg.residual.as_ref().map_or(serde_json::Value::Null, |r| {
+            serde_json::json!({
+                "plate": r.plate,
+                "shared_plate": r.shared_plate,
+                "ankle_in_lab_m": r.ankle_in_lab_m,
+                "ankle_in_lab_sd_m": r.ankle_in_lab_sd_m,
+                "summary": r.summary,
+            })
+        }),
+    );
+    o.insert(
+        "paper_map".into(),
+        match &leg.twin {
+            None => serde_json::Value::Null,
+            Some(Ok(t)) => serde_json::to_value(t).unwrap(),
+            Some(Err(e)) => serde_json::json!({ "unavailable": e }),
+        },
+    );
+    v
+}
+
+/// The rows of `recordings.csv` of one recording.
+pub fn rows(source: &Source, a: &RecordingAnalysis) -> Vec<RiseRow> {
+    let mass = a.body.mass_kg;
+    let weight = mass * a.body.gravity_m_per_s2;
+    let mut out = Vec::new();
+    for r in &a.rises {
+        for leg in &r.legs {
+            let d = &leg.detail;
+            let twin = leg.twin.as_ref().and_then(|t| t.as_ref().ok());
+            let near = twin.and_then(|t| t.nearest_qualifying);
+            let res = leg.residual.as_ref().map(|x| x.summary);
+            let spread = leg.interval.and_then(|i| i.peak_hjcf_n);
+            out.push(RiseRow {
+                recording: source.name.to_string(),
+                motion_file: source.motion_file.to_string(),
+                coordinate_set: a.mapping.set.key().to_string(),
+                repetition: r.index,
+                leg: leg.side.key().to_string(),
+                seat_off_s: r.phase.seat_off_s,
+                end_of_rise_s: r.phase.end_s,
+                rise_time_s: r.phase.end_s - r.phase.seat_off_s,
+                seat_off_rule: serde_json::to_value(r.phase.rule)
+                    .unwrap()
+                    .as_str()
+                    .unwrap_or("")
+                    .to_string(),
+                frames_analysed: d.frames.len(),
+                frames_solved: d.frames.len() - d.outcome.infeasible_frames as usize,
+                frames_before_seat_off_excluded: r.frames_before_seat_off,
+                seat_off_hip_x_cm: leg.seat_off.hip_x_cm,
+                seat_off_trunk_deg: leg.seat_off.trunk_deg,
+                seat_off_hip_height_m: leg.seat_off.hip_height_m,
+                seat_off_hip_flexion_deg: leg.seat_off.hip_flexion_deg,
+                seat_off_knee_flexion_deg: leg.seat_off.knee_flexion_deg,
+                seat_off_ankle_dorsiflexion_deg: leg.seat_off.ankle_dorsiflexion_deg,
+                peak_hip_extension_moment_nm_per_kg: d.peak_moments_nm[0] / mass,
+                peak_knee_extension_moment_nm_per_kg: d.peak_moments_nm[1] / mass,
+                peak_ankle_plantarflexion_moment_nm_per_kg: d.peak_moments_nm[2] / mass,
+                feasible: d.outcome.feasible,
+                peak_hjcf_n: d.outcome.peak_hjcf_n,
+                peak_hjcf_n_per_kg: d.outcome.peak_hjcf_n / mass,
+                peak_hjcf_body_weights: d.outcome.peak_hjcf_n / weight,
+                peak_hjcf_time_s: d.outcome.peak_hjcf_time_s,
+                interval_trials: leg.interval.map(|i| i.trials),
+                interval_solved_trials: leg.interval.map(|i| i.solved_trials),
+                peak_hjcf_p05_n: spread.map(|s| s.p05),
+                peak_hjcf_p95_n: spread.map(|s| s.p95),
+                asymmetry_peak_hjcf_percent: r.asymmetry.and_then(|x| x.peak_hjcf_percent),
+                foot_pitch_median_deg: leg.foot_pitch.map(|f| f.median_deg),
+                foot_pitch_range_deg: leg.foot_pitch.map(|f| f.max_deg - f.min_deg),
+                residual_max_force_body_weights: res.map(|s| s.max_force_body_weights),
+                residual_rms_hip_nm_per_kg: res.map(|s| s.rms_moment_difference_nm_per_kg[0]),
+                residual_rms_knee_nm_per_kg: res.map(|s| s.rms_moment_difference_nm_per_kg[1]),
+                residual_rms_ankle_nm_per_kg: res.map(|s| s.rms_moment_difference_nm_per_kg[2]),
+                synthetic_at_posture_peak_hjcf_n_per_kg: twin
+                    .and_then(|t| t.at_measured_posture.peak_hjcf_n_per_kg),
+                synthetic_at_posture_rejections: twin
+                    .map(|t| t.measured_posture_rejections.clone()),
+                nearest_synthetic_hip_x_cm: near.map(|n| n.hip_x_cm),
+                nearest_synthetic_trunk_deg: near.map(|n| n.trunk_deg),
+                nearest_synthetic_seat_off_hip_flexion_deg: near
+                    .and_then(|n| n.seat_off_hip_flexion_deg),
+                nearest_synthetic_peak_hjcf_n_per_kg: near.and_then(|n| n.peak_hjcf_n_per_kg),
+                warnings: r.warnings.len(),
+            });
+        }
+    }
+    out
+}
+
+fn rise_json(source: &Source, a: &RecordingAnalysis, r: &RiseAnalysis) -> serde_json::Value {
+    let mass = a.body.mass_kg;
+    serde_json::json!({
+        "recording": source.name,
+        "motion_file": source.motion_file,
+        "rise": r.index,
+        "phase": r.phase,
+        "frames": r.phase.end_frame - r.phase.seat_off_frame + 1,
+        "frames_before_seat_off_excluded": r.frames_before_seat_off,
+        "excluded_because": "before seat-off the seat carries part of the body; the model has no seat reaction, so those frames are left out of inverse dynamics and static optimisation",
+        "objective": r.legs[0].detail.objective.key(),
+        "legs": r.legs.iter().map(|l| leg_json(l, mass)).collect::<Vec<_>>(),
+        "asymmetry_percent": r.asymmetry,
+        "out_of_plane": r.out_of_plane,
+        "warnings": r.warnings,
+    })
+}
+
+fn recording_json(source: &Source, person: &Person, a: &RecordingAnalysis) -> serde_json::Value {
+    let k = &a.kinematics;
+    let mass = a.body.mass_kg;
+    serde_json::json!({
+        "recording": source.name,
+        "motion_file": source.motion_file,
+        "force_file": source.grf_file,
+        "table_name": source.table_name,
+        "in_degrees": source.in_degrees,
+        "coordinate_set": a.mapping.set,
+        "coordinate_set_description": a.mapping.set.description(),
+        "coordinate_set_chosen_by": a.mapping.chosen_by,
+        "columns": {
+            "pelvis_forward_tilt": a.mapping.pelvis_forward_tilt,
+            "lumbar_flexion": a.mapping.lumbar_flexion,
+            "legs": a.mapping.legs,
+            "overridden_by": a.mapping.overrides,
+        },
+        "hat_reference": a.settings.hat_reference.key(),
+        "hat_family": a.mapping.set.family(),
+        "frames": k.time_s.len(),
+        "first_time_s": k.time_s[0],
+        "last_time_s": k.time_s[k.time_s.len() - 1],
+        "sample_rate_hz": k.sample_rate_hz,
+        "lowpass": a.settings.filter.map(|f| serde_json::json!({
+            "kind": "zero-lag Butterworth (forward + backward), gain 1/(1 + (f/cutoff)^order)",
+            "cutoff_hz": f.cutoff_hz,
+            "order": f.order,
+            "padding": match f.padding { sitstand::interop::filter::Padding::Even => "even", sitstand::interop::filter::Padding::Odd => "odd" },
+            "padding_samples": k.padding_samples,
+        })),
+        "derivatives": "fourth-order finite differences (docs/opensim.md)",
+        "body": {
+            "source": person.source,
+            "height_m": a.body.height_m,
+            "mass_kg": mass,
+            "thigh_length_m": a.body.thigh.length_m,
+            "shank_length_m": a.body.shank.length_m,
+            "hat_length_m": a.body.hat.length_m,
+        },
+        "force_plates": a.plates.iter().map(|(p, s, rule)| serde_json::json!({"prefix": p, "side": s, "side_rule": rule})).collect::<Vec<_>>(),
+        "rises": a.rises.iter().map(|r| serde_json::json!({
+            "rise": r.index,
+            "folder": format!("rise_{}", r.index),
+            "seat_off_s": r.phase.seat_off_s,
+            "end_of_rise_s": r.phase.end_s,
+            "seat_off_rule": r.phase.rule,
+            "frames_before_seat_off_excluded": r.frames_before_seat_off,
+            "peak_hjcf_n_per_kg": r.legs.iter().map(|l| (l.side.key(), l.detail.outcome.feasible.then(|| l.detail.outcome.peak_hjcf_n / mass))).collect::<std::collections::BTreeMap<_, _>>(),
+        })).collect::<Vec<_>>(),
+        "warnings": a.warnings.iter().chain(a.rises.iter().flat_map(|r| r.warnings.iter())).collect::<Vec<_>>(),
+    })
+}
+
+/// Every file of one recording, relative to its folder.
+pub fn recording_output(
+    source: &Source,
+    person: &Person,
+    table: &MuscleTable,
+    a: &RecordingAnalysis,
+    figures: bool,
+) -> Result<OutputSet> {
+    let scenario = &person.scenario;
+    let mut files = OutputSet::new();
+    files.add_json("recording.json", &recording_json(source, person, a));
+    files.add("kinematics.csv", kinematics_csv(a));
+    let body = body_json(scenario, &a.body);
+    let muscles = muscles_json(
+        &MuscleParameters::from_scenario(scenario),
+        &HipContactModel::from_scenario(scenario),
+        &table.source_name,
+        table.digest(),
+    );
+    for r in &a.rises {
+        let dir = format!("rise_{}", r.index);
+        files.add_json(format!("{dir}/movement.json"), &rise_json(source, a, r));
+        files.add_json(format!("{dir}/body.json"), &body);
+        files.add_json(format!("{dir}/muscles.json"), &muscles);
+        for leg in &r.legs {
+            let side = leg.side.key();
+            files.add(format!("{dir}/frames_{side}.csv"), frames_csv(&leg.detail));
+            if let Some(csv) = residual_csv(leg) {
+                files.add(format!("{dir}/residual_{side}.csv"), csv);
+            }
+        }
+        if figures {
+            for f in
+                sitstand_report::movement_files(&a.body, std::slice::from_ref(&r.legs[0].detail))
+                    .map_err(|e| Failure::Runtime(e.to_string()))?
+            {
+                files.add(format!("{dir}/{}", f.path), f.bytes);
+            }
+        }
+    }
+    Ok(files)
+}
