@@ -151,6 +151,13 @@ pub struct SweepArgs {
 /// `sitstand advise`.
 #[derive(Debug, clap::Args)]
 pub struct AdviseArgs {
+    /// A recording of the person rising (as `sitstand analyze` reads): the seat from its seat-off
+    /// hip height, and each rise beside the advice (writes from_motion.json too).
+    #[arg(long)]
+    pub from_motion: Option<PathBuf>,
+    /// With --from-motion: a scaled OpenSim model of the person (mass, thigh and shank).
+    #[arg(long, requires = "from_motion")]
+    pub model: Option<PathBuf>,
     /// Body height, m (default: the scenario's, 1.74).
     #[arg(long)]
     pub height_m: Option<f64>,

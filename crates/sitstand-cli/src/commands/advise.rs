@@ -7,6 +7,9 @@ use sitstand::study::detail::movement_detail;
 use sitstand::whatif::search::Lattice;
 use sitstand::whatif::{advise, AdviceRequest, HipOffsetRule, StrengthGroup};
 
+use sitstand::recording::advice::{advise_from_recording, MotionAdvice};
+use sitstand::recording::Person;
+
 use crate::args::AdviseArgs;
 use crate::common::{commit, input, load_scenario, load_table, set_threads, Failure, Result};
 
@@ -90,8 +93,15 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             fine.len()
         )));
     }
-    let table = load_table(&scenario)?;
     set_threads(a.threads)?;
+    if let Some(path) = &a.from_motion {
+        let (person, table, analysis) =
+            super::analyze::recording_for_advice(&base, path, a.model.as_deref(), &request)?;
+        let advised = advise_from_recording(&person, &table, &analysis, &request)
+            .map_err(|e| Failure::Input(format!("--from-motion '{}': {e}", path.display())))?;
+        return write_from_motion(&a, &person, &table, advised);
+    }
+    let table = load_table(&scenario)?;
 
     let advice = advise(&scenario, &table, &request);
     let body = BodyModel::from_scenario(&scenario);
@@ -118,6 +128,54 @@ pub fn run(a: AdviseArgs) -> Result<()> {
     }
     commit(&files, &a.out)?;
     for line in &advice.summary {
+        println!("{line}");
+    }
+    Ok(())
+}
+
+/// `advise --from-motion`: advice.json and its figures for the person and seat of the recording,
+/// and from_motion.json (each rise beside the advice).
+fn write_from_motion(
+    a: &AdviseArgs,
+    person: &Person,
+    table: &sitstand::muscle::table::MuscleTable,
+    m: MotionAdvice,
+) -> Result<()> {
+    let scenario =
+        sitstand::recording::paper_map::seat_scenario(&person.scenario, m.seat_off_hip_height_m)
+            .unwrap_or_else(|_| person.scenario.clone());
+    let body = BodyModel::from_scenario(&scenario);
+    let detail = |x: Option<&sitstand::whatif::advise::AdvisedMovement>| {
+        x.and_then(|x| {
+            movement_detail(
+                &scenario,
+                table,
+                x.hip_x_cm,
+                x.trunk_deg,
+                m.advice.objective,
+            )
+        })
+    };
+    let advised = detail(m.advice.movement.as_ref());
+    let typical = detail(m.advice.typical_normal.as_ref());
+    let mut files = OutputSet::new();
+    files.add_json("advice.json", &m.advice);
+    files.add_json("from_motion.json", &m);
+    let figures = sitstand_report::whatif::advice_figures(
+        &body,
+        &m.advice,
+        advised.as_ref(),
+        typical.as_ref(),
+    );
+    for f in sitstand_report::figure_files(&figures).map_err(|e| Failure::Runtime(e.to_string()))? {
+        files.add(f.path, f.bytes);
+    }
+    commit(&files, &a.out)?;
+    println!(
+        "The recording's seat: seat-off hip {:.3} m above the floor, so a seat {:.3} m high.",
+        m.seat_off_hip_height_m, m.seat_height_m
+    );
+    for line in m.summary.iter().chain(&m.advice.summary) {
         println!("{line}");
     }
     Ok(())

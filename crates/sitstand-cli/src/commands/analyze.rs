@@ -417,3 +417,66 @@ fn batch(
     );
     Ok(())
 }
+
+/// `advise --from-motion`: the person (height, mass, model) and the analysed recording.
+pub fn recording_for_advice(
+    base: &sitstand::config::Scenario,
+    motion: &Path,
+    model: Option<&Path>,
+    request: &sitstand::whatif::AdviceRequest,
+) -> Result<(Person, MuscleTable, RecordingAnalysis)> {
+    let model = model
+        .map(
+            |path| -> Result<(String, sitstand::interop::osim_read::OsimBody)> {
+                let text = std::fs::read_to_string(path).map_err(|e| {
+                    Failure::Input(format!("cannot read model file '{}': {e}", path.display()))
+                })?;
+                Ok((
+                    path.display().to_string(),
+                    read_osim(&text).map_err(|e| {
+                        Failure::Input(format!("model file '{}': {e}", path.display()))
+                    })?,
+                ))
+            },
+        )
+        .transpose()?;
+    let person = person(
+        base,
+        request.height_m,
+        request.mass_kg,
+        model.as_ref().map(|(p, m)| (p.as_str(), m)),
+    )
+    .map_err(|e| Failure::Input(format!("the person (--height-m, --mass-kg, --model): {e}")))?;
+    let table = load_table(&person.scenario)?;
+    let job = Job {
+        name: stem(motion),
+        motion: motion.to_path_buf(),
+        grf: None,
+    };
+    let m = read_table(motion, "motion")?;
+    let a = analyze_recording(
+        &person,
+        &table,
+        &RecordingInput {
+            motion: &m.0,
+            motion_layout: &m.1,
+            grf: None,
+        },
+        &AnalysisOptions {
+            objective: request.objective,
+            trials: 0,
+            from_s: None,
+            to_s: None,
+            paper_map: false,
+        },
+    )
+    .map_err(|e| Failure::Input(describe(&e, &job)))?;
+    for w in a
+        .warnings
+        .iter()
+        .chain(a.rises.iter().flat_map(|r| r.warnings.iter()))
+    {
+        eprintln!("sitstand: warning: {}: {w}", job.name);
+    }
+    Ok((person, table, a))
+}
