@@ -336,13 +336,16 @@ fn batch(
         jobs[0].grf = Some(g.clone());
     }
     let stop = interrupt_flag();
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| Failure::Runtime(format!("cannot create '{}': {e}", a.out.display())))?;
-    // Each recording is written under a staging folder first; nothing lands in --out unless
-    // every recording succeeds.
+    // Each recording is written under a staging folder beside --out first; nothing lands in
+    // --out (nor is it created) unless every recording succeeds.
+    let out_name = a
+        .out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".into());
     let staging = a
         .out
-        .join(format!(".sitstand-staging-{}", std::process::id()));
+        .with_file_name(format!(".{out_name}.sitstand-staging-{}", std::process::id()));
     let bar = progress_bar("recordings", jobs.len() as u64, false);
     let results: Vec<Result<(Vec<RiseRow>, Vec<String>, String)>> = jobs
         .par_iter()
@@ -393,6 +396,8 @@ fn batch(
         }
         println!("{line}");
     }
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| Failure::Runtime(format!("cannot create '{}': {e}", a.out.display())))?;
     for job in &jobs {
         let dest = a.out.join(&job.name);
         if dest.exists() {

@@ -1,0 +1,399 @@
+//! `sitstand analyze FILES_OR_FOLDERS… --out DIR` and `advise --from-motion` on the recording
+//! fixtures OpenSim wrote (tests/fixtures/recordings, from tests/opensim/make_recordings.py).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn sitstand(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sitstand"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn ok(args: &[&str]) -> Output {
+    let o = sitstand(args);
+    assert!(
+        o.status.success(),
+        "sitstand {args:?} failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    o
+}
+
+fn p(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+fn fixtures() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/recordings")
+}
+
+fn fixture(name: &str) -> PathBuf {
+    fixtures().join(name)
+}
+
+fn json(path: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
+}
+
+/// Every file under `dir`, relative, sorted, with its bytes.
+fn tree(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    fn walk(base: &Path, dir: &Path, out: &mut Vec<(String, Vec<u8>)>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let path = e.unwrap().path();
+            if path.is_dir() {
+                walk(base, &path, out);
+            } else {
+                let rel = path.strip_prefix(base).unwrap().display().to_string();
+                out.push((rel, std::fs::read(&path).unwrap()));
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out);
+    out.sort();
+    out
+}
+
+/// A folder of a few recordings: OpenCap's (two rises), gait10dof18musc's, and sitstand's own
+/// legs-only rise with its force file beside it.
+fn folder(tmp: &Path) -> PathBuf {
+    let d = tmp.join("in");
+    std::fs::create_dir_all(d.join("lab")).unwrap();
+    for (f, to) in [
+        ("opencap.mot", "opencap.mot"),
+        ("gait10dof18musc.mot", "lab/gait10dof18musc.mot"),
+        ("legs_rise.mot", "lab/legs.mot"),
+        ("legs_rise_grf.mot", "lab/legs_grf.mot"),
+    ] {
+        std::fs::copy(fixture(f), d.join(to)).unwrap();
+    }
+    d
+}
+
+#[test]
+fn many_recordings_give_one_folder_each_a_table_and_a_page_whatever_the_threads() {
+    let tmp = tempfile::tempdir().unwrap();
+    let input = folder(tmp.path());
+    let out1 = tmp.path().join("out1");
+    let out2 = tmp.path().join("out2");
+    let run = |out: &Path, threads: &str| {
+        ok(&[
+            "analyze",
+            p(&input),
+            "--height-m",
+            "1.74",
+            "--mass-kg",
+            "73.8",
+            "--trials",
+            "3",
+            "--threads",
+            threads,
+            "--out",
+            p(out),
+        ])
+    };
+    let o = run(&out1, "1");
+    run(&out2, "2");
+    assert_eq!(
+        tree(&out1),
+        tree(&out2),
+        "results do not depend on the thread count"
+    );
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("opencap: opencap (recognised from the column names)"),
+        "{stdout}"
+    );
+    for f in [
+        "recordings.csv",
+        "recordings.html",
+        "figures/recordings_postures.svg",
+        "figures/recordings_fig5a.png",
+        "figures/recordings_peaks.svg",
+        "opencap/recording.json",
+        "opencap/kinematics.csv",
+        "opencap/rise_1/frames_right.csv",
+        "opencap/rise_2/frames_left.csv",
+        "opencap/rise_2/movement.json",
+        "gait10dof18musc/rise_2/figures/fig6_movement.png",
+        "legs/rise_1/residual_right.csv",
+        "legs/rise_1/residual_left.csv",
+    ] {
+        assert!(out1.join(f).exists(), "{f}");
+    }
+    assert!(
+        !out1.join("legs_grf").exists(),
+        "the force file is not a recording"
+    );
+    let mut r = csv::Reader::from_path(out1.join("recordings.csv")).unwrap();
+    let h = r.headers().unwrap().clone();
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    // opencap 2 rises × 2 legs, gait10dof18musc 2 × 2, legs 1 × 2.
+    assert_eq!(rows.len(), 10);
+    let c = |name: &str| h.iter().position(|x| x == name).unwrap();
+    let row = rows
+        .iter()
+        .find(|x| {
+            &x[c("recording")] == "opencap" && &x[c("repetition")] == "2" && &x[c("leg")] == "left"
+        })
+        .unwrap();
+    let f = |name: &str| row[c(name)].parse::<f64>().unwrap();
+    assert!((f("seat_off_s") - 5.6).abs() <= 0.01);
+    assert!((f("seat_off_hip_x_cm") - 17.0).abs() < 0.01);
+    assert!((f("seat_off_trunk_deg") - 30.0).abs() < 0.05);
+    assert!(f("peak_hjcf_p05_n") <= f("peak_hjcf_p95_n"));
+    assert_eq!(&row[c("interval_trials")], "3");
+    assert_eq!(&row[c("nearest_synthetic_hip_x_cm")], "17");
+    assert!(f("frames_before_seat_off_excluded") > 0.0);
+    let legs = rows.iter().find(|x| &x[c("recording")] == "legs").unwrap();
+    assert!(
+        legs[c("residual_max_force_body_weights")]
+            .parse::<f64>()
+            .unwrap()
+            < 0.05
+    );
+    let html = std::fs::read_to_string(out1.join("recordings.html")).unwrap();
+    assert!(html.contains("<svg") && html.contains("data-figure=\"recordings_postures\""));
+    assert_eq!(
+        html.matches("class=\"rise\" data-recording").count(),
+        10 * 2 + 10
+    );
+    let rec = json(&out1.join("opencap/recording.json"));
+    assert_eq!(rec["coordinate_set"], "opencap");
+    assert_eq!(rec["body"]["source"]["kind"], "given");
+    assert_eq!(rec["rises"].as_array().unwrap().len(), 2);
+    let legs_rec = json(&out1.join("legs/recording.json"));
+    assert_eq!(legs_rec["force_plates"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn a_consistent_force_file_leaves_a_residual_below_a_millionth_of_body_weight() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = tmp.path().join("raw.toml");
+    std::fs::write(&config, "[analyze]\nlowpass_cutoff_hz = 0\n").unwrap();
+    let out = tmp.path().join("out");
+    ok(&[
+        "analyze",
+        "--motion",
+        p(&fixture("legs_rise.mot")),
+        "--grf",
+        p(&fixture("legs_rise_grf.mot")),
+        "--config",
+        p(&config),
+        "--trials",
+        "0",
+        "--no-figures",
+        "--out",
+        p(&out),
+    ]);
+    let m = json(&out.join("rise_1/movement.json"));
+    for leg in m["legs"].as_array().unwrap() {
+        let s = &leg["residual"]["summary"];
+        assert!(s["max_force_body_weights"].as_f64().unwrap() < 1e-6, "{s}");
+        assert!(
+            s["max_moment_body_weight_heights"].as_f64().unwrap() < 1e-6,
+            "{s}"
+        );
+    }
+    assert!(!out.join("rise_1/figures").exists());
+    let mut r = csv::Reader::from_path(out.join("rise_1/residual_right.csv")).unwrap();
+    assert_eq!(r.records().count(), 156);
+}
+
+#[test]
+fn a_scaled_model_gives_the_body() {
+    let tmp = tempfile::tempdir().unwrap();
+    // sitstand's own export for a 1.60 m, 56 kg person is an OpenSim model of that body.
+    let config = tmp.path().join("person.toml");
+    std::fs::write(&config, "[body]\nheight_m = 1.6\nmass_kg = 56.0\n").unwrap();
+    let export = tmp.path().join("export");
+    ok(&[
+        "export-opensim",
+        "--hip-x-cm",
+        "15",
+        "--trunk-deg",
+        "20",
+        "--config",
+        p(&config),
+        "--out",
+        p(&export),
+    ]);
+    let out = tmp.path().join("out");
+    ok(&[
+        "analyze",
+        "--motion",
+        p(&export.join("motion.mot")),
+        "--model",
+        p(&export.join("model.osim")),
+        "--trials",
+        "0",
+        "--out",
+        p(&out),
+    ]);
+    let rec = json(&out.join("recording.json"));
+    let b = &rec["body"];
+    assert!((b["mass_kg"].as_f64().unwrap() - 56.0).abs() < 1e-9, "{b}");
+    assert!((b["height_m"].as_f64().unwrap() - 1.6).abs() < 1e-9, "{b}");
+    assert!(
+        (b["thigh_length_m"].as_f64().unwrap() - 0.245 * 1.6).abs() < 1e-9,
+        "{b}"
+    );
+    assert_eq!(b["source"]["kind"], "model");
+    assert_eq!(b["source"]["height_estimated"], true);
+    // The same body given as height and mass: the same analysis.
+    let given = tmp.path().join("given");
+    ok(&[
+        "analyze",
+        "--motion",
+        p(&export.join("motion.mot")),
+        "--height-m",
+        "1.6",
+        "--mass-kg",
+        "56",
+        "--trials",
+        "0",
+        "--out",
+        p(&given),
+    ]);
+    let peak = |d: &Path| {
+        json(&d.join("rise_1/movement.json"))["legs"][0]["peak_hjcf_n_per_kg"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!((peak(&out) / peak(&given) - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn bad_recordings_name_the_file_and_write_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let good = std::fs::read_to_string(fixture("opencap.mot")).unwrap();
+    let cases = [
+        (
+            "no lumbar",
+            good.replacen("lumbar_extension", "lumbar_ext", 1),
+            "no column 'lumbar_extension'",
+        ),
+        (
+            "no rise",
+            {
+                // The first 60 rows: seated.
+                let (head, body) = good.split_once("endheader\n").unwrap();
+                let mut lines = body.lines();
+                let labels = lines.next().unwrap();
+                let rows: Vec<&str> = lines.take(60).collect();
+                format!(
+                    "{}endheader\n{labels}\n{}\n",
+                    head.replace("nRows=991", "nRows=60"),
+                    rows.join("\n")
+                )
+            },
+            "no rise found",
+        ),
+        (
+            "foot far from flat",
+            {
+                let mut t = sitstand::interop::sto::StoTable::parse(&good).unwrap();
+                let i = t.labels.iter().position(|l| l == "ankle_angle_r").unwrap();
+                t.columns[i]
+                    .iter_mut()
+                    .for_each(|v| *v += 25f64.to_radians());
+                t.to_sto_string().unwrap()
+            },
+            "right foot far from flat",
+        ),
+    ];
+    for (what, text, expected) in cases {
+        let dir = tmp.path().join(what.replace(' ', "_"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let bad = dir.join("bad.mot");
+        std::fs::write(&bad, text).unwrap();
+        std::fs::copy(fixture("gait2392.mot"), dir.join("fine.mot")).unwrap();
+        let out = tmp.path().join(format!("out_{}", what.replace(' ', "_")));
+        let o = sitstand(&["analyze", p(&dir), "--trials", "0", "--out", p(&out)]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{what}: {err}");
+        assert!(
+            err.contains(&format!("motion file '{}'", bad.display())),
+            "{what}: {err}"
+        );
+        assert!(err.contains(expected), "{what}: {err}");
+        assert!(
+            err.contains("1 of 2 recordings failed; nothing was written"),
+            "{err}"
+        );
+        assert!(!out.exists(), "{what}: nothing is written");
+        let staged = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .any(|e| e.unwrap().file_name().to_string_lossy().contains("staging"));
+        assert!(!staged, "{what}: the staging folder is gone");
+    }
+    let o = sitstand(&[
+        "analyze",
+        "--motion",
+        p(&fixture("opencap.mot")),
+        "--grf",
+        p(&fixture("gait2392.mot")),
+        "--out",
+        p(&tmp.path().join("grf")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains(&format!(
+            "force file '{}'",
+            fixture("gait2392.mot").display()
+        )),
+        "{err}"
+    );
+    assert!(err.contains("no force plate columns"), "{err}");
+    let o = sitstand(&[
+        "analyze",
+        p(&tmp.path().join("nothing_here")),
+        "--out",
+        p(&tmp.path().join("x")),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn advice_from_a_recording() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("advice");
+    let o = ok(&[
+        "advise",
+        "--from-motion",
+        p(&fixture("opencap.mot")),
+        "--height-m",
+        "1.74",
+        "--mass-kg",
+        "73.8",
+        "--out",
+        p(&out),
+    ]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("Rise 2 (left leg)"), "{text}");
+    assert!(text.contains("advised instead:"), "{text}");
+    let m = json(&out.join("from_motion.json"));
+    assert!(
+        (m["seat_height_m"].as_f64().unwrap() - 0.4).abs() < 1e-3,
+        "{m}"
+    );
+    assert_eq!(m["rises"].as_array().unwrap().len(), 4);
+    let advised = &m["advice"]["movement"];
+    let first = &m["rises"][0];
+    let df = first["ankles_forward_cm"].as_f64().unwrap();
+    assert!(
+        (advised["ankle_in_front_of_hip_cm"].as_f64().unwrap()
+            - first["measured"]["hip_x_cm"].as_f64().unwrap()
+            - df)
+            .abs()
+            < 1e-9
+    );
+    assert!(
+        first["peak_hjcf_change_n"].as_f64().unwrap() < 0.0,
+        "the advice lowers the peak"
+    );
+    assert!(out.join("advice.json").exists());
+}
