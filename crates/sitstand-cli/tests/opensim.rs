@@ -328,8 +328,8 @@ fn analyze_on_the_exported_motion_reproduces_movement() {
         "rise_1/frames_right.csv",
         "rise_1/frames_left.csv",
         "rise_1/movement.json",
-        "rise_1/body.json",
-        "rise_1/muscles.json",
+        "body.json",
+        "muscles.json",
         "rise_1/figures/fig6_movement.svg",
     ] {
         assert!(files.contains(&f.to_string()), "{f}: {files:?}");

@@ -318,6 +318,20 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
     }
 }
 
+/// Writes a recording's files under the staging folder. They need no rename each (the whole
+/// folder is moved into place once every recording has succeeded) nor an fsync each: with
+/// thousands of small files that cost more than the analysis.
+fn stage(files: &OutputSet, dir: &Path) -> std::io::Result<()> {
+    for rel in files.paths() {
+        let dest = dir.join(rel);
+        if let Some(parent) = dest.parent() {
+            std::fs::create_dir_all(parent)?;
+        }
+        std::fs::write(&dest, files.get(rel).expect("a listed file"))?;
+    }
+    Ok(())
+}
+
 fn batch(
     a: &AnalyzeArgs,
     person: &Person,
@@ -343,9 +357,10 @@ fn batch(
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "out".into());
-    let staging = a
-        .out
-        .with_file_name(format!(".{out_name}.sitstand-staging-{}", std::process::id()));
+    let staging = a.out.with_file_name(format!(
+        ".{out_name}.sitstand-staging-{}",
+        std::process::id()
+    ));
     let bar = progress_bar("recordings", jobs.len() as u64, false);
     let results: Vec<Result<(Vec<RiseRow>, Vec<String>, String)>> = jobs
         .par_iter()
@@ -354,7 +369,7 @@ fn batch(
                 return Err(Failure::Interrupted);
             }
             let done = analyse(job, person, table, options, figures)?;
-            done.files.commit(&staging.join(&job.name)).map_err(|e| {
+            stage(&done.files, &staging.join(&job.name)).map_err(|e| {
                 Failure::Runtime(format!("cannot write '{}': {e}", staging.display()))
             })?;
             bar.inc(1);

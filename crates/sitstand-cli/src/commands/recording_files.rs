@@ -8,7 +8,8 @@
 //! rise_K/movement.json      the rise: phases, per leg its peaks, interval, seat-off posture in the
 //!                           paper's terms beside the synthetic movements, residual; asymmetry
 //! rise_K/residual_LEG.csv   with a force file: bottom-up and top-down moments, the residual
-//! rise_K/body.json, muscles.json, figures/ (the right leg's, or the only one's)
+//! rise_K/figures/           the rise's Figs 4 and 6 (the right leg's, or the only one's)
+//! body.json, muscles.json   every parameter as used (as `sitstand movement` writes them)
 //! ```
 //!
 //! and one row per rise and leg for `recordings.csv`.
@@ -508,11 +509,11 @@ pub fn recording_output(
         &table.source_name,
         table.digest(),
     );
+    files.add_json("body.json", &body);
+    files.add_json("muscles.json", &muscles);
     for r in &a.rises {
         let dir = format!("rise_{}", r.index);
         files.add_json(format!("{dir}/movement.json"), &rise_json(source, a, r));
-        files.add_json(format!("{dir}/body.json"), &body);
-        files.add_json(format!("{dir}/muscles.json"), &muscles);
         for leg in &r.legs {
             let side = leg.side.key();
             files.add(format!("{dir}/frames_{side}.csv"), frames_csv(&leg.detail));
