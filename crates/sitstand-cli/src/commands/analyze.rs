@@ -18,6 +18,7 @@ use sitstand::output::OutputSet;
 use sitstand::recording::analysis::{
     analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
 };
+use sitstand::recording::phases::SeatOffRule;
 use sitstand::recording::{person, Person};
 
 use super::recording_files::{recording_output, rows, RiseRow, Source};
@@ -113,13 +114,25 @@ fn analyse(
         a.rises.len()
     );
     for rise in &a.rises {
+        let rule = match rise.phase.rule {
+            SeatOffRule::HipSpeed => "from the hip's speed",
+            SeatOffRule::SeatShare => "from the force file",
+            SeatOffRule::Given => "given",
+        };
         line.push_str(&format!(
-            "\n  rise {}: seat-off {:.2} s ({}; {} earlier frames left out: the seat carries part of the body there), end {:.2} s;",
+            "\n  rise {}: seat-off {:.2} s ({rule}), end {:.2} s{};",
             rise.index,
             rise.phase.seat_off_s,
-            serde_json::to_value(rise.phase.rule).unwrap().as_str().unwrap_or(""),
-            rise.frames_before_seat_off,
-            rise.phase.end_s
+            rise.phase.end_s,
+            if rise.frames_before_seat_off > 0 {
+                format!(
+                    "; the {} frames since {} are not analysed (up to seat-off the seat carries part of the body)",
+                    rise.frames_before_seat_off,
+                    if rise.index == 1 { "the start" } else { "the previous rise" }
+                )
+            } else {
+                String::new()
+            }
         ));
         for leg in &rise.legs {
             let o = &leg.detail.outcome;
