@@ -227,7 +227,7 @@ fn both_legs_are_their_own_movements_with_asymmetry() {
 }
 
 /// The one-segment HAT's reference: the fixture's HAT is, by construction, the direction of the
-/// head-arms-trunk centre of mass (pelvis and torso differ by 14°–22° at seat-off). Taking the
+/// head-arms-trunk centre of mass (pelvis and torso differ by 10° and 18° at the two seat-offs). Taking the
 /// pelvis or the torso instead changes the trunk lean and the peak contact force.
 #[test]
 fn the_hat_reference_costs_what_it_costs() {
