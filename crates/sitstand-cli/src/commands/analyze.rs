@@ -331,6 +331,13 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
     }
 }
 
+/// A recording written to the staging folder: what the summary needs of it.
+struct Staged {
+    rows: Vec<RiseRow>,
+    warnings: Vec<String>,
+    line: String,
+}
+
 /// Writes a recording's files under the staging folder. They need no rename each (the whole
 /// folder is moved into place once every recording has succeeded) nor an fsync each: with
 /// thousands of small files that cost more than the analysis.
@@ -375,7 +382,7 @@ fn batch(
         std::process::id()
     ));
     let bar = progress_bar("recordings", jobs.len() as u64, false);
-    let results: Vec<Result<(Vec<RiseRow>, Vec<String>, String)>> = jobs
+    let results: Vec<Result<Staged>> = jobs
         .par_iter()
         .map(|job| {
             if stop.load(Ordering::SeqCst) {
@@ -386,7 +393,11 @@ fn batch(
                 Failure::Runtime(format!("cannot write '{}': {e}", staging.display()))
             })?;
             bar.inc(1);
-            Ok((done.rows, done.warnings, done.line))
+            Ok(Staged {
+                rows: done.rows,
+                warnings: done.warnings,
+                line: done.line,
+            })
         })
         .collect();
     bar.finish_and_clear();
@@ -416,7 +427,11 @@ fn batch(
     let mut all_rows = Vec::new();
     let mut warnings = Vec::new();
     for (job, r) in jobs.iter().zip(results) {
-        let (rows, w, line) = r.expect("failures handled above");
+        let Staged {
+            rows,
+            warnings: w,
+            line,
+        } = r.expect("failures handled above");
         all_rows.extend(rows);
         for w in w {
             eprintln!("sitstand: warning: {}: {w}", job.name);

@@ -77,6 +77,9 @@ fn legs_legend(rows: &[RiseRow]) -> Vec<LegendEntry> {
     e
 }
 
+/// A measured point, its synthetic movement's, and the row.
+type Pair<'a> = (Option<(f64, f64)>, Option<(f64, f64)>, &'a RiseRow);
+
 /// A scatter of measured points joined to their synthetic movements.
 fn paired(
     rows: &[RiseRow],
@@ -87,8 +90,7 @@ fn paired(
     twin: impl Fn(&RiseRow) -> Option<(f64, f64)>,
     floor: (f64, f64, f64, f64),
 ) -> Figure {
-    let pts: Vec<(Option<(f64, f64)>, Option<(f64, f64)>, &RiseRow)> =
-        rows.iter().map(|r| (measured(r), twin(r), r)).collect();
+    let pts: Vec<Pair> = rows.iter().map(|r| (measured(r), twin(r), r)).collect();
     let xs = pts
         .iter()
         .flat_map(|(a, b, _)| [a.map(|p| p.0), b.map(|p| p.0)])

@@ -179,7 +179,7 @@ pub fn kinematics(
         let d = read(&leg.joints[2])?;
         let (theta, foot) = match (&trunk, family) {
             (Some((p, l)), Some(fam)) => {
-                let mut th = vec![Vec::with_capacity(n); 3];
+                let mut th: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
                 let mut foot = Vec::with_capacity(n);
                 for i in 0..n {
                     let phi = hat_lean(settings.hat_reference, fam, p[i], l[i]);
