@@ -242,6 +242,19 @@ fn a_scaled_model_gives_the_body() {
     );
     assert_eq!(b["source"]["kind"], "model");
     assert_eq!(b["source"]["height_estimated"], true);
+    // … and in each rise's movement.json.
+    let m = json(&out.join("rise_1/movement.json"));
+    assert_eq!(
+        m["body"],
+        rec["body"]
+            .as_object()
+            .map(|o| {
+                let mut o = o.clone();
+                o.remove("hat_length_m");
+                serde_json::Value::Object(o)
+            })
+            .unwrap()
+    );
     // The same body given as height and mass: the same analysis.
     let given = tmp.path().join("given");
     ok(&[

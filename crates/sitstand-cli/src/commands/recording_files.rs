@@ -418,11 +418,23 @@ pub fn rows(source: &Source, a: &RecordingAnalysis) -> Vec<RiseRow> {
     out
 }
 
-fn rise_json(source: &Source, a: &RecordingAnalysis, r: &RiseAnalysis) -> serde_json::Value {
+fn rise_json(
+    source: &Source,
+    person: &Person,
+    a: &RecordingAnalysis,
+    r: &RiseAnalysis,
+) -> serde_json::Value {
     let mass = a.body.mass_kg;
     serde_json::json!({
         "recording": source.name,
         "motion_file": source.motion_file,
+        "body": {
+            "source": person.source,
+            "height_m": a.body.height_m,
+            "mass_kg": mass,
+            "thigh_length_m": a.body.thigh.length_m,
+            "shank_length_m": a.body.shank.length_m,
+        },
         "rise": r.index,
         "phase": r.phase,
         "frames": r.phase.end_frame - r.phase.seat_off_frame + 1,
@@ -513,7 +525,10 @@ pub fn recording_output(
     files.add_json("muscles.json", &muscles);
     for r in &a.rises {
         let dir = format!("rise_{}", r.index);
-        files.add_json(format!("{dir}/movement.json"), &rise_json(source, a, r));
+        files.add_json(
+            format!("{dir}/movement.json"),
+            &rise_json(source, person, a, r),
+        );
         for leg in &r.legs {
             let side = leg.side.key();
             files.add(format!("{dir}/frames_{side}.csv"), frames_csv(&leg.detail));

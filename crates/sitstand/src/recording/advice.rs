@@ -3,7 +3,7 @@
 //!
 //! The seat is the median over the rises (and legs) of the measured seat-off hip height minus
 //! `chair.hip_above_seat_m` ([`super::paper_map::seat_scenario`]), unless the request names a seat
-//! height. The advice is [`crate::whatif::advise`]'s; each rise's seat-off posture (in the paper's
+//! height. The advice is [`crate::whatif::advise()`]'s; each rise's seat-off posture (in the paper's
 //! terms) is compared with the advised one: how much further forward the ankles go relative to
 //! the hips, how much more the trunk leans, and the change of peak contact force.
 

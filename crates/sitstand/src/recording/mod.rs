@@ -7,7 +7,7 @@
 //! - [`segments`]: segment orientations from the coordinates and sitstand's joint states;
 //! - [`phases`]: seat-off and the end of each rise (kinematic and force rules);
 //! - [`bottom_up`]: inverse dynamics from a measured ground reaction and the model's residual;
-//! - [`person`]: the person's body (height and mass, or a scaled OpenSim model);
+//! - [`mod@person`]: the person's body (height and mass, or a scaled OpenSim model);
 //! - [`paper_map`]: a rise's seat-off posture beside the synthetic movements of the same body
 //!   and seat;
 //! - [`analysis`]: one recording analysed, rise by rise and leg by leg;
