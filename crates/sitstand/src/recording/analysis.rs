@@ -5,18 +5,17 @@
 
 use serde::Serialize;
 
-use super::bottom_up::{bottom_up, Residual, ResidualSummary};
-use super::coordinates::{mapping, HatFamily, Mapping, MappingError, Side};
+use super::coordinates::{mapping, Mapping, MappingError, Side};
 use super::paper_map::{synthetic_twin, SyntheticTwin};
 use super::person::Person;
 use super::phases::{given_rise, kinematic_rises, seat_off_from_share, NoRise, Rise};
+use super::plates::{leg_residual, resample, LegResidual};
 use super::segments::{kinematics, Kinematics, LegKinematics, ReadSettings};
-use crate::body::kinematics::pose;
 use crate::body::BodyModel;
 use crate::config::{FilterPadding, Objective};
 use crate::contact::HipContactModel;
 use crate::interop::filter::{LowPass, Padding};
-use crate::interop::grf::{ground_reactions, GrfError, GroundReactions, PlateSide};
+use crate::interop::grf::{ground_reactions, GrfError, PlateSide};
 use crate::interop::measured::MotionError;
 use crate::interop::sto::{Layout, StoTable};
 use crate::muscle::table::MuscleTable;
@@ -146,19 +145,6 @@ pub struct PeakInterval {
     pub peak_hjcf_n: Option<Spread>,
 }
 
-/// Bottom-up inverse dynamics of one leg over a rise.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct LegResidual {
-    pub plate: String,
-    /// The plate carried both feet: this leg took half its load.
-    pub shared_plate: bool,
-    /// The ankle's place in the lab (m), as used, and its spread over the rise (SD, m).
-    pub ankle_in_lab_m: [f64; 2],
-    pub ankle_in_lab_sd_m: [f64; 2],
-    pub frames: Vec<Residual>,
-    pub summary: ResidualSummary,
-}
-
 /// One leg over one rise.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LegRise {
@@ -227,126 +213,6 @@ fn median(v: &mut [f64]) -> f64 {
     } else {
         0.5 * (v[n / 2 - 1] + v[n / 2])
     }
-}
-
-/// The ground reaction resampled at the motion's times (NaN outside the force file).
-struct Plates {
-    /// Per plate: side, Fx, Fy, M about the lab origin, at every motion frame.
-    loads: Vec<(PlateSide, String, Vec<[f64; 3]>)>,
-    first_s: f64,
-    last_s: f64,
-}
-
-fn resample(
-    grf: &GroundReactions,
-    layout: &Layout,
-    filter: Option<&LowPass>,
-    times: &[f64],
-) -> Result<Plates, RecordingError> {
-    let gt = &grf.time_s;
-    let n = gt.len();
-    let dt = if n > 1 {
-        (gt[n - 1] - gt[0]) / (n - 1) as f64
-    } else {
-        0.0
-    };
-    let smooth = |x: &[f64]| -> Result<Vec<f64>, RecordingError> {
-        match filter {
-            Some(f) => crate::interop::filter::smooth_and_differentiate(x, dt, Some(f))
-                .map(|d| d.value)
-                .map_err(|e| RecordingError::GrfSignal {
-                    line: layout.first_row_line,
-                    source: MotionError::Filter {
-                        line: layout.first_row_line,
-                        source: e,
-                    },
-                }),
-            None => Ok(x.to_vec()),
-        }
-    };
-    let mut loads = Vec::new();
-    for p in &grf.plates {
-        let fx = smooth(&p.force_x_n)?;
-        let fy = smooth(&p.force_y_n)?;
-        let mz = smooth(&p.moment_z_nm)?;
-        let at: Vec<[f64; 3]> = times
-            .iter()
-            .map(|&t| {
-                if n == 0 || t < gt[0] - 1e-9 || t > gt[n - 1] + 1e-9 {
-                    return [f64::NAN; 3];
-                }
-                let k = gt.partition_point(|&x| x <= t).clamp(1, n.max(2) - 1);
-                let (t0, t1) = (gt[k - 1], gt[k.min(n - 1)]);
-                let s = if t1 > t0 {
-                    ((t - t0) / (t1 - t0)).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                let l = |v: &[f64]| v[k - 1] + (v[k.min(n - 1)] - v[k - 1]) * s;
-                [l(&fx), l(&fy), l(&mz)]
-            })
-            .collect();
-        loads.push((p.side, p.prefix.clone(), at));
-    }
-    Ok(Plates {
-        loads,
-        first_s: gt.first().copied().unwrap_or(0.0),
-        last_s: gt.last().copied().unwrap_or(0.0),
-    })
-}
-
-/// The ankle's place in the lab at each frame of a leg: the legs set puts it at sitstand's own
-/// (x = 0, ankle height), as its exported model does; a full-body set walks the model family's
-/// (or `--model`'s) sagittal geometry down from `pelvis_tx/ty`.
-fn ankle_in_lab(
-    kin: &Kinematics,
-    leg: &LegKinematics,
-    person: &Person,
-    family: Option<&HatFamily>,
-    body: &BodyModel,
-) -> Option<Vec<[f64; 2]>> {
-    let Some(fam) = family else {
-        return Some(vec![[0.0, body.foot.ankle_height_m]; leg.states.len()]);
-    };
-    let [px, py] = kin.pelvis_position_m.as_ref()?;
-    let pelvis = kin.pelvis_lean_rad.as_ref()?;
-    let (hip, knee, ankle) = match person.model() {
-        Some(m) => (
-            m.hip_in_pelvis_m.unwrap_or(fam.hip_in_pelvis_m),
-            m.knee_from_hip_m,
-            m.ankle_from_knee_m,
-        ),
-        None => {
-            let len = |v: [f64; 2]| v[0].hypot(v[1]);
-            let s = (body.thigh.length_m + body.shank.length_m)
-                / (len(fam.knee_from_hip_m) + len(fam.ankle_from_knee_m));
-            let sc = |v: [f64; 2]| [v[0] * s, v[1] * s];
-            (
-                sc(fam.hip_in_pelvis_m),
-                sc(fam.knee_from_hip_m),
-                sc(fam.ankle_from_knee_m),
-            )
-        }
-    };
-    // A body vector v turned by the body's counter-clockwise pitch ψ.
-    let rot = |v: [f64; 2], psi: f64| {
-        let (s, c) = psi.sin_cos();
-        [c * v[0] - s * v[1], s * v[0] + c * v[1]]
-    };
-    Some(
-        leg.states
-            .iter()
-            .enumerate()
-            .map(|(i, st)| {
-                let q = st.angles;
-                let (alpha, beta) = (q.knee() - q.ankle(), q.ankle());
-                let h = rot(hip, -pelvis[i]);
-                let k = rot(knee, alpha);
-                let a = rot(ankle, -beta);
-                [px[i] + h[0] + k[0] + a[0], py[i] + h[1] + k[1] + a[1]]
-            })
-            .collect(),
-    )
 }
 
 /// Peak HJCF of the rise's frames under each random parameter set.
@@ -604,64 +470,9 @@ pub fn analyze_recording(
                 .collect();
             let interval = (options.trials > 0)
                 .then(|| peak_interval(person, &prepared, options.objective, options.trials));
-            let residual = match &plates {
-                Some(p) => {
-                    let plate = p.loads.iter().find(|(s, _, _)| {
-                        *s == PlateSide::Both
-                            || (*s == PlateSide::Right) == (leg.side == Side::Right)
-                    });
-                    match (plate, ankle_in_lab(&kin, leg, person, family, &body)) {
-                        (Some((side, prefix, load)), Some(ankles)) => {
-                            let share = if *side == PlateSide::Both { 0.5 } else { 1.0 };
-                            let m = (f1 - f0 + 1) as f64;
-                            let mean =
-                                |c: usize| ankles[f0..=f1].iter().map(|a| a[c]).sum::<f64>() / m;
-                            let am = [mean(0), mean(1)];
-                            let sd = |c: usize| {
-                                (ankles[f0..=f1]
-                                    .iter()
-                                    .map(|a| (a[c] - am[c]).powi(2))
-                                    .sum::<f64>()
-                                    / m)
-                                    .sqrt()
-                            };
-                            let frames: Vec<Residual> = (f0..=f1)
-                                .zip(&detail.frames)
-                                .map(|(i, fd)| {
-                                    let s = &leg.states[i];
-                                    let ps =
-                                        pose(&body, &s.angles, &s.velocities, &s.accelerations);
-                                    let [fx, fy, mo] = load[i].map(|v| v * share);
-                                    let m_ankle = mo - (am[0] * fy - am[1] * fx);
-                                    let bu = bottom_up(&body, &ps, [fx, fy], m_ankle);
-                                    Residual {
-                                        time_s: time[i],
-                                        bottom_up_moments_nm: bu.moments_nm,
-                                        top_down_moments_nm: fd.moments_nm,
-                                        force_n: [
-                                            bu.hip_force_n[0] - fd.hip_force_n[0],
-                                            bu.hip_force_n[1] - fd.hip_force_n[1],
-                                        ],
-                                        moments_nm: [0, 1, 2]
-                                            .map(|j| bu.moments_nm[j] - fd.moments_nm[j]),
-                                    }
-                                })
-                                .collect();
-                            let summary = ResidualSummary::of(&frames, &body);
-                            Some(LegResidual {
-                                plate: prefix.clone(),
-                                shared_plate: *side == PlateSide::Both,
-                                ankle_in_lab_m: am,
-                                ankle_in_lab_sd_m: [sd(0), sd(1)],
-                                frames,
-                                summary,
-                            })
-                        }
-                        _ => None,
-                    }
-                }
-                None => None,
-            };
+            let residual = plates
+                .as_ref()
+                .and_then(|p| leg_residual(p, &kin, leg, person, family, &body, &detail, f0, f1));
             let twin = options.paper_map.then(|| {
                 synthetic_twin(
                     scenario,
