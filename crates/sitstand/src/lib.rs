@@ -7,7 +7,8 @@
 //! Data flows one way:
 //! [`config`] → [`body`] → [`posture`] → [`trajectory`] → [`dynamics`] → [`muscle`] and
 //! [`optim`] (static optimisation) → [`contact`] → [`study`] (the nominal study), [`sensitivity`],
-//! [`whatif`] (sweeps, advice) → [`output`] and [`interop`] (OpenSim files).
+//! [`whatif`] (sweeps, advice) → [`output`] and [`interop`] (OpenSim files) → [`recording`]
+//! (measured recordings end to end).
 //! No module uses a module later in the chain. The identifiers [`joint::Joint`] and
 //! [`muscle_id::Muscle`] live in leaf modules ([`joint`], [`muscle_id`]) that every stage may use,
 //! from the configuration on ([`muscle`] re-exports `Muscle`); [`paper`] holds the paper's numbers
@@ -28,6 +29,7 @@ pub mod optim;
 pub mod output;
 pub mod paper;
 pub mod posture;
+pub mod recording;
 pub mod sensitivity;
 pub mod study;
 pub mod trajectory;

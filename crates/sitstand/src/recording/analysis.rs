@@ -1,0 +1,536 @@
+//! One recording analysed: coordinates mapped, segments oriented, rises found, each rise solved
+//! per leg (inverse dynamics, static optimisation, contact force, its interval), checked (foot
+//! flat, out-of-plane angles), compared with the measured ground reaction when there is one,
+//! and put back on the paper's map.
+
+use serde::Serialize;
+
+use super::coordinates::{mapping, Mapping, MappingError, Side};
+use super::paper_map::{synthetic_twin, SyntheticTwin};
+use super::person::Person;
+use super::phases::{given_rise, kinematic_rises, seat_off_from_share, NoRise, Rise};
+use super::plates::{leg_residual, resample, LegResidual};
+use super::segments::{kinematics, Kinematics, LegKinematics, ReadSettings};
+use crate::body::BodyModel;
+use crate::config::{FilterPadding, Objective};
+use crate::contact::HipContactModel;
+use crate::interop::filter::{LowPass, Padding};
+use crate::interop::grf::{ground_reactions, GrfError, PlateSide};
+use crate::interop::measured::MotionError;
+use crate::interop::sto::{Layout, StoTable};
+use crate::muscle::table::MuscleTable;
+use crate::muscle::MuscleParameters;
+use crate::optim::StaticOptimiser;
+use crate::sensitivity::sampling::trial;
+use crate::study::detail::{detail_from_states, MovementDetail};
+use crate::study::prepare::{prepare_frame, PreparedFrame};
+use crate::study::solve::{solve_frame, OutcomeAccumulator};
+use crate::study::stats::Spread;
+
+/// Foot pitch beyond which a warning is given (deg): its median over a rise, or its range.
+pub const FOOT_WARN_DEG: f64 = 5.0;
+/// … and beyond which the rise is refused: the planar model's flat foot does not hold (deg).
+pub const FOOT_REFUSE_DEG: f64 = 20.0;
+/// Out-of-plane angle beyond which a warning is given (deg).
+pub const OUT_OF_PLANE_WARN_DEG: f64 = 15.0;
+
+/// A motion (and optionally its ground reaction) to analyse.
+#[derive(Debug, Clone, Copy)]
+pub struct RecordingInput<'a> {
+    pub motion: &'a StoTable,
+    pub motion_layout: &'a Layout,
+    pub grf: Option<(&'a StoTable, &'a Layout)>,
+}
+
+/// How to analyse.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisOptions {
+    pub objective: Objective,
+    /// Random parameter sets for the interval of each rise's peak contact force (0 = none).
+    pub trials: u32,
+    /// `--from-s`/`--to-s`: one rise between these times instead of detection.
+    pub from_s: Option<f64>,
+    pub to_s: Option<f64>,
+    /// Put each rise on the paper's map (synthetic movements of the same body and seat).
+    pub paper_map: bool,
+}
+
+/// Why a recording cannot be analysed. [`RecordingError::in_force_file`] tells which file.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RecordingError {
+    #[error("line {line}: {source}")]
+    Columns { line: usize, source: MappingError },
+    #[error("{0}")]
+    Motion(MotionError),
+    #[error("{0}")]
+    Grf(GrfError),
+    #[error("line {line}: {source}")]
+    GrfSignal { line: usize, source: MotionError },
+    #[error(
+        "the force file covers {first_s} to {last_s} s; rise {rise} needs {from_s} to {to_s} s"
+    )]
+    GrfRange {
+        rise: usize,
+        first_s: f64,
+        last_s: f64,
+        from_s: f64,
+        to_s: f64,
+    },
+    #[error("a force file needs the feet's place on the plates: this {set} recording has no pelvis_tx/pelvis_ty")]
+    GrfUnplaced { set: &'static str },
+    #[error("no rise found: the hip of the planar model rises by at most {:.3} m (a rise needs {} m with the hip moving up faster than {} m/s; peak upward speed {:.3} m/s). Give the rise with --from-s/--to-s, or check the knee sign (analyze.knee_flexion_sign)", .0.largest_hip_rise_m, super::phases::MIN_RISE_M, super::phases::RISE_SPEED_M_PER_S, .0.peak_hip_speed_m_per_s)]
+    NoRise(NoRise),
+    #[error("--from-s {from_s} / --to-s {to_s}: the window must lie within the recording ({first_s} to {last_s} s) and hold at least 6 frames")]
+    Window {
+        from_s: f64,
+        to_s: f64,
+        first_s: f64,
+        last_s: f64,
+    },
+    #[error("rise {rise} ({seat_off_s:.2}–{end_s:.2} s), {side} foot far from flat: its pitch has median {median_deg:.1}° and range {range_deg:.1}° over the rise (refused beyond {FOOT_REFUSE_DEG}°: the planar model keeps the foot flat on the floor). Is the foot lifting, or the pelvis tilt or ankle angle offset?")]
+    FootNotFlat {
+        rise: usize,
+        seat_off_s: f64,
+        end_s: f64,
+        side: &'static str,
+        median_deg: f64,
+        range_deg: f64,
+    },
+}
+
+impl RecordingError {
+    /// Whether the error is about the force file rather than the motion file.
+    pub fn in_force_file(&self) -> bool {
+        matches!(
+            self,
+            RecordingError::Grf(_)
+                | RecordingError::GrfSignal { .. }
+                | RecordingError::GrfRange { .. }
+        )
+    }
+}
+
+/// The foot's pitch over a rise (deg, toes up positive).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FootPitch {
+    pub median_deg: f64,
+    pub min_deg: f64,
+    pub max_deg: f64,
+}
+
+/// The largest out-of-plane angle of a coordinate over a rise.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OutOfPlane {
+    pub column: String,
+    pub max_abs_deg: f64,
+}
+
+/// The measured seat-off posture of one leg, in the paper's terms.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeasuredPosture {
+    /// Hip joint centre behind the ankle (cm) and the HAT's lean (deg).
+    pub hip_x_cm: f64,
+    pub trunk_deg: f64,
+    pub hip_height_m: f64,
+    pub hip_flexion_deg: f64,
+    pub knee_flexion_deg: f64,
+    pub ankle_dorsiflexion_deg: f64,
+}
+
+/// Peak contact force over random parameter sets.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PeakInterval {
+    pub trials: u32,
+    pub solved_trials: u32,
+    pub peak_hjcf_n: Option<Spread>,
+}
+
+/// One leg over one rise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegRise {
+    pub side: Side,
+    pub detail: MovementDetail,
+    pub seat_off: MeasuredPosture,
+    pub foot_pitch: Option<FootPitch>,
+    pub interval: Option<PeakInterval>,
+    pub residual: Option<LegResidual>,
+    pub twin: Option<Result<SyntheticTwin, String>>,
+}
+
+/// Right minus left over their mean magnitude (%).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Asymmetry {
+    pub peak_moments_percent: [Option<f64>; 3],
+    pub peak_hjcf_percent: Option<f64>,
+}
+
+/// One rise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RiseAnalysis {
+    /// 1-based.
+    pub index: usize,
+    pub phase: Rise,
+    /// Frames from the previous rise's end (or the recording's start) up to seat-off, left out:
+    /// the seat's reaction, which the model does not have, carries part of the body there.
+    pub frames_before_seat_off: usize,
+    pub legs: Vec<LegRise>,
+    pub asymmetry: Option<Asymmetry>,
+    pub out_of_plane: Vec<OutOfPlane>,
+    pub warnings: Vec<String>,
+}
+
+/// A recording analysed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordingAnalysis {
+    pub mapping: Mapping,
+    pub settings: ReadSettings,
+    pub kinematics: Kinematics,
+    pub body: BodyModel,
+    pub rises: Vec<RiseAnalysis>,
+    /// The force file's plates (prefix, side, how the side was decided).
+    pub plates: Vec<(String, PlateSide, &'static str)>,
+    pub warnings: Vec<String>,
+}
+
+/// The low-pass filter of the scenario (`None` when off).
+pub fn low_pass(person: &Person) -> Option<LowPass> {
+    let c = &person.scenario.analyze;
+    (c.lowpass_cutoff_hz > 0.0).then_some(LowPass {
+        cutoff_hz: c.lowpass_cutoff_hz,
+        order: c.filter_order,
+        padding: match c.filter_padding {
+            FilterPadding::Even => Padding::Even,
+            FilterPadding::Odd => Padding::Odd,
+        },
+    })
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Peak HJCF of the rise's frames under each random parameter set.
+fn peak_interval(
+    person: &Person,
+    frames: &[PreparedFrame],
+    objective: Objective,
+    trials: u32,
+) -> PeakInterval {
+    let nominal = MuscleParameters::from_scenario(&person.scenario);
+    let mut peaks = Vec::new();
+    for t in 0..trials {
+        let params = trial(&person.scenario, &nominal, t).1;
+        let mut optimiser = StaticOptimiser::new(&person.scenario.optimisation, objective);
+        let mut acc = OutcomeAccumulator::default();
+        for (i, f) in frames.iter().enumerate() {
+            let (sol, _, hjcf) = solve_frame(&params, &mut optimiser, f);
+            if !acc.push(i, f.time_s, &sol, hjcf) {
+                break;
+            }
+        }
+        let o = acc.finish();
+        if o.feasible {
+            peaks.push(o.peak_hjcf_n);
+        }
+    }
+    PeakInterval {
+        trials,
+        solved_trials: peaks.len() as u32,
+        peak_hjcf_n: Spread::of(peaks),
+    }
+}
+
+fn asymmetry(legs: &[LegRise]) -> Option<Asymmetry> {
+    let (r, l) = match legs {
+        [a, b] if a.side == Side::Right && b.side == Side::Left => (a, b),
+        _ => return None,
+    };
+    let pct = |a: f64, b: f64| {
+        let m = 0.5 * (a.abs() + b.abs());
+        (m > 0.0).then(|| 100.0 * (a.abs() - b.abs()) / m)
+    };
+    let hj = |d: &MovementDetail| d.outcome.feasible.then_some(d.outcome.peak_hjcf_n);
+    Some(Asymmetry {
+        peak_moments_percent: [0, 1, 2]
+            .map(|j| pct(r.detail.peak_moments_nm[j], l.detail.peak_moments_nm[j])),
+        peak_hjcf_percent: match (hj(&r.detail), hj(&l.detail)) {
+            (Some(a), Some(b)) => pct(a, b),
+            _ => None,
+        },
+    })
+}
+
+/// Analyses one recording for `person`.
+pub fn analyze_recording(
+    person: &Person,
+    table: &MuscleTable,
+    input: &RecordingInput,
+    options: &AnalysisOptions,
+) -> Result<RecordingAnalysis, RecordingError> {
+    let scenario = &person.scenario;
+    let body = BodyModel::from_scenario(scenario);
+    let contact = HipContactModel::from_scenario(scenario);
+    let map = mapping(&input.motion.labels, &scenario.analyze).map_err(|source| {
+        RecordingError::Columns {
+            line: input.motion_layout.labels_line,
+            source,
+        }
+    })?;
+    let settings = ReadSettings {
+        hat_reference: scenario.analyze.hat_reference,
+        filter: low_pass(person),
+    };
+    let kin = kinematics(input.motion, input.motion_layout, &map, &settings, &body)
+        .map_err(RecordingError::Motion)?;
+    let n = kin.time_s.len();
+    let time = &kin.time_s;
+    let mut warnings = kin.warnings.clone();
+    if person.source == super::person::BodySource::Scenario {
+        warnings.push(format!(
+            "no --height-m/--mass-kg or --model: the scenario's body ({} m, {} kg) is used",
+            scenario.body.height_m, scenario.body.mass_kg
+        ));
+    }
+    // Hip height, its rate and acceleration: the mean of the legs.
+    let mean = |f: &dyn Fn(&LegKinematics) -> &Vec<f64>| -> Vec<f64> {
+        (0..n)
+            .map(|i| kin.legs.iter().map(|l| f(l)[i]).sum::<f64>() / kin.legs.len() as f64)
+            .collect()
+    };
+    let y = mean(&|l| &l.hip_height_m);
+    let v = mean(&|l| &l.hip_vertical_velocity_m_per_s);
+    let a = mean(&|l| &l.hip_vertical_acceleration_m_per_s2);
+    let mut rises = if options.from_s.is_some() || options.to_s.is_some() {
+        let (from, to) = (
+            options.from_s.unwrap_or(time[0]),
+            options.to_s.unwrap_or(time[n - 1]),
+        );
+        let ok = from >= time[0] - 1e-9 && to <= time[n - 1] + 1e-9 && to > from;
+        let r = ok.then(|| given_rise(time, &y, &v, from, to));
+        let Some(r) = r.filter(|r| r.end_frame >= r.seat_off_frame + 5) else {
+            return Err(RecordingError::Window {
+                from_s: from,
+                to_s: to,
+                first_s: time[0],
+                last_s: time[n - 1],
+            });
+        };
+        vec![r]
+    } else {
+        // The joints' angular speed and its rate: the largest over the legs.
+        let (mut w, mut wd) = (vec![0.0; n], vec![0.0; n]);
+        for l in &kin.legs {
+            for (i, s) in l.states.iter().enumerate() {
+                let sp = s.velocities.0.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if sp >= w[i] {
+                    w[i] = sp;
+                    let dot: f64 = (0..3)
+                        .map(|j| s.velocities.0[j] * s.accelerations.0[j])
+                        .sum();
+                    wd[i] = if sp > 0.0 { dot / sp } else { 0.0 };
+                }
+            }
+        }
+        kinematic_rises(time, &y, &v, &a, &w, &wd).map_err(RecordingError::NoRise)?
+    };
+    // Ground reaction.
+    let mut plates_info = Vec::new();
+    let plates = match input.grf {
+        Some((t, l)) => {
+            let g = ground_reactions(t, l).map_err(RecordingError::Grf)?;
+            plates_info = g
+                .plates
+                .iter()
+                .map(|p| (p.prefix.clone(), p.side, p.side_rule))
+                .collect();
+            Some(resample(&g, l, settings.filter.as_ref(), time)?)
+        }
+        None => None,
+    };
+    let family = map.set.family();
+    if let Some(p) = &plates {
+        if family.is_some() && kin.pelvis_position_m.is_none() {
+            return Err(RecordingError::GrfUnplaced { set: map.set.key() });
+        }
+        // The force rule for seat-off: the seat's share of the body weight.
+        if options.from_s.is_none() && options.to_s.is_none() {
+            let weight = body.mass_kg * body.gravity_m_per_s2;
+            let share: Vec<f64> = (0..n)
+                .map(|i| {
+                    let acc = kin
+                        .legs
+                        .iter()
+                        .map(|l| l.com_vertical_acceleration_m_per_s2[i])
+                        .sum::<f64>()
+                        / kin.legs.len() as f64;
+                    let feet: f64 = p.loads.iter().map(|(_, _, l)| l[i][1]).sum();
+                    (body.mass_kg * (body.gravity_m_per_s2 + acc) - feet) / weight
+                })
+                .collect();
+            for r in &mut rises {
+                if !seat_off_from_share(r, time, &share) {
+                    warnings.push(format!(
+                        "rise at {:.2} s: the force file shows no seat unloading (the feet carry all but {:.0} % of the body weight in the second before); seat-off from the hip's speed",
+                        r.seat_off_s,
+                        100.0 * super::phases::SEAT_SHARE_THRESHOLD
+                    ));
+                }
+            }
+        }
+    }
+    if let Some(p) = &plates {
+        if p.loads.iter().any(|(s, _, _)| *s == PlateSide::Both) {
+            warnings.push(
+                "one force plate under both feet: each leg's bottom-up inverse dynamics takes half its load".into(),
+            );
+        }
+    }
+    let mut out = Vec::new();
+    let mut previous_end = 0usize;
+    for (k, r) in rises.iter().enumerate() {
+        let index = k + 1;
+        let (f0, f1) = (r.seat_off_frame, r.end_frame);
+        let mut rise_warnings = Vec::new();
+        if r.starts_at_recording_start && r.rule != super::phases::SeatOffRule::Given {
+            rise_warnings.push(format!(
+                "rise {index}: the recording starts during the rise (the hip already moves up at {:.2} s); seat-off is taken as the first frame",
+                time[0]
+            ));
+        }
+        if r.ends_at_recording_end && r.rule != super::phases::SeatOffRule::Given {
+            rise_warnings.push(format!(
+                "rise {index}: the recording ends during the rise; its end is the last frame"
+            ));
+        }
+        if let Some(p) = &plates {
+            if time[f0] < p.first_s - 1e-9 || time[f1] > p.last_s + 1e-9 {
+                return Err(RecordingError::GrfRange {
+                    rise: index,
+                    first_s: p.first_s,
+                    last_s: p.last_s,
+                    from_s: time[f0],
+                    to_s: time[f1],
+                });
+            }
+        }
+        let mut legs = Vec::new();
+        for leg in &kin.legs {
+            let states = &leg.states[f0..=f1];
+            let detail = detail_from_states(scenario, &body, table, states, options.objective);
+            let q = states[0].angles;
+            let seat_off = MeasuredPosture {
+                hip_x_cm: 100.0 * leg.hip_behind_ankle_m[f0],
+                trunk_deg: (q.hip() - q.knee() + q.ankle()).to_degrees(),
+                hip_height_m: leg.hip_height_m[f0],
+                hip_flexion_deg: q.hip().to_degrees(),
+                knee_flexion_deg: q.knee().to_degrees(),
+                ankle_dorsiflexion_deg: q.ankle().to_degrees(),
+            };
+            let foot_pitch = leg.foot_pitch_rad.as_ref().map(|f| {
+                let mut v: Vec<f64> = f[f0..=f1].iter().map(|x| x.to_degrees()).collect();
+                let (lo, hi) = v
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                        (a.min(x), b.max(x))
+                    });
+                FootPitch {
+                    median_deg: median(&mut v),
+                    min_deg: lo,
+                    max_deg: hi,
+                }
+            });
+            if let Some(fp) = foot_pitch {
+                let range = fp.max_deg - fp.min_deg;
+                if fp.median_deg.abs() > FOOT_REFUSE_DEG || range > FOOT_REFUSE_DEG {
+                    return Err(RecordingError::FootNotFlat {
+                        rise: index,
+                        seat_off_s: time[f0],
+                        end_s: time[f1],
+                        side: leg.side.key(),
+                        median_deg: fp.median_deg,
+                        range_deg: range,
+                    });
+                }
+                if fp.median_deg.abs() > FOOT_WARN_DEG || range > FOOT_WARN_DEG {
+                    rise_warnings.push(format!(
+                        "rise {index}, {} foot not flat: pitch median {:+.1}°, range {:.1}° ({:+.1}° to {:+.1}°) beyond {FOOT_WARN_DEG}°; the planar model keeps the foot flat and orients the shank from the pelvis, hip and knee",
+                        leg.side.key(), fp.median_deg, range, fp.min_deg, fp.max_deg
+                    ));
+                }
+            }
+            let prepared: Vec<PreparedFrame> = states
+                .iter()
+                .map(|s| prepare_frame(&body, &contact, table, s))
+                .collect();
+            let interval = (options.trials > 0)
+                .then(|| peak_interval(person, &prepared, options.objective, options.trials));
+            let residual = plates
+                .as_ref()
+                .and_then(|p| leg_residual(p, &kin, leg, person, family, &body, &detail, f0, f1));
+            let twin = options.paper_map.then(|| {
+                synthetic_twin(
+                    scenario,
+                    table,
+                    options.objective,
+                    seat_off.hip_x_cm,
+                    seat_off.trunk_deg,
+                    seat_off.hip_height_m,
+                )
+            });
+            legs.push(LegRise {
+                side: leg.side,
+                detail,
+                seat_off,
+                foot_pitch,
+                interval,
+                residual,
+                twin,
+            });
+        }
+        let out_of_plane: Vec<OutOfPlane> = kin
+            .out_of_plane
+            .iter()
+            .map(|(c, v)| OutOfPlane {
+                column: c.clone(),
+                max_abs_deg: v[f0..=f1]
+                    .iter()
+                    .fold(0.0f64, |m, x| m.max(x.abs()))
+                    .to_degrees(),
+            })
+            .collect();
+        for o in &out_of_plane {
+            if o.max_abs_deg > OUT_OF_PLANE_WARN_DEG {
+                rise_warnings.push(format!(
+                    "rise {index}: {} reaches {:.1}° (beyond {OUT_OF_PLANE_WARN_DEG}°): the planar model ignores out-of-plane rotations",
+                    o.column, o.max_abs_deg
+                ));
+            }
+        }
+        let asym = asymmetry(&legs);
+        out.push(RiseAnalysis {
+            index,
+            phase: *r,
+            frames_before_seat_off: f0.saturating_sub(previous_end),
+            legs,
+            asymmetry: asym,
+            out_of_plane,
+            warnings: rise_warnings,
+        });
+        previous_end = f1 + 1;
+    }
+    Ok(RecordingAnalysis {
+        mapping: map,
+        settings,
+        kinematics: kin,
+        body,
+        rises: out,
+        plates: plates_info,
+        warnings,
+    })
+}
