@@ -7,6 +7,7 @@ use sitstand::config::{Objective, Scenario};
 use sitstand::muscle::table::MuscleTable;
 use sitstand::muscle::MuscleParameters;
 use sitstand::study::nominal::solve_all;
+use sitstand::study::solve::{ObjectiveSet, Stop};
 use sitstand::study::{NominalStudy, PreparedStudy};
 
 fn benches(c: &mut Criterion) {
@@ -24,7 +25,7 @@ fn benches(c: &mut Criterion) {
     });
     for obj in Objective::ALL {
         g.bench_function(format!("solve_all_{}", obj.key()), |b| {
-            b.iter(|| solve_all(&prepared, &params, obj, false))
+            b.iter(|| solve_all(&prepared, &params, ObjectiveSet::single(obj), Stop::Never))
         });
     }
     g.bench_function("sensitivity_trial_both_objectives", |b| {

@@ -17,6 +17,7 @@
 pub mod body;
 pub mod config;
 pub mod contact;
+pub mod control;
 pub mod dynamics;
 pub mod interop;
 pub mod joint;

@@ -4,7 +4,8 @@
 use sitstand::config::{Objective, Scenario};
 use sitstand::muscle::table::MuscleTable;
 use sitstand::muscle::MuscleParameters;
-use sitstand::study::nominal::solve_all;
+use sitstand::study::nominal::{column, solve_all};
+use sitstand::study::solve::{ObjectiveSet, Stop};
 use sitstand::study::PreparedStudy;
 
 #[test]
@@ -20,8 +21,9 @@ fn reserves_make_every_movement_solvable_without_changing_the_solvable_ones() {
     );
     let params = MuscleParameters::from_scenario(&off);
     for objective in Objective::ALL {
-        let without = solve_all(&p_off, &params, objective, false);
-        let with = solve_all(&p_on, &params, objective, false);
+        let one = ObjectiveSet::single(objective);
+        let without = column(&solve_all(&p_off, &params, one, Stop::Never), 0);
+        let with = column(&solve_all(&p_on, &params, one, Stop::Never), 0);
         assert!(
             without.iter().any(|o| !o.feasible),
             "the nominal study has unsolvable movements"

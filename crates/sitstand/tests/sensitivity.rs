@@ -10,7 +10,8 @@ use sitstand::joint::Joint;
 use sitstand::muscle::table::MuscleTable;
 use sitstand::muscle::{Muscle, MuscleParameters};
 use sitstand::sensitivity::{self, apply, draw_trial, results};
-use sitstand::study::nominal::solve_all;
+use sitstand::study::nominal::{column, solve_all};
+use sitstand::study::solve::{ObjectiveSet, Stop};
 use sitstand::study::PreparedStudy;
 
 fn prepared() -> &'static PreparedStudy {
@@ -130,7 +131,10 @@ fn zero_width_perturbations_reproduce_the_nominal_study_exactly() {
     let nominal = MuscleParameters::from_scenario(&s);
     let run = sensitivity::run(p, &nominal, 3, &|_| {}, &AtomicBool::new(false)).unwrap();
     for (o, obj) in run.objectives.iter().enumerate() {
-        let exact = solve_all(p, &nominal, *obj, false);
+        let exact = column(
+            &solve_all(p, &nominal, ObjectiveSet::single(*obj), Stop::Never),
+            0,
+        );
         let feasible = exact.iter().filter(|x| x.feasible).count();
         for r in &run.records {
             assert_eq!(r.params, nominal);

@@ -1,19 +1,14 @@
 //! The data the report's script needs: every adopted movement's seat-off posture and peaks, and,
 //! for the feasible ones, their contact-force and hip-extensor curves at a coarse frame step
-//! (re-solved here from the prepared frames: the study keeps only peaks).
+//! (recorded by the study while it solved).
 
 use rayon::prelude::*;
 use serde_json::{json, Value};
 use sitstand::muscle::Muscle;
-use sitstand::optim::StaticOptimiser;
-use sitstand::study::solve::solve_frame;
 use sitstand::trajectory::CosineProfile;
 
 use crate::view::StudyView;
 use crate::StudyInputs;
-
-/// About this many frames per curve in the report (the figures use every frame).
-const CURVE_FRAMES: usize = 32;
 
 fn round(v: f64, decimals: i32) -> Value {
     if !v.is_finite() {
@@ -23,22 +18,12 @@ fn round(v: f64, decimals: i32) -> Value {
     json!((v * f).round() / f)
 }
 
-/// Frame indices of the curves: every `stride`-th frame and the last one.
-pub fn curve_frames(frames: usize) -> Vec<usize> {
-    let stride = (frames / CURVE_FRAMES).max(1);
-    let mut idx: Vec<usize> = (0..frames).step_by(stride).collect();
-    if idx.last() != Some(&(frames - 1)) {
-        idx.push(frames - 1);
-    }
-    idx
-}
-
 /// The report's data object.
 pub fn report_data(inputs: &StudyInputs, view: &StudyView) -> Value {
     let p = &inputs.study.prepared;
     let mass = p.body.mass_kg;
-    let idx = curve_frames(p.frames_per_movement);
-    let times: Vec<f64> = idx.iter().map(|&i| p.scenario.movement.time_s(i)).collect();
+    let curves = &inputs.study.curves;
+    let times = &curves.times_s;
     let profile = CosineProfile {
         duration_s: p.scenario.movement.duration_s,
     };
@@ -51,28 +36,18 @@ pub fn report_data(inputs: &StudyInputs, view: &StudyView) -> Value {
         .movements
         .par_iter()
         .map(|m| {
-            let curves: Vec<Value> = view
-                .objectives
-                .iter()
-                .enumerate()
-                .map(|(i, &o)| {
+            let curves: Vec<Value> = (0..view.objectives.len())
+                .map(|i| {
                     if m.peaks[i].is_none() {
                         return Value::Null;
                     }
-                    let mut opt = StaticOptimiser::new(&p.scenario.optimisation, o);
-                    let frames = p.frames(m.k);
-                    let mut h = Vec::with_capacity(idx.len());
-                    let mut g = Vec::with_capacity(idx.len());
-                    let mut s = Vec::with_capacity(idx.len());
-                    for &fi in &idx {
-                        let (sol, _, hjcf) = solve_frame(&inputs.study.params, &mut opt, &frames[fi]);
-                        let ok = sol.status.is_optimal();
-                        let v = |x: f64| if ok { round(x / mass, 1) } else { Value::Null };
-                        h.push(v(hjcf[0].hypot(hjcf[1])));
-                        g.push(v(sol.forces_n[Muscle::GluteusMaximus.index()]));
-                        s.push(v(sol.forces_n[Muscle::Hamstrings.index()]));
-                    }
-                    json!([h, g, s])
+                    let Some(c) = &curves.movements[m.k][i] else {
+                        return Value::Null;
+                    };
+                    let v = |xs: &[f64]| -> Vec<Value> {
+                        xs.iter().map(|&x| round(x / mass, 1)).collect()
+                    };
+                    json!([v(&c.hjcf_n), v(&c.gluteus_maximus_n), v(&c.hamstrings_n)])
                 })
                 .collect();
             let band: Vec<Value> = view
@@ -127,15 +102,6 @@ pub fn script_json(v: &Value) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn curve_frames_cover_the_movement() {
-        let f = curve_frames(156);
-        assert_eq!(f.first(), Some(&0));
-        assert_eq!(f.last(), Some(&155));
-        assert!(f.len() >= 30 && f.len() <= 40, "{}", f.len());
-        assert_eq!(curve_frames(3), vec![0, 1, 2]);
-    }
 
     #[test]
     fn script_json_cannot_close_the_script() {

@@ -6,16 +6,17 @@
 //! chunk is folded into the accumulators in trial order — so results are identical whatever the
 //! thread count, and memory does not grow with N beyond one small record per trial.
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 use rayon::prelude::*;
 
 use super::sampling::{trial, TrialDraw};
 use crate::config::Objective;
+pub use crate::control::Cancelled;
+use crate::control::Control;
 use crate::muscle::MuscleParameters;
-use crate::optim::StaticOptimiser;
 use crate::study::headline::{seat_off_hip_deg, Headline};
-use crate::study::solve::{solve_movement_each, MovementOutcome, MAX_OBJECTIVES};
+use crate::study::solve::{MovementOutcome, MovementSolver, ObjectiveSet, Stop};
 use crate::study::stats::{P2Quantile, Running};
 use crate::study::PreparedStudy;
 
@@ -76,10 +77,6 @@ pub struct SensitivityRun {
     pub movements: Vec<Vec<MovementAccumulator>>,
 }
 
-/// The run was cancelled (e.g. Ctrl-C) before it finished.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Cancelled;
-
 /// Finding 1 \[P\]: peak HJCF rises with seat-off hip flexion — slope > 0 with R² ≥ 0.5.
 pub const FINDING1_MIN_R_SQUARED: f64 = 0.5;
 
@@ -92,8 +89,29 @@ pub fn run(
     progress: &(dyn Fn(u32) + Sync),
     cancel: &AtomicBool,
 ) -> Result<SensitivityRun, Cancelled> {
+    let report = |done: u64, _total: u64| progress(done as u32);
+    run_controlled(
+        prepared,
+        nominal,
+        trials,
+        &Control::default()
+            .with_cancel(cancel)
+            .with_progress(&report),
+    )
+}
+
+/// [`run`] under run control: cancellation is checked between chunks of trials and before each
+/// movement; progress counts trials.
+pub fn run_controlled(
+    prepared: &PreparedStudy,
+    nominal: &MuscleParameters,
+    trials: u32,
+    control: &Control,
+) -> Result<SensitivityRun, Cancelled> {
     let scenario = &prepared.scenario;
-    let objectives = scenario.optimisation.objectives.clone();
+    let set = ObjectiveSet::of(&scenario.optimisation)
+        .expect("a validated scenario lists each objective once");
+    let objectives = set.as_slice().to_vec();
     let n_mov = prepared.movements();
     let mut out = SensitivityRun {
         trials,
@@ -103,9 +121,7 @@ pub fn run(
     };
     let mut start = 0;
     while start < trials {
-        if cancel.load(Ordering::Relaxed) {
-            return Err(Cancelled);
-        }
+        control.check()?;
         let end = (start + CHUNK_TRIALS).min(trials);
         let chunk: Vec<(TrialDraw, MuscleParameters)> =
             (start..end).map(|t| trial(scenario, nominal, t)).collect();
@@ -116,19 +132,18 @@ pub fn run(
             .par_chunks_mut(n_obj)
             .enumerate()
             .for_each(|(idx, out)| {
+                if control.is_cancelled() {
+                    return;
+                }
                 let (t, k) = (idx / n_mov, idx % n_mov);
-                // Validation allows each objective once, so n_obj ≤ MAX_OBJECTIVES.
-                let mut opts: [StaticOptimiser; MAX_OBJECTIVES] = std::array::from_fn(|o| {
-                    StaticOptimiser::new(&scenario.optimisation, objectives[o.min(n_obj - 1)])
-                });
-                solve_movement_each(
+                let solved = MovementSolver::new(&scenario.optimisation, set).solve(
                     prepared.frames(k),
                     &chunk[t].1,
-                    &mut opts[..n_obj],
-                    true,
-                    out,
+                    Stop::AtFirstFailure,
                 );
+                out.copy_from_slice(solved.as_slice());
             });
+        control.check()?;
         for (t, (draw, params)) in chunk.into_iter().enumerate() {
             let mut metrics = Vec::with_capacity(objectives.len());
             for o in 0..n_obj {
@@ -145,7 +160,7 @@ pub fn run(
             });
         }
         start = end;
-        progress(start);
+        control.report(start as u64, trials as u64);
     }
     Ok(out)
 }

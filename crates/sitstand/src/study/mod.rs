@@ -2,6 +2,7 @@
 //! what-if sweeps (preparation once, then fast solves per parameter set).
 
 pub mod compare;
+pub mod curves;
 pub mod detail;
 pub mod headline;
 pub mod nominal;

@@ -9,6 +9,7 @@ use crate::body::kinematics::pose;
 use crate::body::BodyModel;
 use crate::config::Scenario;
 use crate::contact::HipContactModel;
+use crate::control::{Cancelled, Control};
 use crate::dynamics::{inverse_dynamics, Component};
 use crate::muscle::table::MuscleTable;
 use crate::muscle::{Muscle, MUSCLE_COUNT};
@@ -61,6 +62,16 @@ impl PreparedStudy {
     /// Builds the grid, filters it and prepares every adopted movement (in parallel; the result
     /// does not depend on the thread count).
     pub fn new(scenario: &Scenario, table: &MuscleTable) -> PreparedStudy {
+        Self::new_controlled(scenario, table, &Control::default())
+            .expect("a preparation without a cancellation flag runs to the end")
+    }
+
+    /// [`PreparedStudy::new`], checking for cancellation before each movement.
+    pub fn new_controlled(
+        scenario: &Scenario,
+        table: &MuscleTable,
+        control: &Control,
+    ) -> Result<PreparedStudy, Cancelled> {
         let body = BodyModel::from_scenario(scenario);
         let contact = HipContactModel::from_scenario(scenario);
         let mut postures = posture::generate(scenario, &body);
@@ -74,9 +85,13 @@ impl PreparedStudy {
             .iter()
             .map(|&i| posture::is_normal(scenario, &postures[i]))
             .collect();
-        let per_movement: Vec<(Vec<PreparedFrame>, MomentPeaks)> = adopted
+        control.check()?;
+        let per_movement: Vec<Option<(Vec<PreparedFrame>, MomentPeaks)>> = adopted
             .par_iter()
             .map(|&i| {
+                if control.is_cancelled() {
+                    return None;
+                }
                 let q0 = postures[i].angles.expect("adopted postures are reachable");
                 let frames = prepare_movement(
                     &body,
@@ -85,17 +100,19 @@ impl PreparedStudy {
                     &Movement::new(q0, &scenario.movement),
                 );
                 let peaks = moment_peaks(&frames);
-                (frames, peaks)
+                Some((frames, peaks))
             })
             .collect();
+        control.check()?;
         let frames_per_movement = scenario.movement.frames();
         let mut frames = Vec::with_capacity(adopted.len() * frames_per_movement);
         let mut peaks = Vec::with_capacity(adopted.len());
-        for (f, p) in per_movement {
+        for m in per_movement {
+            let (f, p) = m.ok_or(Cancelled)?;
             frames.extend(f);
             peaks.push(p);
         }
-        PreparedStudy {
+        Ok(PreparedStudy {
             scenario: scenario.clone(),
             body,
             contact,
@@ -105,7 +122,7 @@ impl PreparedStudy {
             frames_per_movement,
             frames,
             peaks,
-        }
+        })
     }
 
     /// Number of adopted movements.

@@ -1,13 +1,98 @@
-//! Static optimisation and contact force along one prepared movement, with running peaks: the
-//! inner loop of every study. It allocates nothing.
+//! Static optimisation and contact force along one movement, for every objective of a study in one
+//! pass: the inner loop of every study, sensitivity trial, sweep point, what-if search and
+//! per-movement detail. F_MAX (Eqs 5–6) is computed once per frame and shared by the objectives;
+//! each objective keeps its own optimiser (warm starts follow the frames of one movement and never
+//! cross objectives or movements). It allocates nothing.
+
+use std::borrow::Borrow;
 
 use serde::Serialize;
 
 use super::prepare::PreparedFrame;
+use crate::config::{Objective, OptimisationConfig};
 use crate::contact::contact_force_n;
 use crate::joint::Joint;
 use crate::muscle::{MuscleParameters, MUSCLE_COUNT};
 use crate::optim::{FrameSolution, FrameStatus, StaticOptimiser};
+
+/// Number of objectives there are, hence the most one solve can carry.
+pub const OBJECTIVE_COUNT: usize = Objective::ALL.len();
+
+/// The objectives solved together: each at most once, in the order given (the configured order).
+/// Because an objective cannot repeat, every objective there is fits: no solve ever drops one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ObjectiveSet {
+    items: [Objective; OBJECTIVE_COUNT],
+    len: usize,
+}
+
+/// An objective listed twice (or no objective at all) where a set is needed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum ObjectiveSetError {
+    #[error("objective '{}' is listed twice; each objective can be solved once", .0.key())]
+    Repeated(Objective),
+    #[error("no objective given; allowed: one or more of activation_squared, stress_squared")]
+    Empty,
+}
+
+impl ObjectiveSet {
+    /// The objectives of `objectives`, in order; an empty list or a repeated objective is an error.
+    pub fn new(objectives: &[Objective]) -> Result<ObjectiveSet, ObjectiveSetError> {
+        let mut set = ObjectiveSet {
+            items: Objective::ALL,
+            len: 0,
+        };
+        for &o in objectives {
+            if set.as_slice().contains(&o) {
+                return Err(ObjectiveSetError::Repeated(o));
+            }
+            // Cannot overflow: there are OBJECTIVE_COUNT distinct objectives.
+            set.items[set.len] = o;
+            set.len += 1;
+        }
+        if set.len == 0 {
+            return Err(ObjectiveSetError::Empty);
+        }
+        Ok(set)
+    }
+
+    /// One objective.
+    pub fn single(objective: Objective) -> ObjectiveSet {
+        let mut items = Objective::ALL;
+        items[0] = objective;
+        ObjectiveSet { items, len: 1 }
+    }
+
+    /// Every objective, in [`Objective::ALL`] order.
+    pub fn all() -> ObjectiveSet {
+        ObjectiveSet {
+            items: Objective::ALL,
+            len: OBJECTIVE_COUNT,
+        }
+    }
+
+    /// The configured objectives of a scenario (validated configurations always form a set).
+    pub fn of(config: &OptimisationConfig) -> Result<ObjectiveSet, ObjectiveSetError> {
+        ObjectiveSet::new(&config.objectives)
+    }
+
+    pub fn as_slice(&self) -> &[Objective] {
+        &self.items[..self.len]
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Position of `objective` in the set.
+    pub fn position(&self, objective: Objective) -> Option<usize> {
+        self.as_slice().iter().position(|&o| o == objective)
+    }
+}
 
 /// The worst unmet moment of a movement.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -51,38 +136,9 @@ pub fn frame_max_forces(params: &MuscleParameters, frame: &PreparedFrame) -> [f6
     f
 }
 
-/// Solves one frame and returns the solution with its contact-force vector (N).
-#[inline]
-pub fn solve_frame(
-    params: &MuscleParameters,
-    optimiser: &mut StaticOptimiser,
-    frame: &PreparedFrame,
-) -> (FrameSolution, [f64; MUSCLE_COUNT], [f64; 2]) {
-    let f_max = frame_max_forces(params, frame);
-    let (sol, hjcf) = solve_frame_with_limits(params, optimiser, frame, &f_max);
-    (sol, f_max, hjcf)
-}
-
-/// Solves one frame whose force limits are already known.
-#[inline]
-fn solve_frame_with_limits(
-    params: &MuscleParameters,
-    optimiser: &mut StaticOptimiser,
-    frame: &PreparedFrame,
-    f_max: &[f64; MUSCLE_COUNT],
-) -> (FrameSolution, [f64; 2]) {
-    let sol = optimiser.solve(params, f_max, &frame.moments_nm);
-    let hjcf = contact_force_n(
-        frame.hip_force_n,
-        &sol.forces_n,
-        &frame.hip_muscle_directions,
-    );
-    (sol, hjcf)
-}
-
 /// Running peaks and failure counts of a movement, fed one solved frame at a time.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct OutcomeAccumulator(MovementOutcome);
+struct OutcomeAccumulator(MovementOutcome);
 
 impl Default for OutcomeAccumulator {
     fn default() -> Self {
@@ -99,16 +155,11 @@ impl Default for OutcomeAccumulator {
 }
 
 impl OutcomeAccumulator {
-    /// Adds frame `index` at `time_s` with its solution and contact-force vector; returns whether
-    /// the frame was solved to optimality.
+    /// Adds frame `index` at `time_s`; returns whether it was solved to optimality. Peaks are
+    /// taken over the optimal frames.
     #[inline]
-    pub fn push(
-        &mut self,
-        index: usize,
-        time_s: f64,
-        sol: &FrameSolution,
-        hjcf_n: [f64; 2],
-    ) -> bool {
+    fn push(&mut self, index: usize, time_s: f64, solved: &SolvedFrame) -> bool {
+        let out = &mut self.0;
         if let FrameStatus::Infeasible {
             joint,
             shortfall_nm,
@@ -116,117 +167,194 @@ impl OutcomeAccumulator {
         | FrameStatus::NotConverged {
             joint,
             shortfall_nm,
-        } = sol.status
+        } = solved.solution.status
         {
-            self.push_infeasible(index, time_s, joint, shortfall_nm);
+            out.feasible = false;
+            out.infeasible_frames += 1;
+            out.infeasible_frames_by_joint[joint.index()] += 1;
+            if out
+                .worst_shortfall
+                .is_none_or(|w| shortfall_nm.abs() > w.shortfall_nm.abs())
+            {
+                out.worst_shortfall = Some(Shortfall {
+                    frame: index as u32,
+                    time_s,
+                    joint,
+                    shortfall_nm,
+                });
+            }
             return false;
         }
-        let out = &mut self.0;
-        let magnitude = (hjcf_n[0] * hjcf_n[0] + hjcf_n[1] * hjcf_n[1]).sqrt();
+        let h = solved.hjcf_n;
+        let magnitude = (h[0] * h[0] + h[1] * h[1]).sqrt();
         if magnitude > out.peak_hjcf_n {
             out.peak_hjcf_n = magnitude;
             out.peak_hjcf_time_s = time_s;
         }
-        for (p, f) in out.peak_forces_n.iter_mut().zip(sol.forces_n) {
+        for (p, f) in out.peak_forces_n.iter_mut().zip(solved.solution.forces_n) {
             *p = p.max(f);
         }
         true
     }
+}
 
-    /// Adds a frame without an optimal solution.
+/// One frame solved under one objective: the optimal (or closest) forces and Eq. 7's vector (N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolvedFrame {
+    pub solution: FrameSolution,
+    pub hjcf_n: [f64; 2],
+}
+
+/// One frame as the solver saw it, handed to a visitor: its index, its prepared data, the muscles'
+/// force limits, and per objective of the set (same order) the solution — `None` for an
+/// objective that already stopped at an earlier unsolvable frame.
+#[derive(Debug, Clone, Copy)]
+pub struct FrameVisit<'a> {
+    pub index: usize,
+    pub frame: &'a PreparedFrame,
+    pub max_forces_n: &'a [f64; MUSCLE_COUNT],
+    pub solved: &'a [Option<SolvedFrame>],
+}
+
+/// Whether an objective stops at its first unsolvable frame (enough to know the movement is not
+/// solvable, and cheaper) or solves every frame (peaks over the optimal ones, every shortfall
+/// counted).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stop {
+    AtFirstFailure,
+    Never,
+}
+
+/// One outcome per objective of a set.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcomes {
+    objectives: ObjectiveSet,
+    outcomes: [MovementOutcome; OBJECTIVE_COUNT],
+}
+
+impl Outcomes {
+    pub fn objectives(&self) -> ObjectiveSet {
+        self.objectives
+    }
+
+    /// In the set's order.
+    pub fn as_slice(&self) -> &[MovementOutcome] {
+        &self.outcomes[..self.objectives.len()]
+    }
+
+    /// The outcome of `objective`, if it was in the set.
+    pub fn get(&self, objective: Objective) -> Option<&MovementOutcome> {
+        self.objectives
+            .position(objective)
+            .map(|i| &self.outcomes[i])
+    }
+}
+
+/// The movement solver: one static optimiser per objective of a set. Make one per movement (warm
+/// starts never cross movements, so results do not depend on how movements are shared among
+/// threads).
+#[derive(Debug, Clone)]
+pub struct MovementSolver {
+    objectives: ObjectiveSet,
+    optimisers: [StaticOptimiser; OBJECTIVE_COUNT],
+}
+
+impl MovementSolver {
+    pub fn new(config: &OptimisationConfig, objectives: ObjectiveSet) -> MovementSolver {
+        let all = objectives.items;
+        MovementSolver {
+            objectives,
+            optimisers: all.map(|o| StaticOptimiser::new(config, o)),
+        }
+    }
+
+    pub fn objectives(&self) -> ObjectiveSet {
+        self.objectives
+    }
+
+    /// Solves the frames of one movement (a stored slice, or frames computed on the fly, so that a
+    /// movement that stops early costs only its first frames) and returns one outcome per
+    /// objective.
     #[inline]
-    pub fn push_infeasible(&mut self, index: usize, time_s: f64, joint: Joint, shortfall_nm: f64) {
-        let out = &mut self.0;
-        out.feasible = false;
-        out.infeasible_frames += 1;
-        out.infeasible_frames_by_joint[joint.index()] += 1;
-        if out
-            .worst_shortfall
-            .is_none_or(|w| shortfall_nm.abs() > w.shortfall_nm.abs())
-        {
-            out.worst_shortfall = Some(Shortfall {
-                frame: index as u32,
-                time_s,
-                joint,
-                shortfall_nm,
+    pub fn solve<F: Borrow<PreparedFrame>>(
+        &mut self,
+        frames: impl IntoIterator<Item = F>,
+        params: &MuscleParameters,
+        stop: Stop,
+    ) -> Outcomes {
+        self.solve_visiting(frames, params, stop, |_| {})
+    }
+
+    /// [`MovementSolver::solve`], handing every frame to `visit` as soon as it is solved (to keep
+    /// frame-by-frame details or curves). The loop ends when every objective has stopped.
+    #[inline]
+    pub fn solve_visiting<F: Borrow<PreparedFrame>>(
+        &mut self,
+        frames: impl IntoIterator<Item = F>,
+        params: &MuscleParameters,
+        stop: Stop,
+        mut visit: impl FnMut(FrameVisit),
+    ) -> Outcomes {
+        let n = self.objectives.len();
+        let mut acc = [OutcomeAccumulator::default(); OBJECTIVE_COUNT];
+        let mut running = [false; OBJECTIVE_COUNT];
+        running[..n].fill(true);
+        for (i, frame) in frames.into_iter().enumerate() {
+            let frame = frame.borrow();
+            let f_max = frame_max_forces(params, frame);
+            let mut solved = [None; OBJECTIVE_COUNT];
+            for o in 0..n {
+                if !running[o] {
+                    continue;
+                }
+                let solution = self.optimisers[o].solve(params, &f_max, &frame.moments_nm);
+                let hjcf_n = contact_force_n(
+                    frame.hip_force_n,
+                    &solution.forces_n,
+                    &frame.hip_muscle_directions,
+                );
+                let s = SolvedFrame { solution, hjcf_n };
+                if !acc[o].push(i, frame.time_s, &s) && stop == Stop::AtFirstFailure {
+                    running[o] = false;
+                }
+                solved[o] = Some(s);
+            }
+            visit(FrameVisit {
+                index: i,
+                frame,
+                max_forces_n: &f_max,
+                solved: &solved[..n],
             });
-        }
-    }
-
-    pub fn finish(self) -> MovementOutcome {
-        self.0
-    }
-}
-
-/// Solves every frame of a movement under each optimiser's objective (F_MAX is computed once per
-/// frame for all of them), writing one outcome per optimiser into `out`. With
-/// `stop_at_first_failure` an objective stops at its first frame without an optimal solution
-/// (enough to know the movement is not solvable), and the loop ends when all have stopped.
-pub fn solve_movement_each(
-    frames: &[PreparedFrame],
-    params: &MuscleParameters,
-    optimisers: &mut [StaticOptimiser],
-    stop_at_first_failure: bool,
-    out: &mut [MovementOutcome],
-) {
-    let mut acc = [OutcomeAccumulator::default(); MAX_OBJECTIVES];
-    let mut running = [true; MAX_OBJECTIVES];
-    let n = optimisers.len().min(MAX_OBJECTIVES);
-    for (i, frame) in frames.iter().enumerate() {
-        let f_max = frame_max_forces(params, frame);
-        for o in 0..n {
-            if !running[o] {
-                continue;
-            }
-            let (sol, hjcf) = solve_frame_with_limits(params, &mut optimisers[o], frame, &f_max);
-            if !acc[o].push(i, frame.time_s, &sol, hjcf) && stop_at_first_failure {
-                running[o] = false;
+            if !running[..n].iter().any(|&r| r) {
+                break;
             }
         }
-        if !running[..n].iter().any(|&r| r) {
-            break;
+        Outcomes {
+            objectives: self.objectives,
+            outcomes: acc.map(|a| a.0),
         }
-    }
-    for (o, slot) in out.iter_mut().enumerate().take(n) {
-        *slot = acc[o].finish();
     }
 }
 
-/// Most objectives solved together by [`solve_movement_each`].
-pub const MAX_OBJECTIVES: usize = 2;
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-/// Solves every frame of a movement. With `stop_at_first_failure` the loop ends at the first frame
-/// without an optimal solution (enough to know the movement is not solvable). Peaks are taken
-/// over the optimal frames.
-pub fn solve_movement(
-    frames: &[PreparedFrame],
-    params: &MuscleParameters,
-    optimiser: &mut StaticOptimiser,
-    stop_at_first_failure: bool,
-) -> MovementOutcome {
-    solve_frames(
-        frames.iter().copied(),
-        params,
-        optimiser,
-        stop_at_first_failure,
-    )
-}
-
-/// [`solve_movement`] over frames produced one at a time (e.g. computed on the fly, so that a
-/// movement that fails early costs only its first frames and nothing is stored).
-#[inline]
-pub fn solve_frames(
-    frames: impl IntoIterator<Item = PreparedFrame>,
-    params: &MuscleParameters,
-    optimiser: &mut StaticOptimiser,
-    stop_at_first_failure: bool,
-) -> MovementOutcome {
-    let mut acc = OutcomeAccumulator::default();
-    for (i, frame) in frames.into_iter().enumerate() {
-        let (sol, _, hjcf) = solve_frame(params, optimiser, &frame);
-        if !acc.push(i, frame.time_s, &sol, hjcf) && stop_at_first_failure {
-            break;
-        }
+    #[test]
+    fn objective_sets_refuse_repeats_and_emptiness() {
+        use Objective::*;
+        assert_eq!(
+            ObjectiveSet::new(&[StressSquared, StressSquared]),
+            Err(ObjectiveSetError::Repeated(StressSquared))
+        );
+        assert_eq!(ObjectiveSet::new(&[]), Err(ObjectiveSetError::Empty));
+        let s = ObjectiveSet::new(&[StressSquared, ActivationSquared]).unwrap();
+        assert_eq!(s.as_slice(), &[StressSquared, ActivationSquared]);
+        assert_eq!(s.position(ActivationSquared), Some(1));
+        assert_eq!(
+            ObjectiveSet::single(StressSquared).as_slice(),
+            &[StressSquared]
+        );
+        assert_eq!(ObjectiveSet::all().as_slice(), &Objective::ALL);
     }
-    acc.finish()
 }

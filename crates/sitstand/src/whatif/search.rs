@@ -9,8 +9,8 @@
 //! movement to standing and solves each frame as soon as it is built: inverse dynamics, fibre
 //! lengths and the hip muscles' lines of action exactly as
 //! [`crate::study::prepare::prepare_movement`] computes them, then F_MAX (Eqs 5–6), static
-//! optimisation (Eqs 1–4) and Eq. 7 through the per-frame pieces of
-//! [`crate::study::solve::solve_movement`]. An outcome here equals the prepared study's outcome
+//! optimisation (Eqs 1–4) and Eq. 7 through the study's
+//! [`crate::study::solve::MovementSolver`]. An outcome here equals the prepared study's outcome
 //! for the same posture (tested); an unsolvable movement stops at its first unsolvable frame.
 //! Nothing is allocated per movement; postures are evaluated in parallel and collected in input
 //! order, so results do not depend on the thread count.
@@ -24,10 +24,9 @@ use crate::contact::HipContactModel;
 use crate::joint::JointAngles;
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
-use crate::optim::StaticOptimiser;
 use crate::posture::{posture_at, Rejection, Rejections};
 use crate::study::prepare::prepare_frame;
-use crate::study::solve::{solve_frames, MovementOutcome};
+use crate::study::solve::{MovementOutcome, MovementSolver, ObjectiveSet, Stop};
 use crate::trajectory::{is_balanced, Movement};
 
 /// One seat-off posture of a search and what became of it.
@@ -270,8 +269,8 @@ impl<'a> Evaluator<'a> {
     }
 
     /// The movement from seat-off angles `q0`, each frame computed and solved as soon as it is
-    /// needed ([`prepare_frame`], [`solve_frames`]), so an unsolvable movement stops early and
-    /// nothing is stored; a fresh optimiser per movement.
+    /// needed ([`prepare_frame`], [`MovementSolver`]), so an unsolvable movement stops early and
+    /// nothing is stored; a fresh solver per movement.
     pub fn solve(
         &self,
         q0: &JointAngles,
@@ -279,7 +278,10 @@ impl<'a> Evaluator<'a> {
         stop_at_first_failure: bool,
     ) -> MovementOutcome {
         let movement = Movement::new(*q0, &self.scenario.movement);
-        let mut optimiser = StaticOptimiser::new(&self.scenario.optimisation, self.objective);
+        let mut solver = MovementSolver::new(
+            &self.scenario.optimisation,
+            ObjectiveSet::single(self.objective),
+        );
         let frames = (0..movement.frames()).map(|i| {
             prepare_frame(
                 &self.body,
@@ -288,14 +290,19 @@ impl<'a> Evaluator<'a> {
                 &movement.joint_state(i),
             )
         });
-        solve_frames(frames, params, &mut optimiser, stop_at_first_failure)
+        let stop = if stop_at_first_failure {
+            Stop::AtFirstFailure
+        } else {
+            Stop::Never
+        };
+        solver.solve(frames, params, stop).as_slice()[0]
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::study::nominal::solve_all;
+    use crate::study::nominal::{column, solve_all};
     use crate::study::PreparedStudy;
 
     #[test]
@@ -305,7 +312,15 @@ mod tests {
         let prepared = PreparedStudy::new(&s, &table);
         let params = MuscleParameters::from_scenario(&s);
         let objective = Objective::ActivationSquared;
-        let outcomes = solve_all(&prepared, &params, objective, true);
+        let outcomes = column(
+            &solve_all(
+                &prepared,
+                &params,
+                ObjectiveSet::single(objective),
+                Stop::AtFirstFailure,
+            ),
+            0,
+        );
         let eval = Evaluator::new(&s, &table, objective);
         let lattice = Lattice::of(&s.postures);
         let all = eval.evaluate_lattice(&lattice, &params, Rejecting::Every);

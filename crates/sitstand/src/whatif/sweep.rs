@@ -27,8 +27,8 @@ use crate::muscle::MuscleParameters;
 use crate::sensitivity::run::TrialMetrics;
 use crate::sensitivity::{self, Cancelled, SensitivityRun};
 use crate::study::headline::{seat_off_hip_deg, Headline};
-use crate::study::nominal::solve_all;
-use crate::study::solve::MovementOutcome;
+use crate::study::nominal::{column, solve_all};
+use crate::study::solve::{MovementOutcome, ObjectiveSet, Stop};
 use crate::study::stats::{LinearFit, MeanSd, Spread};
 use crate::study::PreparedStudy;
 
@@ -403,12 +403,15 @@ pub fn run_point(
         None => None,
         Some(n) => Some(sensitivity::run(&prepared, &nominal, n, &|_| {}, cancel)?),
     };
+    if cancel.load(Ordering::Relaxed) {
+        return Err(Cancelled);
+    }
+    let set =
+        ObjectiveSet::of(&s.optimisation).expect("validated scenarios list each objective once");
+    let solved = solve_all(&prepared, &nominal, set, Stop::AtFirstFailure);
     let mut objectives = Vec::new();
-    for (o, &objective) in s.optimisation.objectives.iter().enumerate() {
-        if cancel.load(Ordering::Relaxed) {
-            return Err(Cancelled);
-        }
-        let outcomes = solve_all(&prepared, &nominal, objective, true);
+    for (o, &objective) in set.as_slice().iter().enumerate() {
+        let outcomes = column(&solved, o);
         let mut point = objective_point(&prepared, objective, &outcomes);
         point.intervals = run.as_ref().map(|r| intervals(r, o));
         objectives.push(point);
