@@ -1,7 +1,9 @@
 //! # sitstand-report
 //!
 //! Figures and the self-contained HTML report of a sitstand study. The science lives in the
-//! `sitstand` library, which knows nothing of this crate; this crate only reads its results.
+//! `sitstand` library, which knows nothing of this crate; this crate is a pure function of the
+//! library's typed results ([`sitstand::study::StudyResults`], a sensitivity run's
+//! [`sitstand::sensitivity::results::SavedSensitivity`], …): it solves nothing.
 //!
 //! - [`study_files`]: what `sitstand reproduce` adds under its output directory —
 //!   `figures/fig3a…fig6c.{svg,png}` and `report.html`.
@@ -20,28 +22,22 @@ pub mod png;
 pub mod stick;
 pub mod style;
 pub mod svg;
-pub mod uncertainty;
 pub mod view;
 pub mod whatif;
 
 use rayon::prelude::*;
 use sitstand::body::BodyModel;
-use sitstand::config::Scenario;
-use sitstand::muscle::table::MuscleTable;
-use sitstand::study::compare::ComparisonRow;
-use sitstand::study::detail::{movement_detail, MovementDetail};
-use sitstand::study::{NominalStudy, Summary};
+use sitstand::sensitivity::results::SavedSensitivity;
+use sitstand::study::detail::MovementDetail;
+use sitstand::study::results::FeaturedMovement;
+use sitstand::study::StudyResults;
 
 pub use figures::Figure;
-pub use uncertainty::Sensitivity;
-pub use view::{Featured, StudyView};
+pub use view::StudyView;
 
 /// Why a report could not be made.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    /// A sensitivity file in the output directory could not be read or parsed.
-    #[error("sensitivity results: {0}")]
-    Sensitivity(String),
     /// A figure could not be rendered to PNG.
     #[error("cannot render a figure: {0}")]
     Render(String),
@@ -54,51 +50,11 @@ pub struct OutputFile {
     pub bytes: Vec<u8>,
 }
 
-/// Everything `sitstand reproduce` knows that the report shows.
+/// What the report of a study shows: the study's results and, optionally, a sensitivity run's.
 #[derive(Debug, Clone, Copy)]
-pub struct StudyInputs<'a> {
-    pub scenario: &'a Scenario,
-    pub table: &'a MuscleTable,
-    pub study: &'a NominalStudy,
-    pub summary: &'a Summary,
-    pub comparison: &'a [ComparisonRow],
-    pub sensitivity: &'a Sensitivity,
-}
-
-/// The featured movements (normal, minimum and maximum peak contact force) in full, under every
-/// objective of the study.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FeaturedDetails {
-    pub normal: Vec<MovementDetail>,
-    pub min_hjcf: Vec<MovementDetail>,
-    pub max_hjcf: Vec<MovementDetail>,
-}
-
-fn details_of(inputs: &StudyInputs, k: Option<usize>) -> Vec<MovementDetail> {
-    let Some(k) = k else { return Vec::new() };
-    let post = inputs.study.prepared.posture(k);
-    inputs
-        .study
-        .objectives
-        .iter()
-        .filter_map(|o| {
-            movement_detail(
-                inputs.scenario,
-                inputs.table,
-                post.hip_x_cm,
-                post.trunk_deg,
-                o.objective,
-            )
-        })
-        .collect()
-}
-
-fn featured_details(inputs: &StudyInputs, featured: &Featured) -> FeaturedDetails {
-    FeaturedDetails {
-        normal: details_of(inputs, featured.normal),
-        min_hjcf: details_of(inputs, featured.min_hjcf),
-        max_hjcf: details_of(inputs, featured.max_hjcf),
-    }
+pub(crate) struct StudyInputs<'a> {
+    pub results: &'a StudyResults,
+    pub sensitivity: &'a SavedSensitivity,
 }
 
 /// A one-line description of a movement: "hip 14 cm behind the ankle, trunk 11°, seat-off hip
@@ -115,40 +71,44 @@ pub fn describe(d: &MovementDetail) -> String {
     }
 }
 
-/// Every figure of a study, in report order.
-pub fn study_figures(inputs: &StudyInputs) -> (Vec<Figure>, FeaturedDetails) {
-    let view = StudyView::of(inputs.study);
-    let p = &inputs.study.prepared;
-    let featured = view.featured(p.scenario.postures.normal_hip_flexion_centre_deg);
-    let details = featured_details(inputs, &featured);
-    let mut figs = vec![figures::fig3::grid(p), figures::fig3::sticks(p)];
-    if let Some(d) = details.normal.first() {
+fn details(f: &Option<FeaturedMovement>) -> &[MovementDetail] {
+    f.as_ref().map_or(&[], |f| f.details.as_slice())
+}
+
+/// Every figure of a study, in report order (`sensitivity`: a sensitivity run of the same study,
+/// whose intervals Figs 5a and 5b then show).
+pub fn study_figures(
+    results: &StudyResults,
+    sensitivity: Option<&SavedSensitivity>,
+) -> Vec<Figure> {
+    let none = SavedSensitivity::default();
+    let sensitivity = sensitivity.unwrap_or(&none);
+    let view = StudyView::of(results);
+    let featured = &results.featured;
+    let mut figs = vec![figures::fig3::grid(results), figures::fig3::sticks(results)];
+    if let Some(d) = details(&featured.normal).first() {
         figs.push(figures::fig4::figure(
             d,
             "fig4_kinematics",
             &format!("the normal movement of Fig. 6a ({})", describe(d)),
         ));
     }
-    figs.extend(figures::fig5::figures(
-        &view,
-        inputs.summary,
-        inputs.sensitivity,
-    ));
+    figs.extend(figures::fig5::figures(&view, &results.summary, sensitivity));
     for (ds, name, label, what) in [
         (
-            &details.normal,
+            details(&featured.normal),
             "fig6a_normal",
             "Fig. 6a",
             "Normal movement",
         ),
         (
-            &details.min_hjcf,
+            details(&featured.min_hjcf),
             "fig6b_min_hjcf",
             "Fig. 6b",
             "Minimum peak contact force",
         ),
         (
-            &details.max_hjcf,
+            details(&featured.max_hjcf),
             "fig6c_max_hjcf",
             "Fig. 6c",
             "Maximum peak contact force",
@@ -156,7 +116,7 @@ pub fn study_figures(inputs: &StudyInputs) -> (Vec<Figure>, FeaturedDetails) {
     ] {
         if let Some(d) = ds.first() {
             figs.push(figures::fig6::figure(
-                &p.body,
+                &results.body,
                 ds,
                 name,
                 label,
@@ -164,7 +124,7 @@ pub fn study_figures(inputs: &StudyInputs) -> (Vec<Figure>, FeaturedDetails) {
             ));
         }
     }
-    (figs, details)
+    figs
 }
 
 /// SVG and PNG files of figures, PNGs rendered in parallel (byte-identical whatever the thread
@@ -188,13 +148,30 @@ pub fn figure_files(figs: &[Figure]) -> Result<Vec<OutputFile>, ReportError> {
     Ok(out)
 }
 
+/// The self-contained `report.html` of a study, with its figures inline.
+pub fn report_html(
+    results: &StudyResults,
+    sensitivity: Option<&SavedSensitivity>,
+    figs: &[Figure],
+) -> String {
+    let none = SavedSensitivity::default();
+    let inputs = StudyInputs {
+        results,
+        sensitivity: sensitivity.unwrap_or(&none),
+    };
+    html::report(&inputs, figs)
+}
+
 /// `figures/*.svg`, `figures/*.png` and `report.html` of a study.
-pub fn study_files(inputs: &StudyInputs) -> Result<Vec<OutputFile>, ReportError> {
-    let (figs, details) = study_figures(inputs);
-    // PNG rendering and the report's data (re-solved curves) are independent: run them together.
+pub fn study_files(
+    results: &StudyResults,
+    sensitivity: Option<&SavedSensitivity>,
+) -> Result<Vec<OutputFile>, ReportError> {
+    let figs = study_figures(results, sensitivity);
+    // PNG rendering and the report's page are independent: build them together.
     let (files, report) = rayon::join(
         || figure_files(&figs),
-        || html::report(inputs, &figs, &details),
+        || report_html(results, sensitivity, &figs),
     );
     let mut out = files?;
     out.push(OutputFile {

@@ -5,10 +5,11 @@ mod common;
 use common::{attr, has_class, marker_centre, panels, study, with_class};
 use resvg::usvg::roxmltree::Document;
 use sitstand::config::Objective;
-use sitstand_report::{study_figures, Figure, Sensitivity, StudyView};
+use sitstand::sensitivity::results::SavedSensitivity as Sensitivity;
+use sitstand_report::{study_figures, Figure, StudyView};
 
 fn figures(sensitivity: &Sensitivity) -> Vec<Figure> {
-    study_figures(&common::inputs(study(), sensitivity)).0
+    study_figures(study(), Some(sensitivity))
 }
 
 fn find<'a>(figs: &'a [Figure], prefix: &str) -> &'a Figure {
@@ -56,7 +57,7 @@ fn every_figure_of_the_issue_is_drawn() {
 fn fig5_has_one_point_per_feasible_movement_where_the_data_put_it() {
     let s = study();
     let figs = figures(&Sensitivity::default());
-    let view = StudyView::of(&s.study);
+    let view = StudyView::of(s);
     for (panel_no, prefix) in ["fig5a", "fig5b", "fig5c", "fig5d"].iter().enumerate() {
         let f = find(&figs, prefix);
         let doc = Document::parse(&f.svg).unwrap();
@@ -222,10 +223,7 @@ fn fig4_shows_three_joints_over_the_whole_movement() {
     let curves = with_class(&doc, "curve");
     assert_eq!(curves.len(), 9, "3 joints × angle, velocity, acceleration");
     for c in &curves {
-        assert_eq!(
-            attr(c, "data-count") as usize,
-            s.study.prepared.frames_per_movement
-        );
+        assert_eq!(attr(c, "data-count") as usize, s.frames_per_movement);
     }
     let ps = panels(&doc);
     assert_eq!(ps.len(), 3);
@@ -234,8 +232,8 @@ fn fig4_shows_three_joints_over_the_whole_movement() {
         assert!((p.x_max - s.scenario.movement.duration_s).abs() < 1e-9);
     }
     // The angle panel encloses the seat-off angles of the featured normal movement.
-    let view = StudyView::of(&s.study);
-    let k = view.featured(93.0).normal.unwrap();
+    let view = StudyView::of(s);
+    let k = s.featured.normal.as_ref().unwrap().movement;
     for a in view.movements[k].seat_off_deg {
         assert!(ps[0].1.encloses(0.0, a));
     }
@@ -245,7 +243,7 @@ fn fig4_shows_three_joints_over_the_whole_movement() {
 fn fig6_features_the_normal_minimum_and_maximum_movements() {
     let s = study();
     let figs = figures(&Sensitivity::default());
-    let first = s.study.objectives[0].objective;
+    let first = s.objectives[0];
     let text_of = |f: &Figure| -> String {
         let doc = Document::parse(&f.svg).unwrap();
         doc.descendants().filter_map(|n| n.text()).collect()
@@ -284,16 +282,13 @@ fn fig6_features_the_normal_minimum_and_maximum_movements() {
         let hjcf = with_class(&doc, "hjcf");
         assert_eq!(
             hjcf.len(),
-            s.study.objectives.len(),
+            s.objectives.len(),
             "one contact-force curve per objective"
         );
         let muscles = with_class(&doc, "muscle");
-        assert_eq!(muscles.len(), 4 * s.study.objectives.len());
+        assert_eq!(muscles.len(), 4 * s.objectives.len());
         for c in hjcf.iter().chain(&muscles) {
-            assert_eq!(
-                attr(c, "data-count") as usize,
-                s.study.prepared.frames_per_movement
-            );
+            assert_eq!(attr(c, "data-count") as usize, s.frames_per_movement);
         }
         // Every curve point lies inside its panel.
         for (node, p) in panels(&doc) {

@@ -8,11 +8,13 @@ use resvg::tiny_skia::Pixmap;
 use resvg::usvg::roxmltree::Document;
 use sitstand::body::BodyModel;
 use sitstand::config::Objective;
+use sitstand::muscle::table::MuscleTable;
+use sitstand::sensitivity::results::SavedSensitivity as Sensitivity;
 use sitstand::study::detail::movement_detail;
-use sitstand_report::{movement_files, study_files, OutputFile, Sensitivity};
+use sitstand_report::{movement_files, study_files, OutputFile};
 
 fn files(sensitivity: &Sensitivity) -> Vec<OutputFile> {
-    study_files(&common::inputs(study(), sensitivity)).expect("report renders")
+    study_files(study(), Some(sensitivity)).expect("report renders")
 }
 
 fn get<'a>(files: &'a [OutputFile], path: &str) -> &'a [u8] {
@@ -117,7 +119,7 @@ fn the_report_is_self_contained_and_complete() {
         .map(|m| html.find(m).unwrap_or_else(|| panic!("{m}")))
         .collect();
     assert!(pos.windows(2).all(|w| w[0] < w[1]), "sections in order");
-    for r in &s.rows {
+    for r in &s.comparison {
         assert!(
             html.contains(&format!("data-key=\"{}\"", r.key)),
             "row {}",
@@ -165,7 +167,14 @@ fn the_same_inputs_give_the_same_bytes() {
 fn a_movement_gets_its_own_figures() {
     let s = study();
     let body = BodyModel::from_scenario(&s.scenario);
-    let d = movement_detail(&s.scenario, &s.table, 14.0, 11.0, Objective::StressSquared).unwrap();
+    let d = movement_detail(
+        &s.scenario,
+        &MuscleTable::embedded_default(),
+        14.0,
+        11.0,
+        Objective::StressSquared,
+    )
+    .unwrap();
     let out = movement_files(&body, std::slice::from_ref(&d)).unwrap();
     let paths: Vec<&str> = out.iter().map(|f| f.path.as_str()).collect();
     assert_eq!(

@@ -18,6 +18,7 @@ pub mod body;
 pub mod config;
 pub mod contact;
 pub mod control;
+pub mod csv_format;
 pub mod dynamics;
 pub mod interop;
 pub mod joint;

@@ -165,8 +165,8 @@ fn feasibility_is_the_same_under_both_objectives_and_trials_are_prefix_stable() 
     assert_eq!(a.optimal_solutions, b.optimal_solutions);
     assert_eq!(a.solutions, 5 * p.movements() as u64);
     // The CSV of 3 trials is a prefix of that of 5 (after the header).
-    let csv5 = String::from_utf8(results::trials_csv(p, &five)).unwrap();
-    let csv3 = String::from_utf8(results::trials_csv(p, &three)).unwrap();
+    let csv5 = String::from_utf8(results::SensitivityResults::of(p, &five).trials_csv()).unwrap();
+    let csv3 = String::from_utf8(results::SensitivityResults::of(p, &three).trials_csv()).unwrap();
     assert!(csv5.starts_with(&csv3));
 }
 
@@ -175,4 +175,36 @@ fn a_cancelled_run_returns_nothing() {
     let p = prepared();
     let nominal = MuscleParameters::from_scenario(&p.scenario);
     assert!(sensitivity::run(p, &nominal, 5, &|_| {}, &AtomicBool::new(true)).is_err());
+}
+
+#[test]
+fn the_files_read_back_into_the_types_that_wrote_them() {
+    let p = prepared();
+    let nominal = MuscleParameters::from_scenario(&p.scenario);
+    let run = sensitivity::run(p, &nominal, 3, &|_| {}, &AtomicBool::new(false)).unwrap();
+    let r = results::SensitivityResults::of(p, &run);
+    let dir = tempfile::tempdir().unwrap();
+    let mut json = serde_json::to_vec_pretty(&r.summary).unwrap();
+    json.push(b'\n');
+    std::fs::write(dir.path().join(results::SENSITIVITY_JSON), json).unwrap();
+    std::fs::write(dir.path().join(results::UNCERTAINTY_CSV), r.movements_csv()).unwrap();
+    let back = results::SavedSensitivity::read(dir.path()).unwrap();
+    let want = results::SavedSensitivity::from(&r);
+    assert!(back.summary == want.summary, "sensitivity.json reads back");
+    let first_difference = back
+        .movements
+        .iter()
+        .zip(&want.movements)
+        .find(|(a, b)| a != b);
+    assert!(first_difference.is_none(), "{first_difference:?}");
+    assert_eq!(back.movements.len(), 2 * p.movements());
+    assert_eq!(
+        back.study_digest(),
+        Some(p.scenario.study_digest().as_str())
+    );
+    // An empty directory holds no results, which is not an error.
+    let empty = tempfile::tempdir().unwrap();
+    assert!(results::SavedSensitivity::read(empty.path())
+        .unwrap()
+        .is_empty());
 }

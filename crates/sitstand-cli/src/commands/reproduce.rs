@@ -3,9 +3,11 @@
 use std::path::Path;
 use std::time::Instant;
 
+use sitstand::control::Control;
 use sitstand::output::{body_json, movements_csv, muscles_json, OutputSet};
-use sitstand::study::compare::{compare, format_table};
-use sitstand::study::{NominalStudy, Summary};
+use sitstand::sensitivity::results::SavedSensitivity;
+use sitstand::study::compare::format_table;
+use sitstand::study::StudyResults;
 
 use crate::common::{commit, load_scenario, load_table, set_threads, Failure, Result};
 
@@ -14,61 +16,51 @@ pub fn run(config: Option<&Path>, out: &Path, threads: Option<usize>) -> Result<
     let table = load_table(&scenario)?;
     set_threads(threads)?;
     let started = Instant::now();
-    let study = NominalStudy::run(&scenario, &table);
+    let study = StudyResults::run(&scenario, &table, &Control::default())
+        .map_err(|_| Failure::Interrupted)?;
     let elapsed = started.elapsed();
-    let summary = Summary::of(&study);
-    let rows = compare(&summary);
+    let summary = &study.summary;
+    let rows = &study.comparison;
 
     let mut files = OutputSet::new();
-    files.add_json("summary.json", &summary);
+    files.add_json("summary.json", summary);
     files.add("movements.csv", movements_csv(&study));
-    files.add_json("comparison.json", &rows);
-    files.add_json("body.json", &body_json(&scenario, &study.prepared.body));
+    files.add_json("comparison.json", rows);
+    files.add_json("body.json", &body_json(&scenario, &study.body));
     files.add_json(
         "muscles.json",
         &muscles_json(
             &study.params,
-            &study.prepared.contact,
-            &study.table_name,
-            &study.table_digest,
+            &study.contact,
+            &study.muscle_table,
+            &study.muscle_table_digest,
         ),
     );
     files.add("scenario.toml", scenario.to_toml_string().into_bytes());
     // Figures and report.html; a sensitivity run's results already in `out` add its band.
-    let sensitivity = sitstand_report::Sensitivity::read(out).unwrap_or_else(|e| {
+    let sensitivity = SavedSensitivity::read(out).unwrap_or_else(|e| {
         eprintln!("warning: {e}; the figures show no sensitivity band");
-        sitstand_report::Sensitivity::default()
+        SavedSensitivity::default()
     });
-    let sensitivity_study = sensitivity
-        .json
-        .as_ref()
-        .and_then(|j| j.get("study_digest"))
-        .and_then(|d| d.as_str());
-    let sensitivity = match sensitivity_study {
+    let sensitivity = match sensitivity.study_digest() {
         Some(d) if d != scenario.study_digest() => {
             eprintln!(
                 "warning: the sensitivity results in '{}' belong to another study (different parameters); the figures show no sensitivity band",
                 out.display()
             );
-            sitstand_report::Sensitivity::default()
+            SavedSensitivity::default()
         }
         _ => sensitivity,
     };
-    let inputs = sitstand_report::StudyInputs {
-        scenario: &scenario,
-        table: &table,
-        study: &study,
-        summary: &summary,
-        comparison: &rows,
-        sensitivity: &sensitivity,
-    };
-    for f in sitstand_report::study_files(&inputs).map_err(|e| Failure::Runtime(e.to_string()))? {
+    for f in sitstand_report::study_files(&study, Some(&sensitivity))
+        .map_err(|e| Failure::Runtime(e.to_string()))?
+    {
         files.add(f.path, f.bytes);
     }
     commit(&files, out)?;
 
     println!("sitstand reproduce — Inai et al. 2018, paper vs sitstand\n");
-    print!("{}", format_table(&rows));
+    print!("{}", format_table(rows));
     for (key, o) in &summary.objectives {
         println!(
             "\n[{key}] {} of {} movements solvable; peak HJCF vs seat-off hip: {}",

@@ -52,14 +52,12 @@ pub fn run(o: Options) -> Result<()> {
     let run = outcome.map_err(|_| Failure::Interrupted)?;
     let elapsed = started.elapsed();
 
-    let summary = results::summary(&prepared, &run);
+    let res = results::SensitivityResults::of(&prepared, &run);
+    let summary = &res.summary;
     let mut files = OutputSet::new();
-    files.add_json("sensitivity.json", &summary);
-    files.add("trials.csv", results::trials_csv(&prepared, &run));
-    files.add(
-        "movements_uncertainty.csv",
-        results::movements_uncertainty_csv(&prepared, &run),
-    );
+    files.add_json("sensitivity.json", summary);
+    files.add("trials.csv", res.trials_csv());
+    files.add("movements_uncertainty.csv", res.movements_csv());
     if cancel.load(Ordering::SeqCst) {
         return Err(Failure::Interrupted);
     }

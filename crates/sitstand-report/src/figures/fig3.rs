@@ -1,7 +1,7 @@
 //! Fig. 3: the seat-off postures — every generated one, the adopted ones and the normal ones —
 //! (a) on the grid of hip position × trunk lean and (b) as overlaid stick figures.
 
-use sitstand::study::PreparedStudy;
+use sitstand::study::StudyResults;
 
 use super::{root_attrs, Figure};
 use crate::plot::{begin_panel, end_panel, legend_at, Labels, LegendEntry, Panel, Scale, Swatch};
@@ -14,25 +14,31 @@ type Set = (
     &'static str,
     &'static str,
     &'static str,
-    fn(&PreparedStudy, usize) -> bool,
+    fn(&StudyResults, &[Option<usize>], usize) -> bool,
 );
 
 const SETS: [Set; 3] = [
-    ("generated", "generated", GENERATED_FILL, |_, _| true),
-    ("adopted", "adopted", ADOPTED_FILL, |p, i| {
+    ("generated", "generated", GENERATED_FILL, |_, _, _| true),
+    ("adopted", "adopted", ADOPTED_FILL, |p, _, i| {
         p.postures[i].adopted()
     }),
-    ("normal", "normal (hip 93 ± 8°)", NORMAL_FILL, |p, i| {
-        sitstand::posture::is_normal(&p.scenario, &p.postures[i])
-    }),
+    (
+        "normal",
+        "normal (hip 93 ± 8°)",
+        NORMAL_FILL,
+        |p, of, i| of[i].is_some_and(|k| p.movements[k].normal),
+    ),
 ];
 
-fn members(p: &PreparedStudy, set: &Set) -> Vec<usize> {
-    (0..p.postures.len()).filter(|&i| (set.3)(p, i)).collect()
+fn members(p: &StudyResults, set: &Set) -> Vec<usize> {
+    let of = p.movement_of_posture();
+    (0..p.postures.len())
+        .filter(|&i| (set.3)(p, &of, i))
+        .collect()
 }
 
 /// Fig. 3a: one cell per posture on the hip-position × trunk-lean grid.
-pub fn grid(p: &PreparedStudy) -> Figure {
+pub fn grid(p: &StudyResults) -> Figure {
     let name = "fig3a_seat_off_grid";
     let g = &p.scenario.postures;
     let (w, h) = (730.0, 470.0);
@@ -111,7 +117,7 @@ fn ticks_between(lo: f64, hi: f64, step: f64) -> Vec<f64> {
 }
 
 /// Fig. 3b: the same three sets as overlaid stick figures, side by side.
-pub fn sticks(p: &PreparedStudy) -> Figure {
+pub fn sticks(p: &StudyResults) -> Figure {
     let name = "fig3b_seat_off_sticks";
     let sets: Vec<(&Set, Vec<Stick>)> = SETS
         .iter()

@@ -14,8 +14,8 @@ use super::{root_attrs, Figure};
 use crate::plot::{begin_panel, end_panel, legend, Corner, Labels, LegendEntry, Panel, Swatch};
 use crate::style::{objective_label, objective_style};
 use crate::svg::{datum, Svg};
-use crate::uncertainty::Sensitivity;
 use crate::view::{MovementRow, Peaks, StudyView};
+use sitstand::sensitivity::results::SavedSensitivity as Sensitivity;
 
 /// A least-squares line (as in `summary.json`).
 pub use sitstand::study::stats::LinearFit as Fit;
@@ -301,7 +301,7 @@ pub fn figures(view: &StudyView, summary: &Summary, sensitivity: &Sensitivity) -
             let caption = format!(
                 "{title}. One point per movement solved at every frame (feasible), per objective; \
                  lines are least-squares fits over those points.{}",
-                if i < 2 && !sensitivity.rows.is_empty() {
+                if i < 2 && !sensitivity.movements.is_empty() {
                     " Whiskers: 2.5–97.5 % range of the movement's peak contact force over the \
                      sensitivity run's parameter draws."
                 } else {

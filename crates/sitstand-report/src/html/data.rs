@@ -20,9 +20,9 @@ fn round(v: f64, decimals: i32) -> Value {
 
 /// The report's data object.
 pub fn report_data(inputs: &StudyInputs, view: &StudyView) -> Value {
-    let p = &inputs.study.prepared;
+    let p = inputs.results;
     let mass = p.body.mass_kg;
-    let curves = &inputs.study.curves;
+    let curves = &p.curves;
     let times = &curves.times_s;
     let profile = CosineProfile {
         duration_s: p.scenario.movement.duration_s,

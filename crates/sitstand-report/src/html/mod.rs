@@ -11,7 +11,7 @@ use std::fmt::Write;
 use crate::figures::Figure;
 use crate::svg::escape;
 use crate::view::StudyView;
-use crate::{FeaturedDetails, StudyInputs};
+use crate::StudyInputs;
 
 /// docs/deviations.md, embedded at build time.
 const DEVIATIONS_MD: &str = include_str!("../../../../docs/deviations.md");
@@ -57,8 +57,8 @@ fn without_title(md: &str) -> &str {
 }
 
 /// The whole page.
-pub fn report(inputs: &StudyInputs, figs: &[Figure], _details: &FeaturedDetails) -> String {
-    let view = StudyView::of(inputs.study);
+pub fn report(inputs: &StudyInputs, figs: &[Figure]) -> String {
+    let view = StudyView::of(inputs.results);
     let objectives: Vec<(String, String)> = view
         .objectives
         .iter()
@@ -71,14 +71,14 @@ pub fn report(inputs: &StudyInputs, figs: &[Figure], _details: &FeaturedDetails)
     let _ = writeln!(
         h,
         "<p class=\"lead\">Inai, Takabayashi, Edama &amp; Kubo (2018), <em>Effect of hip joint angle at seat-off on hip joint contact force during sit-to-stand movement</em>, BioMedical Engineering OnLine 17:177 — recomputed by {} {}.</p>",
-        inputs.summary.provenance.program, inputs.summary.provenance.version
+        inputs.results.summary.provenance.program, inputs.results.summary.provenance.version
     );
     h.push_str("<nav><a href=\"#comparison\">Paper vs sitstand</a><a href=\"#findings-section\">Findings</a><a href=\"#figures\">Figures</a><a href=\"#deviations\">Deviations</a><a href=\"#provenance\">Provenance</a></nav>\n</header>\n<main>\n");
 
     h.push_str("<section id=\"comparison\">\n<h2>Paper vs sitstand</h2>\n<h3>Counts</h3>\n");
     h.push_str(&tables::counts(inputs, &view));
     h.push_str("<h3>Table 2 and the Methods' numbers</h3>\n<p>Per leg, divided by body mass; statistics over the movements solved at every frame. \"Previous studies\" are the values the paper compares with, including the in-vivo measurements. The grey number is sitstand − paper.</p>\n");
-    h.push_str(&tables::comparison(inputs.comparison, &objectives));
+    h.push_str(&tables::comparison(&inputs.results.comparison, &objectives));
     h.push_str("</section>\n<section id=\"findings-section\">\n<h2>Findings</h2>\n");
     h.push_str(&tables::findings(inputs, &view));
     h.push_str("</section>\n");

@@ -4,6 +4,7 @@
 use std::fmt::Write;
 
 use sitstand::paper;
+use sitstand::sensitivity::results;
 use sitstand::study::compare::ComparisonRow;
 
 use crate::svg::escape;
@@ -92,7 +93,7 @@ pub fn comparison(rows: &[ComparisonRow], objectives: &[(String, String)]) -> St
 
 /// Counts of movements solvable per objective, beside the paper's sensitivity-run fractions.
 pub fn counts(inputs: &StudyInputs, view: &StudyView) -> String {
-    let s = inputs.summary;
+    let s = &inputs.results.summary;
     let mut h = String::from(
         "<table id=\"counts-table\" class=\"data\">\n<thead><tr><th>Count</th><th>Paper</th><th>sitstand</th><th>Note</th></tr></thead>\n<tbody>\n",
     );
@@ -144,8 +145,8 @@ pub fn counts(inputs: &StudyInputs, view: &StudyView) -> String {
 
 /// The paper's two findings and the in-vivo comparison, checked against this run.
 pub fn findings(inputs: &StudyInputs, view: &StudyView) -> String {
-    let s = inputs.summary;
-    let sc = &inputs.scenario.postures;
+    let s = &inputs.results.summary;
+    let sc = &inputs.results.scenario.postures;
     let (lo, hi) = (
         sc.normal_hip_flexion_centre_deg - sc.normal_hip_flexion_half_width_deg,
         sc.normal_hip_flexion_centre_deg + sc.normal_hip_flexion_half_width_deg,
@@ -161,19 +162,25 @@ pub fn findings(inputs: &StudyInputs, view: &StudyView) -> String {
             .and_then(|x| x.fit_peak_hjcf_vs_seat_off_hip)
         {
             f1_ok &= f.slope_n_per_kg_per_deg > 0.0;
-            let spread = inputs.sensitivity.slope_spread(*o);
-            let spread = if spread.is_empty() {
-                String::new()
-            } else {
-                format!(
-                    "; sensitivity run: {}",
-                    spread
+            let spread = inputs
+                .sensitivity
+                .slope_spread(*o)
+                .map_or(String::new(), |s| {
+                    format!(
+                        "; sensitivity run: {}",
+                        [
+                            ("min", s.min),
+                            ("p05", s.p05),
+                            ("median", s.median),
+                            ("p95", s.p95),
+                            ("max", s.max)
+                        ]
                         .iter()
                         .map(|(k, v)| format!("{k} {v:.3}"))
                         .collect::<Vec<_>>()
                         .join(", ")
-                )
-            };
+                    )
+                });
             f1.push(format!(
                 "{}: slope {:.3} N/kg per deg, R² = {:.3}, n = {}{spread}",
                 escape(&crate::style::objective_label(*o)),
@@ -254,16 +261,16 @@ pub fn findings(inputs: &StudyInputs, view: &StudyView) -> String {
 
 /// Provenance of the run.
 pub fn provenance(inputs: &StudyInputs) -> String {
-    let p = &inputs.summary.provenance;
+    let p = &inputs.results.summary.provenance;
     let sens = if inputs.sensitivity.is_empty() {
         "none in the output directory".to_string()
     } else {
         format!(
             "{} rows of {}{}",
-            inputs.sensitivity.rows.len(),
-            crate::uncertainty::UNCERTAINTY_CSV,
-            if inputs.sensitivity.json.is_some() {
-                format!(", {}", crate::uncertainty::SENSITIVITY_JSON)
+            inputs.sensitivity.movements.len(),
+            results::UNCERTAINTY_CSV,
+            if inputs.sensitivity.summary.is_some() {
+                format!(", {}", results::SENSITIVITY_JSON)
             } else {
                 String::new()
             }
@@ -298,7 +305,7 @@ pub fn provenance(inputs: &StudyInputs) -> String {
     let _ = writeln!(
         h,
         "<details><summary>scenario.toml (every parameter of this run)</summary><pre>{}</pre></details>",
-        escape(&inputs.scenario.to_toml_string())
+        escape(&inputs.results.scenario.to_toml_string())
     );
     h
 }

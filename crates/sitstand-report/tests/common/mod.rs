@@ -6,51 +6,23 @@ use std::sync::OnceLock;
 
 use resvg::usvg::roxmltree::{Document, Node};
 use sitstand::config::Scenario;
+use sitstand::control::Control;
 use sitstand::muscle::table::MuscleTable;
-use sitstand::study::compare::{compare, ComparisonRow};
-use sitstand::study::{NominalStudy, Summary};
-use sitstand_report::{Sensitivity, StudyInputs};
+use sitstand::sensitivity::results::SavedSensitivity;
+use sitstand::study::StudyResults;
 
-pub struct Study {
-    pub scenario: Scenario,
-    pub table: MuscleTable,
-    pub study: NominalStudy,
-    pub summary: Summary,
-    pub rows: Vec<ComparisonRow>,
-}
-
-pub fn study() -> &'static Study {
-    static S: OnceLock<Study> = OnceLock::new();
+pub fn study() -> &'static StudyResults {
+    static S: OnceLock<StudyResults> = OnceLock::new();
     S.get_or_init(|| {
         let scenario = Scenario::paper_default();
-        let table = sitstand::study::load_table(&scenario).expect("embedded table");
-        let study = NominalStudy::run(&scenario, &table);
-        let summary = Summary::of(&study);
-        let rows = compare(&summary);
-        Study {
-            scenario,
-            table,
-            study,
-            summary,
-            rows,
-        }
+        let table = MuscleTable::embedded_default();
+        StudyResults::run(&scenario, &table, &Control::default()).expect("not cancelled")
     })
 }
 
-pub fn inputs<'a>(s: &'a Study, sensitivity: &'a Sensitivity) -> StudyInputs<'a> {
-    StudyInputs {
-        scenario: &s.scenario,
-        table: &s.table,
-        study: &s.study,
-        summary: &s.summary,
-        comparison: &s.rows,
-        sensitivity,
-    }
-}
-
 /// The sensitivity fixture of tests/fixtures.
-pub fn sensitivity_fixture() -> Sensitivity {
-    Sensitivity::read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures"))
+pub fn sensitivity_fixture() -> SavedSensitivity {
+    SavedSensitivity::read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures"))
         .expect("fixture parses")
 }
 

@@ -104,23 +104,4 @@ impl OutputSet {
     }
 }
 
-/// Serialises rows with a header into CSV bytes.
-pub fn csv_bytes(header: &[String], rows: impl IntoIterator<Item = Vec<String>>) -> Vec<u8> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(header)
-        .expect("writing CSV to memory cannot fail");
-    for r in rows {
-        w.write_record(&r)
-            .expect("writing CSV to memory cannot fail");
-    }
-    w.into_inner().expect("writing CSV to memory cannot fail")
-}
-
-/// A float as written to CSV: shortest round-trip representation; empty for NaN.
-pub fn num(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v}")
-    } else {
-        String::new()
-    }
-}
+pub use crate::csv_format::{csv_bytes, num};

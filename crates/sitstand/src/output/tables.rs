@@ -11,12 +11,11 @@ use crate::muscle::{Muscle, MuscleParameters};
 use crate::optim::FrameStatus;
 use crate::study::detail::MovementDetail;
 use crate::study::summary::peak_hip_extensor_force_n;
-use crate::study::NominalStudy;
+use crate::study::StudyResults;
 
 /// `movements.csv`: one row per generated posture.
-pub fn movements_csv(study: &NominalStudy) -> Vec<u8> {
-    let p = &study.prepared;
-    let mass = p.body.mass_kg;
+pub fn movements_csv(study: &StudyResults) -> Vec<u8> {
+    let mass = study.body.mass_kg;
     let mut header: Vec<String> = [
         "hip_x_cm",
         "trunk_deg",
@@ -30,7 +29,7 @@ pub fn movements_csv(study: &NominalStudy) -> Vec<u8> {
     .map(String::from)
     .to_vec();
     for o in &study.objectives {
-        let k = o.objective.key();
+        let k = o.key();
         header.push(format!("feasible_{k}"));
         header.push(format!("peak_hjcf_{k}_n_per_kg"));
     }
@@ -41,7 +40,7 @@ pub fn movements_csv(study: &NominalStudy) -> Vec<u8> {
         header.push(format!("static_peak_{}_moment_nm_per_kg", j.moment_name()));
     }
     for o in &study.objectives {
-        let k = o.objective.key();
+        let k = o.key();
         header.push(format!("infeasible_frames_{k}"));
         header.push(format!("worst_joint_{k}"));
         header.push(format!("worst_shortfall_{k}_nm"));
@@ -50,12 +49,8 @@ pub fn movements_csv(study: &NominalStudy) -> Vec<u8> {
             header.push(format!("peak_force_{}_{k}_n_per_kg", m.key()));
         }
     }
-    // Adopted movement index of each posture.
-    let mut movement_of = vec![None; p.postures.len()];
-    for (k, &i) in p.adopted.iter().enumerate() {
-        movement_of[i] = Some(k);
-    }
-    let rows = p.postures.iter().map(|post| {
+    let movement_of = study.movement_of_posture();
+    let rows = study.postures.iter().map(|post| {
         let mut r = vec![num(post.hip_x_cm), num(post.trunk_deg)];
         for j in Joint::ALL {
             r.push(
@@ -65,12 +60,12 @@ pub fn movements_csv(study: &NominalStudy) -> Vec<u8> {
         }
         let k = movement_of[post.index];
         r.push(post.adopted().to_string());
-        r.push(k.is_some_and(|k| p.normal[k]).to_string());
+        r.push(k.is_some_and(|k| study.movements[k].normal).to_string());
         r.push(post.rejections.to_key_string());
-        for o in &study.objectives {
+        for o in 0..study.objectives.len() {
             match k {
                 Some(k) => {
-                    let out = &o.movements[k];
+                    let out = &study.movements[k].outcomes[o];
                     r.push(out.feasible.to_string());
                     r.push(if out.feasible {
                         num(out.peak_hjcf_n / mass)
@@ -84,20 +79,20 @@ pub fn movements_csv(study: &NominalStudy) -> Vec<u8> {
         for stat in [false, true] {
             for j in Joint::ALL {
                 r.push(k.map_or(String::new(), |k| {
-                    let peaks = p.peaks(k);
+                    let m = &study.movements[k];
                     let v = if stat {
-                        peaks.static_nm
+                        m.peak_static_moments_nm
                     } else {
-                        peaks.dynamic_nm
+                        m.peak_moments_nm
                     };
                     num(v[j.index()] / mass)
                 }));
             }
         }
-        for o in &study.objectives {
+        for o in 0..study.objectives.len() {
             match k {
                 Some(k) => {
-                    let out = &o.movements[k];
+                    let out = &study.movements[k].outcomes[o];
                     r.push(out.infeasible_frames.to_string());
                     r.push(
                         out.worst_shortfall

@@ -4,15 +4,18 @@
 pub mod compare;
 pub mod curves;
 pub mod detail;
+pub mod featured;
 pub mod headline;
 pub mod nominal;
 pub mod prepare;
+pub mod results;
 pub mod solve;
 pub mod stats;
 pub mod summary;
 
 pub use nominal::NominalStudy;
 pub use prepare::PreparedStudy;
+pub use results::StudyResults;
 pub use summary::Summary;
 
 use crate::config::Scenario;

@@ -1,10 +1,10 @@
 //! Descriptive statistics used by the summaries: mean and sample SD, least-squares lines,
 //! percentiles. All are computed in a fixed order, so results do not depend on thread count.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Mean and sample standard deviation (n − 1 in the denominator; 0 when n < 2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MeanSd {
     pub mean: f64,
     pub sd: f64,
@@ -31,7 +31,7 @@ impl MeanSd {
 
 /// Ordinary least-squares line y = intercept + slope · x, with the coefficient of determination
 /// R² = 1 − SS_res / SS_tot.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LinearFit {
     pub slope: f64,
     pub intercept: f64,
@@ -75,7 +75,7 @@ impl LinearFit {
 }
 
 /// The five-number summary used for sensitivity results.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Spread {
     pub min: f64,
     pub p05: f64,

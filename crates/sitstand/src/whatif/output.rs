@@ -3,7 +3,7 @@
 //! (the whole [`SweepResult`]).
 
 use super::sweep::{PointResult, SweepResult};
-use crate::output::{csv_bytes, num};
+use crate::csv_format::{csv_bytes, num};
 use crate::study::stats::Spread;
 
 const POINT_COLUMNS: [&str; 17] = [
