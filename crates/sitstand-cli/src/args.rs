@@ -1,8 +1,10 @@
-//! Command-line arguments (the raw layer; commands validate and convert them).
+//! Command-line arguments (the raw layer; the front door validates them). Arguments several
+//! commands share are one struct each, flattened into the commands that take them.
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use sitstand::api::Objective;
 
 /// Musculoskeletal simulation of the sit-to-stand movement (Inai et al. 2018, and beyond).
 #[derive(Debug, Parser)]
@@ -15,83 +17,17 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run the paper's whole study and compare with its numbers.
-    Reproduce {
-        /// Scenario file overriding any subset of the defaults (see `sitstand config`).
-        #[arg(long)]
-        config: Option<PathBuf>,
-        /// Output directory.
-        #[arg(long, default_value = "results")]
-        out: PathBuf,
-        /// Worker threads (default: one per core). Results do not depend on it.
-        #[arg(long)]
-        threads: Option<usize>,
-    },
+    Reproduce(ReproduceArgs),
     /// Compute one movement frame by frame.
-    Movement {
-        /// Hip joint position behind the ankle at seat-off, cm.
-        #[arg(long, allow_hyphen_values = true)]
-        hip_x_cm: f64,
-        /// Trunk lean from vertical at seat-off, degrees (forward positive).
-        #[arg(long, allow_hyphen_values = true)]
-        trunk_deg: f64,
-        #[arg(long)]
-        config: Option<PathBuf>,
-        #[arg(long, value_enum, default_value_t = ObjectiveArg::ActivationSquared)]
-        objective: ObjectiveArg,
-        #[arg(long)]
-        out: PathBuf,
-    },
+    Movement(MovementArgs),
     /// Sensitivity analysis: random parameter sets through the whole study, both objectives.
-    Sensitivity {
-        #[arg(long)]
-        config: Option<PathBuf>,
-        /// Number of random parameter sets (default: the scenario's, 10 as in the paper).
-        #[arg(long)]
-        trials: Option<u32>,
-        /// RNG seed (default: the scenario's).
-        #[arg(long)]
-        seed: Option<u64>,
-        #[arg(long)]
-        threads: Option<usize>,
-        #[arg(long, default_value = "results")]
-        out: PathBuf,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
-    },
+    Sensitivity(SensitivityArgs),
     /// Export one movement to OpenSim: model.osim (sitstand's body), motion.mot, inverse
     /// dynamics, muscle forces, hip contact force, and the motion on gait10dof18musc.
-    ExportOpensim {
-        /// Hip joint position behind the ankle at seat-off, cm.
-        #[arg(long, allow_hyphen_values = true)]
-        hip_x_cm: f64,
-        /// Trunk lean from vertical at seat-off, degrees (forward positive).
-        #[arg(long, allow_hyphen_values = true)]
-        trunk_deg: f64,
-        #[arg(long)]
-        config: Option<PathBuf>,
-        #[arg(long, value_enum, default_value_t = ObjectiveArg::ActivationSquared)]
-        objective: ObjectiveArg,
-        /// Frame spacing, s (default 0.001, replacing the scenario's: OpenSim's spline
-        /// differentiation needs fine sampling at the ends; see docs/opensim.md).
-        #[arg(long)]
-        time_step_s: Option<f64>,
-        #[arg(long)]
-        out: PathBuf,
-    },
+    ExportOpensim(ExportArgs),
     /// Analyse measured joint angles from an OpenSim motion (.mot) or storage (.sto) file:
     /// filter, differentiate, inverse dynamics, static optimisation, contact force.
-    Analyze {
-        /// The motion file (columns and filter: the scenario's `analyze` table).
-        #[arg(long)]
-        motion: PathBuf,
-        #[arg(long)]
-        config: Option<PathBuf>,
-        #[arg(long, value_enum, default_value_t = ObjectiveArg::ActivationSquared)]
-        objective: ObjectiveArg,
-        #[arg(long)]
-        out: PathBuf,
-    },
+    Analyze(AnalyzeArgs),
     /// What-if: the whole study repeated while one or two configuration values step through a
     /// range (writes sweep.csv, sweep.json and a figure per parameter).
     Sweep(SweepArgs),
@@ -106,12 +42,71 @@ pub enum Command {
     },
     /// Print the muscle table in use: groups, members, fit quality, moment arms.
     Muscles {
-        #[arg(long)]
-        config: Option<PathBuf>,
+        #[command(flatten)]
+        config: ConfigArg,
         /// Machine-readable output.
         #[arg(long)]
         json: bool,
     },
+}
+
+/// `--config FILE`.
+#[derive(Debug, Args)]
+pub struct ConfigArg {
+    /// Scenario file overriding any subset of the defaults (see `sitstand config`).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+}
+
+/// `--out DIR`, required.
+#[derive(Debug, Args)]
+pub struct OutArg {
+    /// Output directory (created if missing; files are written completely or not at all).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// `--out DIR`, `results` by default.
+#[derive(Debug, Args)]
+pub struct ResultsOutArg {
+    /// Output directory (created if missing; files are written completely or not at all).
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+}
+
+/// `--threads N`.
+#[derive(Debug, Args)]
+pub struct ThreadsArg {
+    /// Worker threads (default: one per core). Results do not depend on it.
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// `--hip-x-cm X --trunk-deg T`: a seat-off posture.
+#[derive(Debug, Args)]
+pub struct PostureArgs {
+    /// Hip joint position behind the ankle at seat-off, cm.
+    #[arg(long, allow_hyphen_values = true)]
+    pub hip_x_cm: f64,
+    /// Trunk lean from vertical at seat-off, degrees (forward positive).
+    #[arg(long, allow_hyphen_values = true)]
+    pub trunk_deg: f64,
+}
+
+/// `--objective J`.
+#[derive(Debug, Args)]
+pub struct ObjectiveArgs {
+    /// Static-optimisation objective.
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::ActivationSquared)]
+    pub objective: ObjectiveArg,
+}
+
+/// `--quiet`.
+#[derive(Debug, Args)]
+pub struct QuietArg {
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -122,17 +117,91 @@ pub enum ObjectiveArg {
     StressSquared,
 }
 
-impl From<ObjectiveArg> for sitstand::config::Objective {
+impl From<ObjectiveArg> for Objective {
     fn from(o: ObjectiveArg) -> Self {
         match o {
-            ObjectiveArg::ActivationSquared => sitstand::config::Objective::ActivationSquared,
-            ObjectiveArg::StressSquared => sitstand::config::Objective::StressSquared,
+            ObjectiveArg::ActivationSquared => Objective::ActivationSquared,
+            ObjectiveArg::StressSquared => Objective::StressSquared,
         }
     }
 }
 
+/// `sitstand reproduce`.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub out: ResultsOutArg,
+    #[command(flatten)]
+    pub threads: ThreadsArg,
+}
+
+/// `sitstand movement`.
+#[derive(Debug, Args)]
+pub struct MovementArgs {
+    #[command(flatten)]
+    pub posture: PostureArgs,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub objective: ObjectiveArgs,
+    #[command(flatten)]
+    pub out: OutArg,
+}
+
+/// `sitstand sensitivity`.
+#[derive(Debug, Args)]
+pub struct SensitivityArgs {
+    #[command(flatten)]
+    pub config: ConfigArg,
+    /// Number of random parameter sets (default: the scenario's, 10 as in the paper).
+    #[arg(long)]
+    pub trials: Option<u32>,
+    /// RNG seed (default: the scenario's).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    #[command(flatten)]
+    pub threads: ThreadsArg,
+    #[command(flatten)]
+    pub out: ResultsOutArg,
+    #[command(flatten)]
+    pub quiet: QuietArg,
+}
+
+/// `sitstand export-opensim`.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    #[command(flatten)]
+    pub posture: PostureArgs,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub objective: ObjectiveArgs,
+    /// Frame spacing, s (default 0.001, replacing the scenario's: OpenSim's spline
+    /// differentiation needs fine sampling at the ends; see docs/opensim.md).
+    #[arg(long)]
+    pub time_step_s: Option<f64>,
+    #[command(flatten)]
+    pub out: OutArg,
+}
+
+/// `sitstand analyze`.
+#[derive(Debug, Args)]
+pub struct AnalyzeArgs {
+    /// The motion file (columns and filter: the scenario's `analyze` table).
+    #[arg(long)]
+    pub motion: PathBuf,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub objective: ObjectiveArgs,
+    #[command(flatten)]
+    pub out: OutArg,
+}
+
 /// `sitstand sweep`.
-#[derive(Debug, clap::Args)]
+#[derive(Debug, Args)]
 pub struct SweepArgs {
     /// NAME=FROM:TO:STEP (or NAME=VALUE), NAME any numeric key of `sitstand config`, e.g.
     /// chair.seat_height_m=0.35:0.55:0.05, movement.duration_s=0.5:4:0.25,
@@ -143,23 +212,22 @@ pub struct SweepArgs {
     /// Random parameter sets per value (as in `sitstand sensitivity`), for intervals.
     #[arg(long)]
     pub trials: Option<u32>,
-    #[arg(long)]
-    pub config: Option<PathBuf>,
-    #[arg(long)]
-    pub out: PathBuf,
-    #[arg(long)]
-    pub threads: Option<usize>,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub out: OutArg,
+    #[command(flatten)]
+    pub threads: ThreadsArg,
     /// Keep chair.hip_above_seat_m constant when body.height_m changes (default: scale it with
     /// height, like every other body length).
     #[arg(long)]
     pub fixed_hip_offset: bool,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub quiet: QuietArg,
 }
 
 /// `sitstand advise`.
-#[derive(Debug, clap::Args)]
+#[derive(Debug, Args)]
 pub struct AdviseArgs {
     /// Body height, m (default: the scenario's, 1.74).
     #[arg(long)]
@@ -180,8 +248,8 @@ pub struct AdviseArgs {
     /// Random parameter sets for the interval of the peak force.
     #[arg(long)]
     pub trials: Option<u32>,
-    #[arg(long, value_enum, default_value_t = ObjectiveArg::ActivationSquared)]
-    pub objective: ObjectiveArg,
+    #[command(flatten)]
+    pub objective: ObjectiveArgs,
     /// Step of the fine search around the best grid movements: hip position, cm.
     #[arg(long, default_value_t = 0.25)]
     pub fine_step_cm: f64,
@@ -194,10 +262,10 @@ pub struct AdviseArgs {
     /// Keep chair.hip_above_seat_m constant when --height-m changes it (default: scale it).
     #[arg(long)]
     pub fixed_hip_offset: bool,
-    #[arg(long)]
-    pub config: Option<PathBuf>,
-    #[arg(long)]
-    pub out: PathBuf,
-    #[arg(long)]
-    pub threads: Option<usize>,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub out: OutArg,
+    #[command(flatten)]
+    pub threads: ThreadsArg,
 }

@@ -1,5 +1,6 @@
-//! What every command shares: loading the scenario and muscle table, thread setup, and failures
-//! with their exit codes (2 = bad input, 1 = run-time failure, 130 = interrupted).
+//! What every command shares: loading the scenario, thread setup, committing files, Ctrl-C and
+//! progress, and failures with their exit codes (2 = bad input, 1 = run-time failure,
+//! 130 = interrupted).
 
 use std::io::IsTerminal;
 use std::path::Path;
@@ -8,9 +9,8 @@ use std::sync::Arc;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use sitstand::config::Scenario;
-use sitstand::muscle::table::MuscleTable;
-use sitstand::output::OutputSet;
+use sitstand::api::{self, ErrorKind, OutputSet, Scenario};
+use sitstand_report::ReportError;
 
 /// Why a command failed.
 #[derive(Debug)]
@@ -39,23 +39,53 @@ impl Failure {
     }
 }
 
-pub type Result<T> = std::result::Result<T, Failure>;
-
-pub fn input(e: impl std::fmt::Display) -> Failure {
-    Failure::Input(e.to_string())
-}
-
-/// The scenario: the embedded default, overridden by `--config FILE` when given.
-pub fn load_scenario(config: Option<&Path>) -> Result<Scenario> {
-    match config {
-        Some(path) => Scenario::from_file(path).map_err(input),
-        None => Ok(Scenario::paper_default()),
+/// The command-line flag of a front-door request argument (`hip_x_cm` → `--hip-x-cm`).
+fn flag(argument: &str) -> String {
+    match argument {
+        "objectives" => "--objective".into(),
+        a => format!("--{}", a.replace('_', "-")),
     }
 }
 
-/// The muscle table the scenario names.
-pub fn load_table(scenario: &Scenario) -> Result<MuscleTable> {
-    sitstand::study::load_table(scenario).map_err(input)
+impl From<api::Error> for Failure {
+    fn from(e: api::Error) -> Failure {
+        let message = match &e {
+            api::Error::OutOfRange {
+                argument,
+                value,
+                allowed,
+            } => format!(
+                "{} {value} is out of range; allowed: {allowed}",
+                flag(argument)
+            ),
+            api::Error::Argument { argument, message } => {
+                format!("{}: {message}", flag(argument))
+            }
+            other => other.to_string(),
+        };
+        match e.kind() {
+            ErrorKind::Input => Failure::Input(message),
+            ErrorKind::Runtime => Failure::Runtime(message),
+            ErrorKind::Cancelled => Failure::Interrupted,
+        }
+    }
+}
+
+impl From<ReportError> for Failure {
+    fn from(e: ReportError) -> Failure {
+        match e {
+            // Values that cannot be written in OpenSim's format come from the input.
+            ReportError::Export(_) => Failure::Input(e.to_string()),
+            ReportError::Render(_) => Failure::Runtime(e.to_string()),
+        }
+    }
+}
+
+pub type Result<T> = std::result::Result<T, Failure>;
+
+/// The scenario: the embedded default, overridden by `--config FILE` when given.
+pub fn load_scenario(config: Option<&Path>) -> Result<Scenario> {
+    Ok(api::load_scenario(config)?)
 }
 
 /// Sets the worker-thread count (absent = rayon's default: one per core).
@@ -94,17 +124,35 @@ pub fn interrupt_flag() -> Arc<AtomicBool> {
     flag
 }
 
-/// A progress bar on standard error counting `what` (e.g. "trials") up to `len`; hidden with
-/// `quiet` or when standard error is not a terminal.
-pub fn progress_bar(what: &str, len: u64, quiet: bool) -> ProgressBar {
+/// Fails with [`Failure::Interrupted`] once Ctrl-C was pressed (checked again before committing,
+/// so an interrupt during the last step still writes nothing).
+pub fn check_interrupt(flag: &AtomicBool) -> Result<()> {
+    if flag.load(Ordering::SeqCst) {
+        Err(Failure::Interrupted)
+    } else {
+        Ok(())
+    }
+}
+
+/// A progress bar on standard error counting `what` (e.g. "trials"); hidden with `quiet` or when
+/// standard error is not a terminal. Its length follows the `total` the call reports.
+pub fn progress_bar(what: &str, quiet: bool) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
-    ProgressBar::new(len).with_style(
+    ProgressBar::new(0).with_style(
         ProgressStyle::with_template(&format!(
             "{{spinner}} {what} {{pos}}/{{len}} [{{bar:40}}] {{elapsed_precise}} eta {{eta}}"
         ))
         .expect("a valid progress template")
         .progress_chars("=> "),
     )
+}
+
+/// The progress callback of a front-door call that moves `bar`.
+pub fn bar_progress(bar: &ProgressBar) -> impl Fn(u64, u64) + Sync + '_ {
+    move |done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    }
 }

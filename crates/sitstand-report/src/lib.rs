@@ -16,6 +16,7 @@
 //! tests and the report's script read.
 
 pub mod figures;
+pub mod files;
 mod html;
 pub mod plot;
 pub mod png;
@@ -26,11 +27,8 @@ pub mod view;
 pub mod whatif;
 
 use rayon::prelude::*;
+use sitstand::api::{FeaturedMovement, MovementDetail, SavedSensitivity, StudyResults};
 use sitstand::body::BodyModel;
-use sitstand::sensitivity::results::SavedSensitivity;
-use sitstand::study::detail::MovementDetail;
-use sitstand::study::results::FeaturedMovement;
-use sitstand::study::StudyResults;
 
 pub use figures::Figure;
 pub use view::StudyView;
@@ -41,6 +39,9 @@ pub enum ReportError {
     /// A figure could not be rendered to PNG.
     #[error("cannot render a figure: {0}")]
     Render(String),
+    /// An OpenSim file could not be written.
+    #[error("cannot write an OpenSim file: {0}")]
+    Export(String),
 }
 
 /// One output file, relative to the output directory.

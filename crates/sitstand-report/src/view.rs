@@ -1,9 +1,8 @@
 //! What the figures and the report show of a nominal study, per adopted movement, in the units
 //! they are drawn in (degrees, N/kg, N·m/kg).
 
+use sitstand::api::{peak_hip_extensor_force_n, StudyResults};
 use sitstand::config::Objective;
-use sitstand::study::summary::peak_hip_extensor_force_n;
-use sitstand::study::StudyResults;
 
 /// Peak values of one movement under one objective (feasible movements only).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -11,10 +11,11 @@
 //! Advice figure: the advised seat-off posture over the typical normal one, with the seat, its
 //! front edge, the foot placement and the trunk lean marked.
 
+use sitstand::api::{
+    Advice, AdvisedMovement, MovementDetail, ObjectivePoint, PointResult, Spread, SweepResult,
+};
 use sitstand::body::BodyModel;
 use sitstand::joint::JointAngles;
-use sitstand::whatif::advise::{Advice, AdvisedMovement};
-use sitstand::whatif::sweep::{ObjectivePoint, PointResult, SweepResult};
 
 use crate::figures::{root_attrs, Figure};
 use crate::plot::{
@@ -147,7 +148,7 @@ fn nan(v: Option<f64>) -> f64 {
 /// The six quantities of a sweep figure, for one objective at one point.
 fn quantity(q: usize, p: &PointResult, o: &ObjectivePoint) -> (f64, Option<(f64, f64)>) {
     let i = o.intervals;
-    let band = |s: Option<sitstand::study::stats::Spread>| s.map(|s| (s.p05, s.p95));
+    let band = |s: Option<Spread>| s.map(|s| (s.p05, s.p95));
     match q {
         0 => (
             nan(o.normal_peak_hjcf_n_per_kg.map(|m| m.mean)),
@@ -541,8 +542,8 @@ pub fn advice_posture_figure(
 pub fn advice_figures(
     body: &BodyModel,
     advice: &Advice,
-    advised: Option<&sitstand::study::detail::MovementDetail>,
-    typical: Option<&sitstand::study::detail::MovementDetail>,
+    advised: Option<&MovementDetail>,
+    typical: Option<&MovementDetail>,
 ) -> Vec<Figure> {
     let (Some(m), Some(d)) = (advice.movement.as_ref(), advised) else {
         return Vec::new();

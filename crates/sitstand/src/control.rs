@@ -66,6 +66,15 @@ impl<'a> Control<'a> {
         }
     }
 
+    /// The same cancellation flag, without the progress callback (for a part of a larger call
+    /// that reports its own progress).
+    pub fn without_progress(&self) -> Control<'a> {
+        Control {
+            cancel: self.cancel,
+            progress: None,
+        }
+    }
+
     /// Whether cancellation was asked for.
     #[inline]
     pub fn is_cancelled(&self) -> bool {

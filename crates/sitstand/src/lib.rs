@@ -14,6 +14,7 @@
 //! Units are SI inside (m, kg, s, N, rad); degrees appear only at the edges (configuration,
 //! CSV headers, printed tables), and every such name says so (`hip_flexion_deg`).
 
+pub mod api;
 pub mod body;
 pub mod config;
 pub mod contact;

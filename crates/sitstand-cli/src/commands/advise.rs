@@ -1,14 +1,11 @@
 //! `sitstand advise`: the movement of least hip contact force for one person, in plain language.
 
-use sitstand::body::BodyModel;
-use sitstand::config::MAX_POSTURES;
-use sitstand::output::OutputSet;
-use sitstand::study::detail::movement_detail;
-use sitstand::whatif::search::Lattice;
-use sitstand::whatif::{advise, AdviceRequest, HipOffsetRule, StrengthGroup};
+use sitstand::api::{self, AdviceRequest, Control, HipOffsetRule, StrengthGroup};
 
 use crate::args::AdviseArgs;
-use crate::common::{commit, input, load_scenario, load_table, set_threads, Failure, Result};
+use crate::common::{
+    check_interrupt, commit, interrupt_flag, load_scenario, set_threads, Failure, Result,
+};
 
 /// Parses `GROUP=SCALE`.
 fn strength(spec: &str) -> Result<(StrengthGroup, f64)> {
@@ -33,22 +30,8 @@ fn strength(spec: &str) -> Result<(StrengthGroup, f64)> {
     Ok((group, scale))
 }
 
-fn fine_step(name: &str, v: f64, coarse: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 && v <= coarse {
-        Ok(v)
-    } else {
-        Err(Failure::Input(format!(
-            "{name} {v} is out of range; allowed: (0, {coarse}] (the scenario grid's step)"
-        )))
-    }
-}
-
 pub fn run(a: AdviseArgs) -> Result<()> {
-    let base = load_scenario(a.config.as_deref())?;
-    if let Some(n) = a.trials {
-        base.with_number("sensitivity.trials", n as f64)
-            .map_err(|e| Failure::Input(format!("--trials: {e}")))?;
-    }
+    let base = load_scenario(a.config.config.as_deref())?;
     let request = AdviceRequest {
         height_m: a.height_m,
         mass_kg: a.mass_kg,
@@ -59,18 +42,10 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             .iter()
             .map(|s| strength(s))
             .collect::<Result<Vec<_>>>()?,
-        objective: a.objective.into(),
+        objective: a.objective.objective.into(),
         trials: a.trials,
-        fine_step_cm: fine_step(
-            "--fine-step-cm",
-            a.fine_step_cm,
-            base.postures.hip_x_step_cm,
-        )?,
-        fine_step_deg: fine_step(
-            "--fine-step-deg",
-            a.fine_step_deg,
-            base.postures.trunk_step_deg,
-        )?,
+        fine_step_cm: a.fine_step_cm,
+        fine_step_deg: a.fine_step_deg,
         exhaustive: a.exhaustive,
         hip_offset: if a.fixed_hip_offset {
             HipOffsetRule::Fixed
@@ -78,46 +53,13 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             HipOffsetRule::ScaleWithHeight
         },
     };
-    let scenario = request.scenario(&base).map_err(input)?;
-    let fine = Lattice::spanning(
-        &scenario.postures,
-        request.fine_step_cm,
-        request.fine_step_deg,
-    );
-    if fine.len() > MAX_POSTURES {
-        return Err(Failure::Input(format!(
-            "--fine-step-cm/--fine-step-deg give {} postures; allowed: at most {MAX_POSTURES}",
-            fine.len()
-        )));
-    }
-    let table = load_table(&scenario)?;
-    set_threads(a.threads)?;
-
-    let advice = advise(&scenario, &table, &request);
-    let body = BodyModel::from_scenario(&scenario);
-    let detail = |m: Option<&sitstand::whatif::advise::AdvisedMovement>| {
-        m.and_then(|m| {
-            movement_detail(
-                &scenario,
-                &table,
-                m.hip_x_cm,
-                m.trunk_deg,
-                request.objective,
-            )
-        })
-    };
-    let advised = detail(advice.movement.as_ref());
-    let typical = detail(advice.typical_normal.as_ref());
-
-    let mut files = OutputSet::new();
-    files.add_json("advice.json", &advice);
-    let figures =
-        sitstand_report::whatif::advice_figures(&body, &advice, advised.as_ref(), typical.as_ref());
-    for f in sitstand_report::figure_files(&figures).map_err(|e| Failure::Runtime(e.to_string()))? {
-        files.add(f.path, f.bytes);
-    }
-    commit(&files, &a.out)?;
-    for line in &advice.summary {
+    set_threads(a.threads.threads)?;
+    let cancel = interrupt_flag();
+    let results = api::advise(&base, &request, &Control::default().with_cancel(&cancel))?;
+    let files = sitstand_report::files::advise(&results)?;
+    check_interrupt(&cancel)?;
+    commit(&files, &a.out.out)?;
+    for line in &results.advice.summary {
         println!("{line}");
     }
     Ok(())

@@ -6,7 +6,7 @@ use crate::common::{load_scenario, Result};
 
 pub fn run(config: Option<&Path>) -> Result<()> {
     match config {
-        None => print!("{}", sitstand::config::DEFAULT_TOML),
+        None => print!("{}", sitstand::api::DEFAULT_TOML),
         Some(path) => {
             let s = load_scenario(Some(path))?;
             println!(

@@ -2,12 +2,12 @@
 
 use std::path::Path;
 
-use crate::common::{load_scenario, load_table, Result};
+use sitstand::api;
+
+use crate::common::{load_scenario, Result};
 
 pub fn run(config: Option<&Path>, json: bool) -> Result<()> {
-    let scenario = load_scenario(config)?;
-    let table = load_table(&scenario)?;
-    let report = table.report();
+    let report = api::muscle_report(&load_scenario(config)?)?;
     if json {
         println!(
             "{}",

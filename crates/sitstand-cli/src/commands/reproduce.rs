@@ -1,64 +1,31 @@
 //! `sitstand reproduce`: the paper's whole study, compared with its numbers.
 
-use std::path::Path;
 use std::time::Instant;
 
-use sitstand::control::Control;
-use sitstand::output::{body_json, movements_csv, muscles_json, OutputSet};
-use sitstand::sensitivity::results::SavedSensitivity;
-use sitstand::study::compare::format_table;
-use sitstand::study::StudyResults;
+use sitstand::api::{self, format_table, Control};
 
-use crate::common::{commit, load_scenario, load_table, set_threads, Failure, Result};
+use crate::args::ReproduceArgs;
+use crate::common::{check_interrupt, commit, interrupt_flag, load_scenario, set_threads, Result};
 
-pub fn run(config: Option<&Path>, out: &Path, threads: Option<usize>) -> Result<()> {
-    let scenario = load_scenario(config)?;
-    let table = load_table(&scenario)?;
-    set_threads(threads)?;
+pub fn run(a: ReproduceArgs) -> Result<()> {
+    let out = &a.out.out;
+    let scenario = load_scenario(a.config.config.as_deref())?;
+    set_threads(a.threads.threads)?;
+    let cancel = interrupt_flag();
     let started = Instant::now();
-    let study = StudyResults::run(&scenario, &table, &Control::default())
-        .map_err(|_| Failure::Interrupted)?;
+    let study = api::run_study(&scenario, &Control::default().with_cancel(&cancel))?;
     let elapsed = started.elapsed();
-    let summary = &study.summary;
-    let rows = &study.comparison;
-
-    let mut files = OutputSet::new();
-    files.add_json("summary.json", summary);
-    files.add("movements.csv", movements_csv(&study));
-    files.add_json("comparison.json", rows);
-    files.add_json("body.json", &body_json(&scenario, &study.body));
-    files.add_json(
-        "muscles.json",
-        &muscles_json(
-            &study.params,
-            &study.contact,
-            &study.muscle_table,
-            &study.muscle_table_digest,
-        ),
-    );
-    files.add("scenario.toml", scenario.to_toml_string().into_bytes());
-    // Figures and report.html; a sensitivity run's results already in `out` add its band.
-    let sensitivity = SavedSensitivity::read(out).unwrap_or_else(|e| {
-        eprintln!("warning: {e}; the figures show no sensitivity band");
-        SavedSensitivity::default()
-    });
-    let sensitivity = match sensitivity.study_digest() {
-        Some(d) if d != scenario.study_digest() => {
-            eprintln!(
-                "warning: the sensitivity results in '{}' belong to another study (different parameters); the figures show no sensitivity band",
-                out.display()
-            );
-            SavedSensitivity::default()
-        }
-        _ => sensitivity,
-    };
-    for f in sitstand_report::study_files(&study, Some(&sensitivity))
-        .map_err(|e| Failure::Runtime(e.to_string()))?
-    {
-        files.add(f.path, f.bytes);
+    // A sensitivity run's results already in `out` add their band to the figures.
+    let found = api::saved_sensitivity_for(out, &scenario);
+    if let Some(w) = &found.warning {
+        eprintln!("warning: {w}");
     }
+    let files = sitstand_report::files::reproduce(&study, found.sensitivity.as_ref())?;
+    check_interrupt(&cancel)?;
     commit(&files, out)?;
 
+    let summary = &study.summary;
+    let rows = &study.comparison;
     println!("sitstand reproduce — Inai et al. 2018, paper vs sitstand\n");
     print!("{}", format_table(rows));
     for (key, o) in &summary.objectives {

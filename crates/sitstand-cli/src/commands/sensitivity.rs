@@ -1,68 +1,42 @@
 //! `sitstand sensitivity`: N random parameter sets through the whole study, both objectives.
 
-use std::path::Path;
-use std::sync::atomic::Ordering;
 use std::time::Instant;
 
-use sitstand::muscle::MuscleParameters;
-use sitstand::output::OutputSet;
-use sitstand::sensitivity::{self, results};
-use sitstand::study::PreparedStudy;
+use sitstand::api::{self, Control, SensitivityRequest, Spread};
 
+use crate::args::SensitivityArgs;
 use crate::common::{
-    commit, interrupt_flag, load_scenario, load_table, progress_bar, set_threads, Failure, Result,
+    bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
+    set_threads, Result,
 };
 
-pub struct Options<'a> {
-    pub config: Option<&'a Path>,
-    pub trials: Option<u32>,
-    pub seed: Option<u64>,
-    pub threads: Option<usize>,
-    pub out: &'a Path,
-    pub quiet: bool,
-}
-
-pub fn run(o: Options) -> Result<()> {
-    let mut scenario = load_scenario(o.config)?;
-    if let Some(n) = o.trials {
-        scenario = scenario
-            .with_number("sensitivity.trials", n as f64)
-            .map_err(|e| Failure::Input(format!("--trials: {e}")))?;
-    }
-    if let Some(seed) = o.seed {
-        scenario.sensitivity.seed = seed;
-    }
-    let table = load_table(&scenario)?;
-    set_threads(o.threads)?;
+pub fn run(a: SensitivityArgs) -> Result<()> {
+    let scenario = load_scenario(a.config.config.as_deref())?;
+    let request = SensitivityRequest {
+        trials: a.trials,
+        seed: a.seed,
+    };
+    set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
-
     let started = Instant::now();
-    let prepared = PreparedStudy::new(&scenario, &table);
-    let nominal = MuscleParameters::from_scenario(&scenario);
-    let trials = scenario.sensitivity.trials;
-    let bar = progress_bar("trials", trials as u64, o.quiet);
-    let outcome = sensitivity::run(
-        &prepared,
-        &nominal,
-        trials,
-        &|done| bar.set_position(done as u64),
-        &cancel,
+    let bar = progress_bar("trials", a.quiet.quiet);
+    let progress = bar_progress(&bar);
+    let outcome = api::run_sensitivity(
+        &scenario,
+        &request,
+        &Control::default()
+            .with_cancel(&cancel)
+            .with_progress(&progress),
     );
     bar.finish_and_clear();
-    let run = outcome.map_err(|_| Failure::Interrupted)?;
+    let results = outcome?;
     let elapsed = started.elapsed();
+    let files = sitstand_report::files::sensitivity(&results);
+    check_interrupt(&cancel)?;
+    commit(&files, &a.out.out)?;
 
-    let res = results::SensitivityResults::of(&prepared, &run);
-    let summary = &res.summary;
-    let mut files = OutputSet::new();
-    files.add_json("sensitivity.json", summary);
-    files.add("trials.csv", res.trials_csv());
-    files.add("movements_uncertainty.csv", res.movements_csv());
-    if cancel.load(Ordering::SeqCst) {
-        return Err(Failure::Interrupted);
-    }
-    commit(&files, o.out)?;
-
+    let summary = &results.summary;
+    let trials = summary.trials;
     println!(
         "sitstand sensitivity — {} trials (seed {}, {} perturbations, k: {})",
         trials,
@@ -71,7 +45,7 @@ pub fn run(o: Options) -> Result<()> {
         key(&summary.k_operation)
     );
     for (key, s) in &summary.objectives {
-        let spread = |x: &Option<sitstand::study::stats::Spread>| {
+        let spread = |x: &Option<Spread>| {
             x.map_or("–".into(), |s| {
                 format!("{:.3} [{:.3}, {:.3}]", s.median, s.p05, s.p95)
             })

@@ -1,64 +1,51 @@
 //! `sitstand sweep`: the whole study at each value of one or two configuration values.
 
-use std::sync::atomic::Ordering;
 use std::time::Instant;
 
-use sitstand::output::OutputSet;
-use sitstand::whatif::output::sweep_csv;
-use sitstand::whatif::sweep::{self, SweepPlan, SweepResult};
-use sitstand::whatif::HipOffsetRule;
+use sitstand::api::{self, Control, HipOffsetRule, Spread, SweepRequest, SweepResult};
 
 use crate::args::SweepArgs;
 use crate::common::{
-    commit, input, interrupt_flag, load_scenario, load_table, progress_bar, set_threads, Failure,
-    Result,
+    bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
+    set_threads, Result,
 };
 
 pub fn run(a: SweepArgs) -> Result<()> {
-    let base = load_scenario(a.config.as_deref())?;
-    if let Some(n) = a.trials {
-        base.with_number("sensitivity.trials", n as f64)
-            .map_err(|e| Failure::Input(format!("--trials: {e}")))?;
-    }
-    let rule = if a.fixed_hip_offset {
-        HipOffsetRule::Fixed
-    } else {
-        HipOffsetRule::ScaleWithHeight
+    let base = load_scenario(a.config.config.as_deref())?;
+    let request = SweepRequest {
+        parameters: a.params,
+        trials: a.trials,
+        hip_offset: if a.fixed_hip_offset {
+            HipOffsetRule::Fixed
+        } else {
+            HipOffsetRule::ScaleWithHeight
+        },
     };
-    let plan = SweepPlan::new(&base, &a.params, rule).map_err(input)?;
-    let table = load_table(&base)?;
-    set_threads(a.threads)?;
+    set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
-
-    let bar = progress_bar("points", plan.points.len() as u64, a.quiet);
+    let bar = progress_bar("points", a.quiet.quiet);
+    let progress = bar_progress(&bar);
     let started = Instant::now();
-    let outcome = sweep::run(
-        &plan,
-        &table,
-        a.trials,
-        &|done| bar.set_position(done as u64),
-        &cancel,
+    let outcome = api::run_sweep(
+        &base,
+        &request,
+        &Control::default()
+            .with_cancel(&cancel)
+            .with_progress(&progress),
     );
     bar.finish_and_clear();
-    let result = outcome.map_err(|_| Failure::Interrupted)?;
+    let result = outcome?;
     let elapsed = started.elapsed();
-
-    let mut files = OutputSet::new();
-    files.add("sweep.csv", sweep_csv(&result));
-    files.add_json("sweep.json", &result);
-    let figures = sitstand_report::whatif::sweep_figures(&result);
-    for f in sitstand_report::figure_files(&figures).map_err(|e| Failure::Runtime(e.to_string()))? {
-        files.add(f.path, f.bytes);
-    }
-    if cancel.load(Ordering::SeqCst) {
-        return Err(Failure::Interrupted);
-    }
-    commit(&files, &a.out)?;
+    let files = sitstand_report::files::sweep(&result)?;
+    check_interrupt(&cancel)?;
+    commit(&files, &a.out.out)?;
     print!("{}", table_text(&result));
     eprintln!(
         "{} points{} in {:.2} s",
         result.points.len(),
-        a.trials.map_or(String::new(), |n| format!(" × {n} trials")),
+        request
+            .trials
+            .map_or(String::new(), |n| format!(" × {n} trials")),
         elapsed.as_secs_f64()
     );
     Ok(())
@@ -101,7 +88,7 @@ fn table_text(r: &SweepResult) -> String {
             .collect::<Vec<_>>()
             .join(", ");
         for o in &p.objectives {
-            let band = |s: Option<sitstand::study::stats::Spread>| {
+            let band = |s: Option<Spread>| {
                 s.map_or(String::new(), |s| format!(" [{:.1}, {:.1}]", s.p05, s.p95))
             };
             let i = o.intervals;

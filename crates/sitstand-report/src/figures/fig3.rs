@@ -1,7 +1,7 @@
 //! Fig. 3: the seat-off postures — every generated one, the adopted ones and the normal ones —
 //! (a) on the grid of hip position × trunk lean and (b) as overlaid stick figures.
 
-use sitstand::study::StudyResults;
+use sitstand::api::StudyResults;
 
 use super::{root_attrs, Figure};
 use crate::plot::{begin_panel, end_panel, legend_at, Labels, LegendEntry, Panel, Scale, Swatch};

@@ -1,8 +1,8 @@
 //! Fig. 4: joint angles, angular velocities and accelerations of one movement (hip flexion, knee
 //! flexion, ankle dorsiflexion positive), from seat-off to standing.
 
+use sitstand::api::MovementDetail;
 use sitstand::joint::Joint;
-use sitstand::study::detail::MovementDetail;
 
 use super::{root_attrs, Figure};
 use crate::plot::{

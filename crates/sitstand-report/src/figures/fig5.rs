@@ -7,18 +7,18 @@
 //! 5b contact force vs extension moment (cited in the Discussion); the paper does not say which
 //! of c/d is which, so 5c is extensor force and 5d extension moment against seat-off hip angle.
 
+use sitstand::api::Summary;
 use sitstand::config::Objective;
-use sitstand::study::Summary;
 
 use super::{root_attrs, Figure};
 use crate::plot::{begin_panel, end_panel, legend, Corner, Labels, LegendEntry, Panel, Swatch};
 use crate::style::{objective_label, objective_style};
 use crate::svg::{datum, Svg};
 use crate::view::{MovementRow, Peaks, StudyView};
-use sitstand::sensitivity::results::SavedSensitivity as Sensitivity;
+use sitstand::api::SavedSensitivity as Sensitivity;
 
 /// A least-squares line (as in `summary.json`).
-pub use sitstand::study::stats::LinearFit as Fit;
+pub use sitstand::api::LinearFit as Fit;
 
 /// One objective's points of a scatter.
 #[derive(Debug, Clone, PartialEq)]

@@ -2,8 +2,8 @@
 //! time axis of the curves beneath), its hip contact force per objective, and the forces of the
 //! hip and knee extensors per objective.
 
+use sitstand::api::MovementDetail;
 use sitstand::body::BodyModel;
-use sitstand::study::detail::MovementDetail;
 
 use super::{root_attrs, Figure};
 use crate::plot::{

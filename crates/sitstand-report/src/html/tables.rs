@@ -3,9 +3,9 @@
 
 use std::fmt::Write;
 
+use sitstand::api::{ComparisonRow, SitstandValue};
 use sitstand::paper;
-use sitstand::sensitivity::results;
-use sitstand::study::compare::ComparisonRow;
+use sitstand::sensitivity::results::{SENSITIVITY_JSON, UNCERTAINTY_CSV};
 
 use crate::svg::escape;
 use crate::view::StudyView;
@@ -49,7 +49,7 @@ pub fn comparison(rows: &[ComparisonRow], objectives: &[(String, String)]) -> St
             escape(r.unit),
             fmt_value(Some(r.paper), r.paper_sd)
         );
-        let cell = |v: &sitstand::study::compare::SitstandValue| {
+        let cell = |v: &SitstandValue| {
             format!(
                 "{}{}",
                 fmt_value(v.value, v.sd),
@@ -268,9 +268,9 @@ pub fn provenance(inputs: &StudyInputs) -> String {
         format!(
             "{} rows of {}{}",
             inputs.sensitivity.movements.len(),
-            results::UNCERTAINTY_CSV,
+            UNCERTAINTY_CSV,
             if inputs.sensitivity.summary.is_some() {
-                format!(", {}", results::SENSITIVITY_JSON)
+                format!(", {}", SENSITIVITY_JSON)
             } else {
                 String::new()
             }

@@ -8,4 +8,4 @@ mod validate;
 pub use error::ConfigError;
 pub use load::DEFAULT_TOML;
 pub use scenario::*;
-pub use validate::{grid_count, MAX_FRAMES, MAX_POSTURES};
+pub use validate::{grid_count, validate, MAX_FRAMES, MAX_POSTURES};

@@ -5,7 +5,7 @@
 
 mod tables;
 
-pub use tables::{body_json, frames_csv, movements_csv, muscles_json};
+pub use tables::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};

@@ -122,6 +122,40 @@ pub fn movements_csv(study: &StudyResults) -> Vec<u8> {
     csv_bytes(&header, rows)
 }
 
+/// `movement.json`: one movement's posture, feasibility and peaks (`mass_kg` divides forces and
+/// moments). `source`, when given, is added under that key (where the movement came from, e.g. a
+/// measured motion and its filtering).
+pub fn movement_json(
+    d: &MovementDetail,
+    mass_kg: f64,
+    source: Option<serde_json::Value>,
+) -> serde_json::Value {
+    let mass = mass_kg;
+    let p = d.posture.as_ref();
+    let mut v = serde_json::json!({
+        "hip_x_cm": p.map(|p| p.hip_x_cm),
+        "trunk_deg": p.map(|p| p.trunk_deg),
+        "seat_off_angles_deg": p.and_then(|p| p.angles).map(|q| serde_json::json!({
+            "hip": q.hip().to_degrees(), "knee": q.knee().to_degrees(), "ankle": q.ankle().to_degrees()
+        })),
+        "adopted": p.map(|p| p.adopted()),
+        "reject_reason": p.map(|p| p.rejections.to_key_string()),
+        "normal": d.normal,
+        "objective": d.objective.key(),
+        "feasible": d.outcome.feasible,
+        "infeasible_frames": d.outcome.infeasible_frames,
+        "worst_shortfall": d.outcome.worst_shortfall,
+        "peak_hjcf_n_per_kg": d.outcome.feasible.then(|| d.outcome.peak_hjcf_n / mass),
+        "peak_hjcf_time_s": d.outcome.peak_hjcf_time_s,
+        "peak_moments_nm_per_kg": d.peak_moments_nm.map(|v| v / mass),
+        "peak_static_moments_nm_per_kg": d.peak_static_moments_nm.map(|v| v / mass),
+    });
+    if let (Some(s), Some(obj)) = (source, v.as_object_mut()) {
+        obj.insert("source".into(), s);
+    }
+    v
+}
+
 /// `frames.csv`: one row per frame of one movement.
 pub fn frames_csv(detail: &MovementDetail) -> Vec<u8> {
     let mut header: Vec<String> = vec!["time_s".into()];

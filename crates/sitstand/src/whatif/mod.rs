@@ -9,9 +9,10 @@
 //! - [`search`]: movements evaluated one by one without storing frames (allocation-free,
 //!   parallel, deterministic), the engine of [`advise()`] and of fine grids; [`refine`]: the
 //!   coarse-to-fine search; [`interval`]: one movement under random parameter sets;
-//!   [`explain`]: which constraint rules every movement out; [`summary`]: the plain-language
-//!   advice.
+//!   [`explain`]: which constraint rules every movement out; [`advice`]: the request and the
+//!   answer as data; [`summary`]: the plain-language advice ([`Advice::summary_lines`]).
 
+pub mod advice;
 pub mod advise;
 pub mod explain;
 pub mod interval;

@@ -1,6 +1,6 @@
 //! The plain-language summary of an [`Advice`]: what to do, what it costs, compared with what.
 
-use super::advise::{Advice, AdvisedMovement};
+use super::advice::{Advice, AdvisedMovement};
 
 fn force(n: f64, weight_n: f64) -> String {
     format!("{n:.0} N per hip ({:.2} body weights)", n / weight_n)
@@ -25,8 +25,15 @@ fn interval(m: &AdvisedMovement, weight_n: f64) -> Option<String> {
     })
 }
 
-/// The summary, one line per statement.
-pub fn lines(a: &Advice, weight_n: f64) -> Vec<String> {
+impl Advice {
+    /// The plain-language summary, one line per statement (`weight_n`: the person's body weight,
+    /// N, to state forces in body weights).
+    pub fn summary_lines(&self, weight_n: f64) -> Vec<String> {
+        lines(self, weight_n)
+    }
+}
+
+fn lines(a: &Advice, weight_n: f64) -> Vec<String> {
     let e = &a.effective;
     let mut out = vec![format!(
         "Sit-to-stand advice ({}): body {:.2} m, {:.1} kg; seat {:.2} m (hip {:.3} m above the floor at lift-off); hip flexion up to {}°; movement time {} s.",

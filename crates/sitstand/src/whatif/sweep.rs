@@ -15,13 +15,14 @@
 //! sets (trial `t` = the draw of trial `t` of `sitstand sensitivity`, the same draws at every
 //! point), giving the spread of each headline quantity.
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 use serde::Serialize;
 use thiserror::Error;
 
 use super::keys::{self, HipOffsetRule};
 use crate::config::{grid_count, ConfigError, Objective, Scenario};
+use crate::control::Control;
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
 use crate::sensitivity::run::TrialMetrics;
@@ -388,10 +389,10 @@ pub fn run_point(
     point: &PlannedPoint,
     table: &MuscleTable,
     trials: Option<u32>,
-    cancel: &AtomicBool,
+    control: &Control,
 ) -> Result<PointResult, Cancelled> {
     let s = &point.scenario;
-    let prepared = PreparedStudy::new(s, table);
+    let prepared = PreparedStudy::new_controlled(s, table, control)?;
     let mass = prepared.body.mass_kg;
     let nominal = MuscleParameters::from_scenario(s);
     let normal: Vec<usize> = (0..prepared.movements())
@@ -401,11 +402,14 @@ pub fn run_point(
     // objectives in one pass.
     let run = match trials {
         None => None,
-        Some(n) => Some(sensitivity::run(&prepared, &nominal, n, &|_| {}, cancel)?),
+        Some(n) => Some(sensitivity::run::run_controlled(
+            &prepared,
+            &nominal,
+            n,
+            &control.without_progress(),
+        )?),
     };
-    if cancel.load(Ordering::Relaxed) {
-        return Err(Cancelled);
-    }
+    control.check()?;
     let set =
         ObjectiveSet::of(&s.optimisation).expect("validated scenarios list each objective once");
     let solved = solve_all(&prepared, &nominal, set, Stop::AtFirstFailure);
@@ -455,10 +459,29 @@ pub fn run(
     progress: &(dyn Fn(usize) + Sync),
     cancel: &AtomicBool,
 ) -> Result<SweepResult, Cancelled> {
+    let report = |done: u64, _total: u64| progress(done as usize);
+    run_controlled(
+        plan,
+        table,
+        trials,
+        &Control::default()
+            .with_cancel(cancel)
+            .with_progress(&report),
+    )
+}
+
+/// [`run`] under run control: progress counts points.
+pub fn run_controlled(
+    plan: &SweepPlan,
+    table: &MuscleTable,
+    trials: Option<u32>,
+    control: &Control,
+) -> Result<SweepResult, Cancelled> {
     let mut points = Vec::with_capacity(plan.points.len());
     for (i, p) in plan.points.iter().enumerate() {
-        points.push(run_point(p, table, trials, cancel)?);
-        progress(i + 1);
+        control.check()?;
+        points.push(run_point(p, table, trials, control)?);
+        control.report(i as u64 + 1, plan.points.len() as u64);
     }
     Ok(SweepResult {
         parameters: plan.parameters.clone(),

@@ -1,0 +1,136 @@
+//! The complete set of output files of each command, built from its typed results by one function
+//! per command — so the command line, the Python package and the web server write the same bytes.
+//! A shell calls the front door (`sitstand::api`), passes the results here, and commits the set
+//! ([`OutputSet::commit`]: every file complete or none).
+
+use sitstand::api::{
+    AdviceResults, MotionAnalysis, MovementResults, OpenSimExport, OutputSet, SavedSensitivity,
+    SensitivityResults, StudyResults, SweepResult,
+};
+use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
+use sitstand::sensitivity::results::{SENSITIVITY_JSON, TRIALS_CSV, UNCERTAINTY_CSV};
+
+use crate::{figure_files, movement_files, study_files, OutputFile, ReportError};
+
+fn add_all(files: &mut OutputSet, more: Vec<OutputFile>) {
+    for f in more {
+        files.add(f.path, f.bytes);
+    }
+}
+
+/// `sitstand reproduce`: `summary.json`, `movements.csv`, `comparison.json`, `body.json`,
+/// `muscles.json`, `scenario.toml`, the figures (SVG and PNG) and `report.html`; `sensitivity`,
+/// a sensitivity run of the same study, adds its intervals to Figs 5a–b and the report.
+pub fn reproduce(
+    results: &StudyResults,
+    sensitivity: Option<&SavedSensitivity>,
+) -> Result<OutputSet, ReportError> {
+    let mut files = OutputSet::new();
+    files.add_json("summary.json", &results.summary);
+    files.add("movements.csv", movements_csv(results));
+    files.add_json("comparison.json", &results.comparison);
+    files.add_json("body.json", &body_json(&results.scenario, &results.body));
+    files.add_json(
+        "muscles.json",
+        &muscles_json(
+            &results.params,
+            &results.contact,
+            &results.muscle_table,
+            &results.muscle_table_digest,
+        ),
+    );
+    files.add(
+        "scenario.toml",
+        results.scenario.to_toml_string().into_bytes(),
+    );
+    add_all(&mut files, study_files(results, sensitivity)?);
+    Ok(files)
+}
+
+fn one_movement(
+    m: &MovementResults,
+    source: Option<serde_json::Value>,
+) -> Result<OutputSet, ReportError> {
+    let detail = m.first();
+    let mut files = OutputSet::new();
+    files.add("frames.csv", frames_csv(detail));
+    files.add_json("body.json", &body_json(&m.scenario, &m.body));
+    files.add_json(
+        "muscles.json",
+        &muscles_json(
+            &m.params,
+            &m.contact,
+            &m.muscle_table,
+            &m.muscle_table_digest,
+        ),
+    );
+    files.add_json(
+        "movement.json",
+        &movement_json(detail, m.body.mass_kg, source),
+    );
+    add_all(
+        &mut files,
+        movement_files(&m.body, std::slice::from_ref(detail))?,
+    );
+    Ok(files)
+}
+
+/// `sitstand movement`: `frames.csv`, `body.json`, `muscles.json`, `movement.json` and the
+/// movement's figures (Figs 4 and 6), for the first requested objective.
+pub fn movement(results: &MovementResults) -> Result<OutputSet, ReportError> {
+    one_movement(results, None)
+}
+
+/// `sitstand analyze`: what [`movement`] writes, `movement.json` also saying where the motion came
+/// from and how it was filtered.
+pub fn analyze(results: &MotionAnalysis) -> Result<OutputSet, ReportError> {
+    let source = serde_json::to_value(&results.source).expect("the motion source serialises");
+    one_movement(&results.movement, Some(source))
+}
+
+/// `sitstand sensitivity`: `sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`.
+pub fn sensitivity(results: &SensitivityResults) -> OutputSet {
+    let mut files = OutputSet::new();
+    files.add_json(SENSITIVITY_JSON, &results.summary);
+    files.add(TRIALS_CSV, results.trials_csv());
+    files.add(UNCERTAINTY_CSV, results.movements_csv());
+    files
+}
+
+/// `sitstand sweep`: `sweep.csv`, `sweep.json` and a figure per swept parameter.
+pub fn sweep(results: &SweepResult) -> Result<OutputSet, ReportError> {
+    let mut files = OutputSet::new();
+    files.add("sweep.csv", sitstand::whatif::output::sweep_csv(results));
+    files.add_json("sweep.json", results);
+    add_all(
+        &mut files,
+        figure_files(&crate::whatif::sweep_figures(results))?,
+    );
+    Ok(files)
+}
+
+/// `sitstand advise`: `advice.json` and the advice figures.
+pub fn advise(results: &AdviceResults) -> Result<OutputSet, ReportError> {
+    let mut files = OutputSet::new();
+    files.add_json("advice.json", &results.advice);
+    let figures = crate::whatif::advice_figures(
+        &results.body,
+        &results.advice,
+        results.advised.as_ref(),
+        results.typical.as_ref(),
+    );
+    add_all(&mut files, figure_files(&figures)?);
+    Ok(files)
+}
+
+/// `sitstand export-opensim`: `model.osim` (sitstand's body), `motion.mot`,
+/// `inverse_dynamics.sto`, `muscle_forces.sto`, `hip_contact_force.sto` and
+/// `motion_gait10dof18musc.mot`.
+pub fn export_opensim(results: &OpenSimExport) -> Result<OutputSet, ReportError> {
+    sitstand::interop::export::opensim_files(
+        &results.movement.body,
+        results.movement.first(),
+        &results.description,
+    )
+    .map_err(|e| ReportError::Export(e.to_string()))
+}

@@ -1,0 +1,123 @@
+//! `advise`: the movement of least hip contact force for one person.
+
+use serde::Serialize;
+
+use super::{inputs, with_trials, Error};
+use crate::body::BodyModel;
+use crate::config::{Scenario, MAX_POSTURES};
+use crate::control::Control;
+use crate::study::detail::{movement_detail, MovementDetail};
+use crate::whatif::advise::{advise_controlled, Advice, AdviceRequest};
+use crate::whatif::search::Lattice;
+
+/// The advice and the two movements it compares, frame by frame.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AdviceResults {
+    /// `advice.json`.
+    pub advice: Advice,
+    /// The person's scenario (the base scenario with the request applied).
+    pub scenario: Scenario,
+    pub body: BodyModel,
+    /// The advised movement, when one qualifies.
+    pub advised: Option<MovementDetail>,
+    /// The typical normal movement it is compared with.
+    pub typical: Option<MovementDetail>,
+}
+
+fn fine_step(argument: &'static str, v: f64, coarse: f64) -> Result<f64, Error> {
+    if v.is_finite() && v > 0.0 && v <= coarse {
+        Ok(v)
+    } else {
+        Err(Error::OutOfRange {
+            argument,
+            value: v.to_string(),
+            allowed: format!("(0, {coarse}] (the scenario grid's step)"),
+        })
+    }
+}
+
+/// Searches the movement space of the paper (seat-off hip position × trunk lean, cosine joint
+/// trajectories) for the movement of least peak hip contact force that one person can perform:
+/// reachable, within the seat-off joint windows and their hip-flexion limit, balanced, and within
+/// their (scaled) strength at every frame. `base` is the scenario the request's body, seat and
+/// strength values replace. Progress counts the search's stages; cancellation is checked between
+/// them.
+///
+/// ```
+/// use sitstand::api::{self, AdviceRequest, Control, Scenario, StrengthGroup};
+///
+/// let base = Scenario::from_overrides_str(
+///     "[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n",
+///     "example",
+/// )?;
+/// let request = AdviceRequest {
+///     seat_height_m: Some(0.45),
+///     strength: vec![(StrengthGroup::HipExtensors, 0.8)],
+///     fine_step_cm: 1.0,
+///     fine_step_deg: 1.0,
+///     ..AdviceRequest::default()
+/// };
+/// let r = api::advise(&base, &request, &Control::default())?;
+/// let m = r.advice.movement.as_ref().expect("a movement qualifies");
+/// assert!(m.qualifies && m.peak_hjcf_body_weights.unwrap() > 1.0);
+/// assert!(r.advice.summary[1].starts_with("Feet:"));
+/// assert_eq!(r.advised.as_ref().unwrap().frames.len(), 156);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn advise(
+    base: &Scenario,
+    request: &AdviceRequest,
+    control: &Control,
+) -> Result<AdviceResults, Error> {
+    if let Some(n) = request.trials {
+        with_trials(base, n)?;
+    }
+    fine_step(
+        "fine_step_cm",
+        request.fine_step_cm,
+        base.postures.hip_x_step_cm,
+    )?;
+    fine_step(
+        "fine_step_deg",
+        request.fine_step_deg,
+        base.postures.trunk_step_deg,
+    )?;
+    let scenario = request.scenario(base)?;
+    let fine = Lattice::spanning(
+        &scenario.postures,
+        request.fine_step_cm,
+        request.fine_step_deg,
+    );
+    if fine.len() > MAX_POSTURES {
+        return Err(Error::Argument {
+            argument: "fine_step_cm",
+            message: format!(
+                "with the fine trunk step it gives {} postures; allowed: at most {MAX_POSTURES}",
+                fine.len()
+            ),
+        });
+    }
+    let table = inputs(&scenario)?;
+    let advice = advise_controlled(&scenario, &table, request, control)?;
+    let detail = |m: Option<&crate::whatif::advise::AdvisedMovement>| {
+        m.and_then(|m| {
+            movement_detail(
+                &scenario,
+                &table,
+                m.hip_x_cm,
+                m.trunk_deg,
+                request.objective,
+            )
+        })
+    };
+    let advised = detail(advice.movement.as_ref());
+    let typical = detail(advice.typical_normal.as_ref());
+    control.check()?;
+    Ok(AdviceResults {
+        body: BodyModel::from_scenario(&scenario),
+        advice,
+        scenario,
+        advised,
+        typical,
+    })
+}

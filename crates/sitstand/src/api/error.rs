@@ -1,0 +1,97 @@
+//! The one error type of the front door.
+
+use crate::config::ConfigError;
+use crate::control::Cancelled;
+use crate::muscle::table::MuscleTableError;
+use crate::whatif::sweep::SweepError;
+
+/// What kind of failure an [`Error`] is: what the CLI's exit code (2, 1, 130), the Python
+/// package's exception (`ValueError`, `RuntimeError`, `KeyboardInterrupt`) and the web server's
+/// status (4xx, 500, 503/504) follow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// The input is wrong: a configuration value, an argument, a file. Nothing was computed.
+    Input,
+    /// Something failed while running.
+    Runtime,
+    /// The run was cancelled through its [`crate::control::Control`].
+    Cancelled,
+}
+
+/// Why a front-door call failed. Every input error names what is wrong and what is allowed.
+///
+/// ```
+/// use sitstand::api::{self, Error, ErrorKind, MovementRequest, Scenario};
+///
+/// let e = api::run_movement(
+///     &Scenario::paper_default(),
+///     &MovementRequest::new(500.0, 11.0),
+/// )
+/// .unwrap_err();
+/// assert_eq!(e.kind(), ErrorKind::Input);
+/// assert_eq!(e.to_string(), "hip_x_cm 500 is out of range; allowed: [-100, 200]");
+/// assert!(matches!(e, Error::OutOfRange { argument: "hip_x_cm", .. }));
+/// ```
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The scenario (a configuration file or value) is not valid.
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    /// The scenario's muscle table cannot be read or is not valid.
+    #[error(transparent)]
+    MuscleTable(#[from] MuscleTableError),
+    /// A request argument (named as the request field, e.g. `hip_x_cm`) is out of range.
+    #[error("{argument} {value} is out of range; allowed: {allowed}")]
+    OutOfRange {
+        argument: &'static str,
+        value: String,
+        allowed: String,
+    },
+    /// A request argument is not valid for another reason.
+    #[error("{argument}: {message}")]
+    Argument {
+        argument: &'static str,
+        message: String,
+    },
+    /// A sweep's parameter specifications are not valid.
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
+    /// The leg cannot reach the requested seat-off hip position.
+    #[error(
+        "the leg cannot reach a hip {hip_x_cm} cm behind the ankle at {hip_height_m:.3} m height"
+    )]
+    Unreachable { hip_x_cm: f64, hip_height_m: f64 },
+    /// A motion file cannot be read or analysed (`file` as the caller named it).
+    #[error("motion file '{file}', {message}")]
+    Motion { file: String, message: String },
+    /// A failure while running.
+    #[error("{0}")]
+    Runtime(String),
+    /// Cancelled before it finished; nothing was produced.
+    #[error("cancelled before it finished")]
+    Cancelled,
+}
+
+impl From<Cancelled> for Error {
+    fn from(_: Cancelled) -> Self {
+        Error::Cancelled
+    }
+}
+
+impl Error {
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Error::Runtime(_) => ErrorKind::Runtime,
+            Error::Cancelled => ErrorKind::Cancelled,
+            _ => ErrorKind::Input,
+        }
+    }
+
+    /// The request argument the error is about, if any (e.g. `"trials"`).
+    pub fn argument(&self) -> Option<&'static str> {
+        match self {
+            Error::OutOfRange { argument, .. } | Error::Argument { argument, .. } => Some(argument),
+            _ => None,
+        }
+    }
+}

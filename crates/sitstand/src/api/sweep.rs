@@ -1,0 +1,75 @@
+//! `run_sweep`: the whole study at each value of one or two configuration values.
+
+use serde::Serialize;
+
+use super::{inputs, with_trials, Error};
+use crate::config::Scenario;
+use crate::control::Control;
+use crate::whatif::sweep::{self, SweepPlan, SweepResult};
+use crate::whatif::HipOffsetRule;
+
+/// What to sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepRequest {
+    /// One or two `NAME=FROM:TO:STEP` (or `NAME=VALUE`), `NAME` any numeric configuration key,
+    /// e.g. `chair.seat_height_m=0.35:0.55:0.05`; two give a grid (the first outermost).
+    pub parameters: Vec<String>,
+    /// Random parameter sets per point (as in the sensitivity analysis), for intervals.
+    pub trials: Option<u32>,
+    /// How `chair.hip_above_seat_m` follows `body.height_m`.
+    pub hip_offset: HipOffsetRule,
+}
+
+impl SweepRequest {
+    /// A sweep of `parameters` without trials, the hip offset scaling with height.
+    pub fn new(parameters: &[&str]) -> SweepRequest {
+        SweepRequest {
+            parameters: parameters.iter().map(|s| s.to_string()).collect(),
+            trials: None,
+            hip_offset: HipOffsetRule::ScaleWithHeight,
+        }
+    }
+}
+
+/// The whole study at each point of the sweep (every point's scenario is built and validated
+/// before anything runs), summarised by the paper's headline quantities, with intervals over
+/// random parameter sets when `trials` is given. Progress counts points; cancellation is checked
+/// between points and inside each point's trials.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// let base = Scenario::from_overrides_str(
+///     "[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n",
+///     "example",
+/// )?;
+/// let r = api::run_sweep(
+///     &base,
+///     &SweepRequest::new(&["chair.seat_height_m=0.40:0.50:0.05"]),
+///     &Control::default(),
+/// )?;
+/// assert_eq!(r.points.len(), 3);
+/// assert_eq!(r.points[2].seat_height_m, 0.5);
+/// // A key that is not a configuration value is an input error naming it.
+/// let e = api::run_sweep(&base, &SweepRequest::new(&["chair.height=1:2:1"]), &Control::default())
+///     .unwrap_err();
+/// assert!(e.to_string().contains("chair.height"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn run_sweep(
+    scenario: &Scenario,
+    request: &SweepRequest,
+    control: &Control,
+) -> Result<SweepResult, Error> {
+    if let Some(n) = request.trials {
+        with_trials(scenario, n)?;
+    }
+    let plan = SweepPlan::new(scenario, &request.parameters, request.hip_offset)?;
+    let table = inputs(scenario)?;
+    Ok(sweep::run_controlled(
+        &plan,
+        &table,
+        request.trials,
+        control,
+    )?)
+}
