@@ -104,7 +104,7 @@ pub fn sweep(results: &SweepResult) -> Result<OutputSet, ReportError> {
     files.add_json("sweep.json", results);
     add_all(
         &mut files,
-        figure_files(&crate::whatif::sweep_figures(results))?,
+        figure_files(&crate::figures::sweep::sweep_figures(results))?,
     );
     Ok(files)
 }
@@ -113,7 +113,7 @@ pub fn sweep(results: &SweepResult) -> Result<OutputSet, ReportError> {
 pub fn advise(results: &AdviceResults) -> Result<OutputSet, ReportError> {
     let mut files = OutputSet::new();
     files.add_json("advice.json", &results.advice);
-    let figures = crate::whatif::advice_figures(
+    let figures = crate::figures::advice::advice_figures(
         &results.body,
         &results.advice,
         results.advised.as_ref(),

@@ -2,13 +2,15 @@
 //!
 //! Figures and the self-contained HTML report of a sitstand study. The science lives in the
 //! `sitstand` library, which knows nothing of this crate; this crate is a pure function of the
-//! library's typed results ([`sitstand::study::StudyResults`], a sensitivity run's
-//! [`sitstand::sensitivity::results::SavedSensitivity`], …): it solves nothing.
+//! library's typed results ([`sitstand::api::StudyResults`], a sensitivity run's
+//! [`sitstand::api::SavedSensitivity`], …): it solves nothing (a test checks what it imports).
 //!
-//! - [`study_files`]: what `sitstand reproduce` adds under its output directory —
-//!   `figures/fig3a…fig6c.{svg,png}` and `report.html`.
-//! - [`movement_files`]: what `sitstand movement` adds — the per-movement figures (Figs 4 and 6)
-//!   of that one movement.
+//! - [`files`]: the complete file set of each command (`files::reproduce`, `files::movement`,
+//!   `files::sensitivity`, `files::sweep`, `files::advise`, `files::export_opensim`,
+//!   `files::analyze`), so that every shell over the library writes the same bytes.
+//! - [`study_figures`], [`report_html`], [`study_files`]: the study's figures and `report.html`;
+//!   [`movement_files`]: the per-movement figures (Figs 4 and 6) of one movement; [`figures`]:
+//!   one module per figure family.
 //!
 //! Figures are drawn as SVG by this crate's own small plotting kit ([`svg`], [`plot`], [`style`])
 //! and rendered to PNG by resvg with an embedded DejaVu Sans, so the same inputs give the same
@@ -24,7 +26,6 @@ pub mod stick;
 pub mod style;
 pub mod svg;
 pub mod view;
-pub mod whatif;
 
 use rayon::prelude::*;
 use sitstand::api::{FeaturedMovement, MovementDetail, SavedSensitivity, StudyResults};

@@ -1,9 +1,13 @@
-//! The paper's figures, each drawn to one SVG document.
+//! The figures, each drawn to one SVG document: the paper's (Figs 3–6), the sweep figure and
+//! the advice figures, one file per figure family.
 
+pub mod advice;
 pub mod fig3;
 pub mod fig4;
 pub mod fig5;
 pub mod fig6;
+pub mod series;
+pub mod sweep;
 
 /// One finished figure.
 #[derive(Debug, Clone, PartialEq)]

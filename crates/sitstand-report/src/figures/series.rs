@@ -1,0 +1,125 @@
+//! Line series against a swept value: lines broken at missing values, markers, 5–95 % whiskers;
+//! the panels of the sweep figures.
+
+use crate::plot::{begin_panel, end_panel, Labels, Panel};
+use crate::style::{Marker, GREEN, GREY, MUTED, NAVY, VERMILLION};
+use crate::svg::{datum, Anchor, Stroke, Svg};
+
+/// A missing value as NaN (a gap in a line).
+pub fn nan(v: Option<f64>) -> f64 {
+    v.unwrap_or(f64::NAN)
+}
+
+/// One point of a series: x, y (NaN = missing) and an optional whisker (low, high).
+pub type SeriesPoint = (f64, f64, Option<(f64, f64)>);
+
+/// A line of points drawn with one style.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    pub label: String,
+    pub stroke: Stroke,
+    pub marker: Marker,
+    pub points: Vec<SeriesPoint>,
+}
+
+/// Series styles of two-parameter sweeps; none uses fine dots, which mark the "least" series.
+pub const PALETTE: [(&str, &str); 6] = [
+    (NAVY, ""),
+    (VERMILLION, "7 3"),
+    (GREEN, "12 4"),
+    (GREY, "9 3 2 3"),
+    ("#cc79a7", "5 2 5 6"),
+    ("#e69f00", "14 3 3 3"),
+];
+
+pub fn palette_style(i: usize) -> (Stroke, Marker) {
+    let (colour, dash) = PALETTE[i % PALETTE.len()];
+    let stroke = if dash.is_empty() {
+        Stroke::solid(colour, 1.8)
+    } else {
+        Stroke::dashed(colour, 1.8, dash)
+    };
+    let marker = match i % 3 {
+        0 => Marker::Disc { r: 2.8, colour },
+        1 => Marker::Triangle { size: 7.0, colour },
+        _ => Marker::Square { size: 5.5, colour },
+    };
+    (stroke, marker)
+}
+
+/// Draws a panel of series (lines broken at missing values, markers, whiskers); a panel without
+/// any finite value shows a note instead.
+pub fn series_panel(
+    svg: &mut Svg,
+    frame: (f64, f64, f64, f64),
+    labels: &Labels,
+    id: &str,
+    series: &[Series],
+) {
+    let finite = |v: &f64| v.is_finite();
+    let xs: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.0))
+        .filter(finite)
+        .collect();
+    let ys: Vec<f64> = series
+        .iter()
+        .flat_map(|s| {
+            s.points.iter().flat_map(|p| {
+                let (lo, hi) = p.2.unwrap_or((p.1, p.1));
+                [p.1, lo, hi]
+            })
+        })
+        .filter(finite)
+        .collect();
+    let range = |v: &[f64]| {
+        v.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            })
+    };
+    let panel = Panel::new(frame, range(&xs), range(&ys));
+    begin_panel(svg, &panel, labels, id);
+    if ys.is_empty() {
+        svg.text(
+            0.5 * (panel.left + panel.right),
+            0.5 * (panel.top + panel.bottom),
+            "no value (no movement qualifies)",
+            11.0,
+            Anchor::Middle,
+            &format!(r#"fill="{MUTED}""#),
+        );
+    }
+    for s in series {
+        let pts: Vec<(f64, f64)> = s.points.iter().map(|p| panel.at(p.0, p.1)).collect();
+        svg.polyline(
+            &pts,
+            &s.stroke,
+            &format!(
+                r#"class="series" data-label="{}" data-count="{}""#,
+                crate::svg::escape(&s.label),
+                s.points.iter().filter(|p| p.1.is_finite()).count()
+            ),
+        );
+        let whisker = Stroke::solid(s.stroke.colour, 1.0);
+        for p in &s.points {
+            if let Some((lo, hi)) = p.2 {
+                let x = panel.x.map(p.0);
+                let (y0, y1) = (panel.y.map(lo), panel.y.map(hi));
+                svg.line(x, y0, x, y1, &whisker);
+                svg.line(x - 3.0, y0, x + 3.0, y0, &whisker);
+                svg.line(x - 3.0, y1, x + 3.0, y1, &whisker);
+            }
+            if p.1.is_finite() {
+                let (x, y) = panel.at(p.0, p.1);
+                s.marker.draw(
+                    svg,
+                    x,
+                    y,
+                    &format!(r#"data-x="{}" data-y="{}""#, datum(p.0), datum(p.1)),
+                );
+            }
+        }
+    }
+    end_panel(svg);
+}
