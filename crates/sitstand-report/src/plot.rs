@@ -3,7 +3,7 @@
 //! in `data-*` attributes so tests can check what a figure shows.
 
 use crate::style::{Marker, INK, MUTED};
-use crate::svg::{datum, px, text_width, Anchor, Stroke, Svg};
+use crate::svg::{text_width, Anchor, Attrs, Stroke, Svg};
 
 /// A linear map from data values to pixels, with its tick values.
 #[derive(Debug, Clone, PartialEq)]
@@ -179,18 +179,16 @@ impl Panel {
     }
 
     /// Data attributes describing the panel (ranges and frame).
-    pub fn data_attrs(&self) -> String {
-        format!(
-            r#"data-x-min="{}" data-x-max="{}" data-y-min="{}" data-y-max="{}" data-left="{}" data-top="{}" data-right="{}" data-bottom="{}""#,
-            datum(self.x.lo),
-            datum(self.x.hi),
-            datum(self.y.lo),
-            datum(self.y.hi),
-            px(self.left),
-            px(self.top),
-            px(self.right),
-            px(self.bottom)
-        )
+    pub fn data_attrs(&self) -> Attrs {
+        Attrs::new()
+            .num("data-x-min", self.x.lo)
+            .num("data-x-max", self.x.hi)
+            .num("data-y-min", self.y.lo)
+            .num("data-y-max", self.y.hi)
+            .px("data-left", self.left)
+            .px("data-top", self.top)
+            .px("data-right", self.right)
+            .px("data-bottom", self.bottom)
     }
 }
 
@@ -213,11 +211,13 @@ pub fn begin_panel(svg: &mut Svg, panel: &Panel, labels: &Labels, id: &str) {
     let grid = Stroke::solid("#e3e3e3", 0.8);
     let frame = Stroke::solid(INK, 1.0);
     let tick = Stroke::solid(INK, 1.0);
-    svg.open_group(&format!(
-        r#"class="panel" id="{id}" {}"#,
-        panel.data_attrs()
-    ));
-    svg.open_group(r#"class="axes""#);
+    svg.open_group(
+        &Attrs::class("panel")
+            .set("id", id)
+            .with(&panel.data_attrs()),
+    );
+    svg.open_group(&Attrs::class("axes"));
+    let ink = Attrs::new().set("fill", INK);
     for &t in &panel.x.ticks {
         let x = panel.x.map(t);
         svg.line(x, panel.top, x, panel.bottom, &grid);
@@ -228,7 +228,7 @@ pub fn begin_panel(svg: &mut Svg, panel: &Panel, labels: &Labels, id: &str) {
             &panel.x.label(t),
             TICK_FONT,
             Anchor::Middle,
-            &format!(r#"fill="{INK}""#),
+            &ink,
         );
     }
     let mut widest: f64 = 0.0;
@@ -244,7 +244,7 @@ pub fn begin_panel(svg: &mut Svg, panel: &Panel, labels: &Labels, id: &str) {
             &label,
             TICK_FONT,
             Anchor::End,
-            &format!(r#"fill="{INK}""#),
+            &ink,
         );
     }
     svg.rect(
@@ -252,11 +252,10 @@ pub fn begin_panel(svg: &mut Svg, panel: &Panel, labels: &Labels, id: &str) {
         panel.top,
         panel.right - panel.left,
         panel.bottom - panel.top,
-        &format!(
-            r#"fill="none" stroke="{}" stroke-width="{}""#,
-            frame.colour,
-            px(frame.width)
-        ),
+        &Attrs::new()
+            .set("fill", "none")
+            .set("stroke", frame.colour)
+            .px("stroke-width", frame.width),
     );
     let cx = 0.5 * (panel.left + panel.right);
     svg.text(
@@ -265,14 +264,14 @@ pub fn begin_panel(svg: &mut Svg, panel: &Panel, labels: &Labels, id: &str) {
         labels.x,
         LABEL_FONT,
         Anchor::Middle,
-        &format!(r#"class="x-label" fill="{INK}""#),
+        &Attrs::class("x-label").set("fill", INK),
     );
     svg.vertical_text(
         panel.left - widest - 16.0,
         0.5 * (panel.top + panel.bottom),
         labels.y,
         LABEL_FONT,
-        &format!(r#"class="y-label" fill="{INK}""#),
+        &Attrs::class("y-label").set("fill", INK),
     );
     if !labels.title.is_empty() {
         svg.text(
@@ -281,7 +280,9 @@ pub fn begin_panel(svg: &mut Svg, panel: &Panel, labels: &Labels, id: &str) {
             labels.title,
             TITLE_FONT,
             Anchor::Start,
-            &format!(r#"class="title" font-weight="bold" fill="{INK}""#),
+            &Attrs::class("title")
+                .set("font-weight", "bold")
+                .set("fill", INK),
         );
     }
     svg.close_group();
@@ -358,30 +359,37 @@ pub fn legend(svg: &mut Svg, panel: &Panel, corner: Corner, entries: &[LegendEnt
 pub fn legend_at(svg: &mut Svg, x: f64, y: f64, entries: &[LegendEntry]) {
     let (w, h) = legend_size(entries);
     // Legends let the pointer through to the points beneath (the report's hover).
-    svg.open_group(r#"class="legend" pointer-events="none""#);
+    svg.open_group(&Attrs::class("legend").set("pointer-events", "none"));
     svg.rect(
         x,
         y,
         w,
         h,
-        &format!(r##"fill="#ffffff" fill-opacity="0.92" stroke="{MUTED}" stroke-width="0.8""##),
+        &Attrs::new()
+            .set("fill", "#ffffff")
+            .set("fill-opacity", "0.92")
+            .set("stroke", MUTED)
+            .set("stroke-width", "0.8"),
     );
     for (i, e) in entries.iter().enumerate() {
         let cy = y + 4.0 + LEGEND_ROW * (i as f64 + 0.5);
         let sx = x + 6.0;
         match e.swatch {
-            Swatch::Marker(m) => m.draw(svg, sx + SWATCH_W / 2.0, cy, ""),
+            Swatch::Marker(m) => m.draw(svg, sx + SWATCH_W / 2.0, cy, &Attrs::new()),
             Swatch::Line(s) => svg.line(sx, cy, sx + SWATCH_W, cy, &s),
             Swatch::LineMarker(s, m) => {
                 svg.line(sx, cy, sx + SWATCH_W, cy, &s);
-                m.draw(svg, sx + SWATCH_W / 2.0, cy, "");
+                m.draw(svg, sx + SWATCH_W / 2.0, cy, &Attrs::new());
             }
             Swatch::Fill(c) => svg.rect(
                 sx + SWATCH_W / 2.0 - 5.0,
                 cy - 5.0,
                 10.0,
                 10.0,
-                &format!(r#"fill="{c}" stroke="{INK}" stroke-width="0.5""#),
+                &Attrs::new()
+                    .set("fill", c)
+                    .set("stroke", INK)
+                    .set("stroke-width", "0.5"),
             ),
             Swatch::Whisker(s) => {
                 let xm = sx + SWATCH_W / 2.0;
@@ -396,7 +404,7 @@ pub fn legend_at(svg: &mut Svg, x: f64, y: f64, entries: &[LegendEntry]) {
             &e.label,
             LEGEND_FONT,
             Anchor::Start,
-            &format!(r#"fill="{INK}""#),
+            &Attrs::new().set("fill", INK),
         );
     }
     svg.close_group();

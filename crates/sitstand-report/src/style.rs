@@ -5,7 +5,7 @@
 use sitstand::config::Objective;
 use sitstand::muscle::Muscle;
 
-use crate::svg::{px, Stroke, Svg};
+use crate::svg::{px, Attrs, Stroke, Svg};
 
 pub const INK: &str = "#222222";
 pub const MUTED: &str = "#888888";
@@ -32,29 +32,32 @@ pub enum Marker {
 
 impl Marker {
     /// Fill and stroke attributes of the marker (for an element or a whole group).
-    pub fn style(&self) -> String {
+    pub fn style(&self) -> Attrs {
         match *self {
-            Marker::Disc { colour, .. } => format!(
-                r#"fill="{colour}" fill-opacity="0.8" stroke="{colour}" stroke-width="0.6""#
-            ),
-            Marker::Triangle { colour, .. } => format!(
-                r##"fill="#ffffff" fill-opacity="0.4" stroke="{colour}" stroke-width="1.1""##
-            ),
-            Marker::Square { colour, .. } => {
-                format!(r##"fill="#ffffff" stroke="{colour}" stroke-width="1.2""##)
-            }
+            Marker::Disc { colour, .. } => Attrs::new()
+                .set("fill", colour)
+                .set("fill-opacity", "0.8")
+                .set("stroke", colour)
+                .set("stroke-width", "0.6"),
+            Marker::Triangle { colour, .. } => Attrs::new()
+                .set("fill", "#ffffff")
+                .set("fill-opacity", "0.4")
+                .set("stroke", colour)
+                .set("stroke-width", "1.1"),
+            Marker::Square { colour, .. } => Attrs::new()
+                .set("fill", "#ffffff")
+                .set("stroke", colour)
+                .set("stroke-width", "1.2"),
         }
     }
 
     /// Draws the marker centred at (x, y) with its style; `attrs` go on the element too.
-    pub fn draw(&self, svg: &mut Svg, x: f64, y: f64, attrs: &str) {
-        let style = self.style();
-        self.draw_bare(svg, x, y, &format!("{style} {attrs}"));
+    pub fn draw(&self, svg: &mut Svg, x: f64, y: f64, attrs: &Attrs) {
+        self.draw_bare(svg, x, y, &self.style().with(attrs));
     }
 
     /// Draws the shape only, with exactly `attrs` (style inherited from the enclosing group).
-    pub fn draw_bare(&self, svg: &mut Svg, x: f64, y: f64, attrs: &str) {
-        let attrs = attrs.trim();
+    pub fn draw_bare(&self, svg: &mut Svg, x: f64, y: f64, attrs: &Attrs) {
         match *self {
             Marker::Disc { r, .. } => svg.circle(x, y, r, attrs),
             Marker::Triangle { size, .. } => {

@@ -47,6 +47,76 @@ pub fn escape(s: &str) -> String {
     out
 }
 
+/// The attributes of an SVG element, written in the order given, each value escaped: typed
+/// attributes instead of pasted text fragments, so a figure cannot emit a malformed element, and
+/// the same figure always gives the same bytes.
+///
+/// ```
+/// use sitstand_report::svg::Attrs;
+///
+/// let a = Attrs::class("points").set("data-count", 3).num("data-slope", 0.1 + 0.2);
+/// assert_eq!(a.to_string(), r#" class="points" data-count="3" data-slope="0.3""#);
+/// assert_eq!(Attrs::new().set("data-label", "a < \"b\"").to_string(), r#" data-label="a &lt; &quot;b&quot;""#);
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Attrs(Vec<(&'static str, String)>);
+
+impl Attrs {
+    pub fn new() -> Attrs {
+        Attrs::default()
+    }
+
+    /// `class="…"`.
+    pub fn class(class: &str) -> Attrs {
+        Attrs::new().set("class", class)
+    }
+
+    /// An attribute with any displayable value (text is escaped).
+    pub fn set(mut self, name: &'static str, value: impl std::fmt::Display) -> Attrs {
+        self.0.push((name, escape(&value.to_string())));
+        self
+    }
+
+    /// A data value, written with [`datum`].
+    pub fn num(self, name: &'static str, value: f64) -> Attrs {
+        self.set(name, datum(value))
+    }
+
+    /// A pixel length or position, written with [`px`].
+    pub fn px(self, name: &'static str, value: f64) -> Attrs {
+        self.set(name, px(value))
+    }
+
+    /// These attributes followed by `more`.
+    pub fn with(mut self, more: &Attrs) -> Attrs {
+        self.0.extend(more.0.iter().cloned());
+        self
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
+/// Each attribute preceded by a space: ` name="value"`.
+impl std::fmt::Display for Attrs {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (name, value) in &self.0 {
+            write!(f, r#" {name}="{value}""#)?;
+        }
+        Ok(())
+    }
+}
+
+/// Attributes of an element that always writes a space before them (`<rect … />`).
+fn spaced(attrs: &Attrs) -> String {
+    if attrs.is_empty() {
+        " ".into()
+    } else {
+        attrs.to_string()
+    }
+}
+
 /// Stroke of a line or outline.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stroke {
@@ -78,19 +148,19 @@ impl Stroke {
         Stroke { opacity, ..self }
     }
 
-    fn attrs(&self) -> String {
-        let mut s = format!(
-            r#" fill="none" stroke="{}" stroke-width="{}""#,
-            self.colour,
-            px(self.width)
-        );
+    /// The stroke as attributes (no fill).
+    pub fn attrs(&self) -> Attrs {
+        let mut a = Attrs::new()
+            .set("fill", "none")
+            .set("stroke", self.colour)
+            .px("stroke-width", self.width);
         if !self.dash.is_empty() {
-            let _ = write!(s, r#" stroke-dasharray="{}""#, self.dash);
+            a = a.set("stroke-dasharray", self.dash);
         }
         if self.opacity < 1.0 {
-            let _ = write!(s, r#" stroke-opacity="{}""#, datum(self.opacity));
+            a = a.num("stroke-opacity", self.opacity);
         }
-        s
+        a
     }
 }
 
@@ -156,14 +226,9 @@ impl Svg {
         self.height
     }
 
-    /// Opens a `<g>` with the given attribute text (e.g. `class="points" data-n="3"`).
-    pub fn open_group(&mut self, attrs: &str) {
-        if attrs.is_empty() {
-            self.body.push_str("<g>");
-        } else {
-            let _ = write!(self.body, "<g {attrs}>");
-        }
-        self.body.push('\n');
+    /// Opens a `<g>` with `attrs`.
+    pub fn open_group(&mut self, attrs: &Attrs) {
+        let _ = writeln!(self.body, "<g{attrs}>");
         self.depth += 1;
     }
 
@@ -173,9 +238,16 @@ impl Svg {
         self.body.push_str("</g>\n");
     }
 
-    /// Appends raw SVG (already escaped).
-    pub fn raw(&mut self, s: &str) {
-        self.body.push_str(s);
+    /// A line without attributes of its own (its stroke set by the enclosing group).
+    pub fn plain_line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        let _ = writeln!(
+            self.body,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
+            px(x1),
+            px(y1),
+            px(x2),
+            px(y2)
+        );
     }
 
     pub fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64, stroke: &Stroke) {
@@ -191,52 +263,47 @@ impl Svg {
     }
 
     /// A polyline through `points`; NaN points split it into separate runs.
-    pub fn polyline(&mut self, points: &[(f64, f64)], stroke: &Stroke, attrs: &str) {
+    pub fn polyline(&mut self, points: &[(f64, f64)], stroke: &Stroke, attrs: &Attrs) {
         let d = path_data(points);
         if d.is_empty() {
             return;
         }
-        let sep = if attrs.is_empty() { "" } else { " " };
-        let _ = writeln!(
-            self.body,
-            r#"<path{sep}{attrs} d="{d}"{}/>"#,
-            stroke.attrs()
-        );
+        let _ = writeln!(self.body, r#"<path{attrs} d="{d}"{}/>"#, stroke.attrs());
     }
 
     /// A path with explicit data and attributes.
-    pub fn path(&mut self, d: &str, attrs: &str) {
-        let sep = if attrs.is_empty() { "" } else { " " };
-        let _ = writeln!(self.body, r#"<path d="{d}"{sep}{attrs}/>"#);
+    pub fn path(&mut self, d: &str, attrs: &Attrs) {
+        let _ = writeln!(self.body, r#"<path d="{d}"{attrs}/>"#);
     }
 
-    pub fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, attrs: &str) {
+    pub fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, attrs: &Attrs) {
         let _ = writeln!(
             self.body,
-            r#"<rect x="{}" y="{}" width="{}" height="{}" {attrs}/>"#,
+            r#"<rect x="{}" y="{}" width="{}" height="{}"{}/>"#,
             px(x),
             px(y),
             px(w),
-            px(h)
+            px(h),
+            spaced(attrs)
         );
     }
 
-    pub fn circle(&mut self, x: f64, y: f64, r: f64, attrs: &str) {
+    pub fn circle(&mut self, x: f64, y: f64, r: f64, attrs: &Attrs) {
         let _ = writeln!(
             self.body,
-            r#"<circle cx="{}" cy="{}" r="{}" {attrs}/>"#,
+            r#"<circle cx="{}" cy="{}" r="{}"{}/>"#,
             px(x),
             px(y),
-            px(r)
+            px(r),
+            spaced(attrs)
         );
     }
 
     /// Text at (x, y) (baseline), escaped.
-    pub fn text(&mut self, x: f64, y: f64, text: &str, size: f64, anchor: Anchor, attrs: &str) {
-        let sep = if attrs.is_empty() { "" } else { " " };
+    pub fn text(&mut self, x: f64, y: f64, text: &str, size: f64, anchor: Anchor, attrs: &Attrs) {
         let _ = writeln!(
             self.body,
-            r#"<text x="{}" y="{}" font-size="{}" text-anchor="{}"{sep}{attrs}>{}</text>"#,
+            r#"<text x="{}" y="{}" font-size="{}" text-anchor="{}"{attrs}>{}</text>"#,
             px(x),
             px(y),
             px(size),
@@ -246,11 +313,10 @@ impl Svg {
     }
 
     /// Text rotated by −90° about (x, y) (vertical axis titles).
-    pub fn vertical_text(&mut self, x: f64, y: f64, text: &str, size: f64, attrs: &str) {
-        let sep = if attrs.is_empty() { "" } else { " " };
+    pub fn vertical_text(&mut self, x: f64, y: f64, text: &str, size: f64, attrs: &Attrs) {
         let _ = writeln!(
             self.body,
-            r#"<text x="0" y="0" font-size="{}" text-anchor="middle" transform="translate({} {}) rotate(-90)"{sep}{attrs}>{}</text>"#,
+            r#"<text x="0" y="0" font-size="{}" text-anchor="middle" transform="translate({} {}) rotate(-90)"{attrs}>{}</text>"#,
             px(size),
             px(x),
             px(y),
@@ -258,14 +324,15 @@ impl Svg {
         );
     }
 
-    /// The finished document: root element with `id`-less attributes `root_attrs` (e.g. a
-    /// `class` and `data-*` describing the figure).
-    pub fn finish(self, root_attrs: &str) -> String {
+    /// The finished document: root element with `root` attributes (e.g. a `class` and `data-*`
+    /// describing the figure).
+    pub fn finish(self, root: &Attrs) -> String {
         assert_eq!(self.depth, 0, "unclosed group");
         let mut out = String::with_capacity(self.body.len() + 512);
         let _ = writeln!(
             out,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}" {root_attrs}>"#,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}"{}>"#,
+            spaced(root),
             w = px(self.width),
             h = px(self.height),
         );
@@ -317,8 +384,15 @@ mod tests {
     #[test]
     fn text_is_escaped() {
         let mut s = Svg::new(10.0, 10.0);
-        s.text(1.0, 2.0, "a < b & \"c\"", 10.0, Anchor::Start, "");
-        let out = s.finish("");
+        s.text(
+            1.0,
+            2.0,
+            "a < b & \"c\"",
+            10.0,
+            Anchor::Start,
+            &Attrs::new(),
+        );
+        let out = s.finish(&Attrs::new());
         assert!(out.contains("a &lt; b &amp; &quot;c&quot;"));
     }
 

@@ -11,7 +11,7 @@ use super::{root_attrs, Figure};
 use crate::plot::{begin_panel, end_panel, legend_at, legend_size, Labels, LegendEntry, Swatch};
 use crate::stick::{bounds, equal_aspect_panel, Stick};
 use crate::style::{INK, MUTED, NAVY, VERMILLION};
-use crate::svg::{datum, Anchor, Stroke, Svg};
+use crate::svg::{Anchor, Attrs, Stroke, Svg};
 
 /// The advised seat-off posture (and the typical normal one, when given) with the seat and the
 /// foot placement marked. `advised` and `typical` are the seat-off angles of those movements.
@@ -48,7 +48,9 @@ pub fn advice_posture_figure(
         ),
         13.5,
         Anchor::Start,
-        &format!(r#"class="title" font-weight="bold" fill="{INK}""#),
+        &Attrs::class("title")
+            .set("font-weight", "bold")
+            .set("fill", INK),
     );
     begin_panel(
         &mut svg,
@@ -71,7 +73,10 @@ pub fn advice_posture_figure(
         sy,
         sx1 - sx0,
         fy - sy,
-        r##"class="seat" fill="#ececec" stroke="#9a9a9a" stroke-width="1""##,
+        &Attrs::class("seat")
+            .set("fill", "#ececec")
+            .set("stroke", "#9a9a9a")
+            .set("stroke-width", "1"),
     );
     svg.text(
         sx1 - 4.0,
@@ -79,27 +84,33 @@ pub fn advice_posture_figure(
         &format!("seat {:.2} m", seat_y),
         10.5,
         Anchor::End,
-        &format!(r#"fill="{INK}""#),
+        &Attrs::new().set("fill", INK),
     );
     if let Some((t, s)) = &other {
         svg.path(
             &s.path_data(&panel),
-            &format!(
-                r##"class="stick typical" data-hip-x-cm="{}" fill="none" stroke="#a8a8a8" stroke-width="2.2" stroke-dasharray="6 3" stroke-linejoin="round""##,
-                datum(t.hip_x_cm)
-            ),
+            &Attrs::class("stick typical")
+                .num("data-hip-x-cm", t.hip_x_cm)
+                .set("fill", "none")
+                .set("stroke", "#a8a8a8")
+                .set("stroke-width", "2.2")
+                .set("stroke-dasharray", "6 3")
+                .set("stroke-linejoin", "round"),
         );
     }
     svg.path(
         &stick.path_data(&panel),
-        &format!(
-            r#"class="stick advised" data-hip-x-cm="{}" data-trunk-deg="{}" fill="none" stroke="{NAVY}" stroke-width="3" stroke-linejoin="round" stroke-linecap="round""#,
-            datum(m.hip_x_cm),
-            datum(m.trunk_deg)
-        ),
+        &Attrs::class("stick advised")
+            .num("data-hip-x-cm", m.hip_x_cm)
+            .num("data-trunk-deg", m.trunk_deg)
+            .set("fill", "none")
+            .set("stroke", NAVY)
+            .set("stroke-width", "3")
+            .set("stroke-linejoin", "round")
+            .set("stroke-linecap", "round"),
     );
     let (hx, hy) = panel.at(stick.head.0, stick.head.1);
-    svg.circle(hx, hy, 5.0, &format!(r#"fill="{NAVY}""#));
+    svg.circle(hx, hy, 5.0, &Attrs::new().set("fill", NAVY));
     // Foot placement: hip → ankle distance, drawn between the seat's edge and the shin with
     // guides down to the floor and up to the hip.
     let dim = Stroke::solid(VERMILLION, 1.3);
@@ -118,7 +129,7 @@ pub fn advice_posture_figure(
         &format!("{:.1} cm", m.ankle_in_front_of_hip_cm),
         10.5,
         Anchor::Middle,
-        &format!(r#"class="foot-placement" fill="{VERMILLION}""#),
+        &Attrs::class("foot-placement").set("fill", VERMILLION),
     );
     // Trunk lean from vertical.
     let (hipx, hipy) = panel.at(stick.hip.0, stick.hip.1);
@@ -130,7 +141,7 @@ pub fn advice_posture_figure(
         &format!("{:.1}°", m.trunk_deg),
         10.5,
         Anchor::End,
-        &format!(r#"fill="{INK}""#),
+        &Attrs::new().set("fill", INK),
     );
     let mut entries = vec![LegendEntry::new(
         Swatch::Line(Stroke::solid(NAVY, 3.0)),

@@ -7,7 +7,7 @@ use super::{root_attrs, Figure};
 use crate::plot::{begin_panel, end_panel, legend_at, Labels, LegendEntry, Panel, Scale, Swatch};
 use crate::stick::{bounds, equal_aspect_panel, Stick};
 use crate::style::{ADOPTED_FILL, GENERATED_FILL, INK, NORMAL_FILL};
-use crate::svg::{escape, px, Svg};
+use crate::svg::{Attrs, Svg};
 
 /// The three posture sets, lightest first: (key, legend label, fill, member test).
 type Set = (
@@ -80,17 +80,18 @@ pub fn grid(p: &StudyResults) -> Figure {
     let mut entries = Vec::new();
     for set in &SETS {
         let m = members(p, set);
-        svg.open_group(&format!(
-            r#"class="cells" data-set="{}" data-count="{}" fill="{}" shape-rendering="crispEdges""#,
-            set.0,
-            m.len(),
-            set.2
-        ));
+        svg.open_group(
+            &Attrs::class("cells")
+                .set("data-set", set.0)
+                .set("data-count", m.len())
+                .set("fill", set.2)
+                .set("shape-rendering", "crispEdges"),
+        );
         for &i in &m {
             let post = &p.postures[i];
             let (x0, y0) = panel.at(post.hip_x_cm - half_x, post.trunk_deg + half_y);
             let (x1, y1) = panel.at(post.hip_x_cm + half_x, post.trunk_deg - half_y);
-            svg.rect(x0, y0, x1 - x0, y1 - y0, "");
+            svg.rect(x0, y0, x1 - x0, y1 - y0, &Attrs::new());
         }
         svg.close_group();
         entries.push(LegendEntry::new(
@@ -164,11 +165,15 @@ pub fn sticks(p: &StudyResults) -> Figure {
         };
         // Legs depend on the hip position only: each distinct leg is drawn once. Trunks are one
         // line each, so overlaps darken where postures crowd.
-        svg.open_group(&format!(
-            r#"class="sticks" data-set="{}" data-count="{}" fill="none" stroke="{colour}" stroke-width="0.8" stroke-linejoin="round""#,
-            escape(set.0),
-            sticks.len(),
-        ));
+        svg.open_group(
+            &Attrs::class("sticks")
+                .set("data-set", set.0)
+                .set("data-count", sticks.len())
+                .set("fill", "none")
+                .set("stroke", colour)
+                .set("stroke-width", "0.8")
+                .set("stroke-linejoin", "round"),
+        );
         let mut legs: Vec<String> = Vec::new();
         for s in sticks {
             let d = s.leg_path_data(&panel);
@@ -176,22 +181,17 @@ pub fn sticks(p: &StudyResults) -> Figure {
                 legs.push(d);
             }
         }
-        svg.path(&legs.join(" "), r#"class="legs""#);
-        svg.open_group(&format!(
+        svg.path(&legs.join(" "), &Attrs::class("legs"));
+        svg.open_group(
             // Aliased: thousands of thin translucent lines look the same and render 2× faster.
-            r#"class="trunks" stroke-opacity="{}" shape-rendering="crispEdges""#,
-            crate::svg::datum(opacity(sticks.len()))
-        ));
+            &Attrs::class("trunks")
+                .num("stroke-opacity", opacity(sticks.len()))
+                .set("shape-rendering", "crispEdges"),
+        );
         for s in sticks {
             let (a, b) = panel.at(s.hip.0, s.hip.1);
             let (c, d) = panel.at(s.head.0, s.head.1);
-            svg.raw(&format!(
-                "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>\n",
-                px(a),
-                px(b),
-                px(c),
-                px(d)
-            ));
+            svg.plain_line(a, b, c, d);
         }
         svg.close_group();
         svg.close_group();

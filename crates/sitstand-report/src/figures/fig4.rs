@@ -9,7 +9,7 @@ use crate::plot::{
     begin_panel, end_panel, legend, Corner, Labels, LegendEntry, Panel, Scale, Swatch,
 };
 use crate::style::JOINT_STROKES;
-use crate::svg::Svg;
+use crate::svg::{Attrs, Svg};
 
 /// Which quantity a panel shows.
 const QUANTITIES: [(&str, &str); 3] = [
@@ -78,11 +78,10 @@ pub fn figure(detail: &MovementDetail, name: &str, what: &str) -> Figure {
             svg.polyline(
                 &pts,
                 &JOINT_STROKES[j.index()],
-                &format!(
-                    r#"class="curve" data-joint="{}" data-quantity="{key}" data-count="{}""#,
-                    j.key(),
-                    pts.len()
-                ),
+                &Attrs::class("curve")
+                    .set("data-joint", j.key())
+                    .set("data-quantity", key)
+                    .set("data-count", pts.len()),
             );
         }
         if qi == 0 {

@@ -13,7 +13,7 @@ use sitstand::config::Objective;
 use super::{root_attrs, Figure};
 use crate::plot::{begin_panel, end_panel, legend, Corner, Labels, LegendEntry, Panel, Swatch};
 use crate::style::{objective_label, objective_style};
-use crate::svg::{datum, Svg};
+use crate::svg::{Attrs, Svg};
 use crate::view::{MovementRow, Peaks, StudyView};
 use sitstand::api::SavedSensitivity as Sensitivity;
 
@@ -84,11 +84,12 @@ pub fn scatter(text: &ScatterText, series: &[Series]) -> Figure {
             continue;
         }
         let st = objective_style(s.objective).band;
-        svg.open_group(&format!(
-            r#"class="band" pointer-events="none" data-objective="{}" data-count="{}""#,
-            s.objective.key(),
-            s.band.len()
-        ));
+        svg.open_group(
+            &Attrs::class("band")
+                .set("pointer-events", "none")
+                .set("data-objective", s.objective.key())
+                .set("data-count", s.band.len()),
+        );
         for &(x, lo, hi) in &s.band {
             let (px, p_lo) = panel.at(x, lo);
             let (_, p_hi) = panel.at(x, hi);
@@ -98,22 +99,21 @@ pub fn scatter(text: &ScatterText, series: &[Series]) -> Figure {
     }
     for s in series {
         let st = objective_style(s.objective);
-        svg.open_group(&format!(
-            r#"class="points" data-objective="{}" data-count="{}" {}"#,
-            s.objective.key(),
-            s.points.len(),
-            st.marker.style()
-        ));
+        svg.open_group(
+            &Attrs::class("points")
+                .set("data-objective", s.objective.key())
+                .set("data-count", s.points.len())
+                .with(&st.marker.style()),
+        );
         for &(k, x, y) in &s.points {
             let (a, b) = panel.at(x, y);
             st.marker.draw_bare(
                 &mut svg,
                 a,
                 b,
-                &format!(
-                    r#"class="pt" data-k="{k}" data-objective="{}""#,
-                    s.objective.key()
-                ),
+                &Attrs::class("pt")
+                    .set("data-k", k)
+                    .set("data-objective", s.objective.key()),
             );
         }
         svg.close_group();
@@ -130,14 +130,15 @@ pub fn scatter(text: &ScatterText, series: &[Series]) -> Figure {
             continue;
         }
         let st = objective_style(s.objective);
-        svg.open_group(&format!(
-            r#"class="fit" pointer-events="none" data-objective="{}" data-slope="{}" data-intercept="{}" data-r2="{}" data-n="{}""#,
-            s.objective.key(),
-            datum(f.slope),
-            datum(f.intercept),
-            datum(f.r_squared),
-            f.n
-        ));
+        svg.open_group(
+            &Attrs::class("fit")
+                .set("pointer-events", "none")
+                .set("data-objective", s.objective.key())
+                .num("data-slope", f.slope)
+                .num("data-intercept", f.intercept)
+                .num("data-r2", f.r_squared)
+                .set("data-n", f.n),
+        );
         let (x1, y1) = panel.at(lo, f.slope * lo + f.intercept);
         let (x2, y2) = panel.at(hi, f.slope * hi + f.intercept);
         svg.line(x1, y1, x2, y2, &st.fit);

@@ -11,7 +11,7 @@ use crate::plot::{
 };
 use crate::stick::Stick;
 use crate::style::{objective_label, objective_style, CURVE_MUSCLES, INK};
-use crate::svg::{datum, px, Anchor, Stroke, Svg};
+use crate::svg::{px, Anchor, Attrs, Stroke, Svg};
 
 const WIDTH: f64 = 800.0;
 const LEFT: f64 = 78.0;
@@ -47,7 +47,9 @@ pub fn figure(
         &format!("{label}  {what}"),
         13.5,
         Anchor::Start,
-        &format!(r#"class="title" font-weight="bold" fill="{INK}""#),
+        &Attrs::class("title")
+            .set("font-weight", "bold")
+            .set("fill", INK),
     );
     let picks: Vec<usize> = (0..STICKS)
         .map(|i| ((i * (d0.frames.len() - 1)) as f64 / (STICKS - 1) as f64).round() as usize)
@@ -68,11 +70,11 @@ pub fn figure(
         .fold(0.0, f64::max);
     let per_m = (strip_h - 8.0) / top_m.max(0.5);
     let floor_y = strip_top + strip_h;
-    svg.open_group(&format!(
-        r#"class="stick-sequence" data-count="{}" data-px-per-m="{}""#,
-        sticks.len(),
-        datum(per_m)
-    ));
+    svg.open_group(
+        &Attrs::class("stick-sequence")
+            .set("data-count", sticks.len())
+            .num("data-px-per-m", per_m),
+    );
     svg.line(LEFT, floor_y, RIGHT, floor_y, &Stroke::solid(INK, 1.0));
     for (n, (t, s)) in sticks.iter().enumerate() {
         let ax = time.map(*t);
@@ -91,21 +93,27 @@ pub fn figure(
         let foot = pts(&[s.heel, s.toe, s.ankle]);
         let leg = pts(&[s.ankle, s.knee, s.hip, s.head]);
         svg.path(
-            &format!("M{} L{} L{} Z M{} L{} L{} L{}", foot[0], foot[1], foot[2], leg[0], leg[1], leg[2], leg[3]),
             &format!(
-                r#"class="stick" data-time="{}" fill="none" stroke="{colour}" stroke-width="2.2" stroke-linejoin="round" stroke-linecap="round""#,
-                datum(*t)
+                "M{} L{} L{} Z M{} L{} L{} L{}",
+                foot[0], foot[1], foot[2], leg[0], leg[1], leg[2], leg[3]
             ),
+            &Attrs::class("stick")
+                .num("data-time", *t)
+                .set("fill", "none")
+                .set("stroke", &colour)
+                .set("stroke-width", "2.2")
+                .set("stroke-linejoin", "round")
+                .set("stroke-linecap", "round"),
         );
         let (hx, hy) = map(s.head);
-        svg.circle(hx, hy, 4.0, &format!(r#"fill="{colour}""#));
+        svg.circle(hx, hy, 4.0, &Attrs::new().set("fill", &colour));
         svg.text(
             ax,
             floor_y + 14.0,
             &format!("{t:.2} s"),
             10.5,
             Anchor::Middle,
-            &format!(r#"fill="{INK}""#),
+            &Attrs::new().set("fill", INK),
         );
     }
     // Scale bar: 0.5 m.
@@ -123,7 +131,7 @@ pub fn figure(
         "0.5 m",
         10.5,
         Anchor::Middle,
-        &format!(r#"fill="{INK}""#),
+        &Attrs::new().set("fill", INK),
     );
     svg.close_group();
 
@@ -172,11 +180,9 @@ pub fn figure(
         svg.polyline(
             &px_pts,
             &st.line,
-            &format!(
-                r#"class="curve hjcf" data-objective="{}" data-count="{}""#,
-                d.objective.key(),
-                px_pts.len()
-            ),
+            &Attrs::class("curve hjcf")
+                .set("data-objective", d.objective.key())
+                .set("data-count", px_pts.len()),
         );
         entries.push(LegendEntry::new(
             Swatch::Line(st.line),
@@ -247,12 +253,10 @@ pub fn figure(
             svg.polyline(
                 &pts,
                 &stroke,
-                &format!(
-                    r#"class="curve muscle" data-objective="{}" data-muscle="{}" data-count="{}""#,
-                    d.objective.key(),
-                    m.key(),
-                    pts.len()
-                ),
+                &Attrs::class("curve muscle")
+                    .set("data-objective", d.objective.key())
+                    .set("data-muscle", m.key())
+                    .set("data-count", pts.len()),
             );
         }
         if i == 0 {

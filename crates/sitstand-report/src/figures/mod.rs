@@ -39,10 +39,9 @@ impl Figure {
 }
 
 /// Root attributes of a figure's SVG element.
-pub(crate) fn root_attrs(name: &str, label: &str) -> String {
-    format!(
-        r#"class="figure" data-figure="{}" role="img" aria-label="{}""#,
-        crate::svg::escape(name),
-        crate::svg::escape(label)
-    )
+pub(crate) fn root_attrs(name: &str, label: &str) -> crate::svg::Attrs {
+    crate::svg::Attrs::class("figure")
+        .set("data-figure", name)
+        .set("role", "img")
+        .set("aria-label", label)
 }

@@ -3,7 +3,7 @@
 
 use crate::plot::{begin_panel, end_panel, Labels, Panel};
 use crate::style::{Marker, GREEN, GREY, MUTED, NAVY, VERMILLION};
-use crate::svg::{datum, Anchor, Stroke, Svg};
+use crate::svg::{Anchor, Attrs, Stroke, Svg};
 
 /// A missing value as NaN (a gap in a line).
 pub fn nan(v: Option<f64>) -> f64 {
@@ -87,7 +87,7 @@ pub fn series_panel(
             "no value (no movement qualifies)",
             11.0,
             Anchor::Middle,
-            &format!(r#"fill="{MUTED}""#),
+            &Attrs::new().set("fill", MUTED),
         );
     }
     for s in series {
@@ -95,10 +95,9 @@ pub fn series_panel(
         svg.polyline(
             &pts,
             &s.stroke,
-            &format!(
-                r#"class="series" data-label="{}" data-count="{}""#,
-                crate::svg::escape(&s.label),
-                s.points.iter().filter(|p| p.1.is_finite()).count()
+            &Attrs::class("series").set("data-label", &s.label).set(
+                "data-count",
+                s.points.iter().filter(|p| p.1.is_finite()).count(),
             ),
         );
         let whisker = Stroke::solid(s.stroke.colour, 1.0);
@@ -116,7 +115,7 @@ pub fn series_panel(
                     svg,
                     x,
                     y,
-                    &format!(r#"data-x="{}" data-y="{}""#, datum(p.0), datum(p.1)),
+                    &Attrs::new().num("data-x", p.0).num("data-y", p.1),
                 );
             }
         }

@@ -12,7 +12,7 @@ use super::series::{nan, palette_style, series_panel, Series};
 use super::{root_attrs, Figure};
 use crate::plot::{legend_at, legend_size, Labels, LegendEntry, Swatch};
 use crate::style::{objective_label, objective_style, Marker, INK};
-use crate::svg::{Anchor, Stroke, Svg};
+use crate::svg::{Anchor, Attrs, Stroke, Svg};
 
 /// The six quantities of a sweep figure, for one objective at one point.
 fn quantity(q: usize, p: &PointResult, o: &ObjectivePoint) -> (f64, Option<(f64, f64)>) {
@@ -168,7 +168,9 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
         ),
         13.5,
         Anchor::Start,
-        &format!(r#"class="title" font-weight="bold" fill="{INK}""#),
+        &Attrs::class("title")
+            .set("font-weight", "bold")
+            .set("fill", INK),
     );
     legend_at(&mut svg, 78.0, 38.0, &entries);
     for (n, (title, y_label, quantities)) in panels.iter().enumerate() {
@@ -232,11 +234,7 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
         &name,
         &label,
         caption,
-        svg.finish(&format!(
-            r#"{} data-points="{}""#,
-            root_attrs(&name, &label),
-            result.points.len()
-        )),
+        svg.finish(&root_attrs(&name, &label).set("data-points", result.points.len())),
     )
 }
 
