@@ -4,12 +4,21 @@
 //! simulation of Inai, Takabayashi, Edama & Kubo (2018), *Effect of hip joint angle at seat-off on
 //! hip joint contact force during sit-to-stand movement*, BioMedical Engineering OnLine 17:177.
 //!
+//! **The front door is [`api`]**: one function per command (`run_study`, `run_movement`,
+//! `run_sensitivity`, `run_sweep`, `advise`, `analyze_motion`, …), the scenario, typed results,
+//! run control and one error type. The command line, the Python package and the web server are
+//! shells over it (docs/api.md).
+//!
 //! Data flows one way:
 //! [`config`] → [`body`] → [`posture`] → [`trajectory`] → [`dynamics`] → [`muscle`] and
-//! [`optim`] (static optimisation) → [`contact`] → [`study`] (the nominal study), [`sensitivity`],
-//! [`whatif`] (sweeps, advice) → [`output`] and [`interop`] (OpenSim files).
-//! No module uses a module later in the chain; the identifiers of [`joint`] and
-//! [`muscle::Muscle`] are shared by all, and [`paper`] holds the paper's numbers for comparison only.
+//! [`optim`] (static optimisation) → [`contact`] → [`study`] (the nominal study, the movement
+//! solver, typed results), [`sensitivity`], [`whatif`] (sweeps, advice) → [`output`] and
+//! [`interop`] (OpenSim files) → [`api`].
+//! No module uses a module later in the chain, and no modules import each other (a test checks
+//! both on the source, `tests/module_order.rs`); the identifiers of [`joint`] and
+//! [`muscle::Muscle`], run control ([`control`]) and the way tables are written
+//! ([`csv_format`]) are shared by all, and [`paper`] holds the paper's numbers for comparison
+//! only.
 //!
 //! Units are SI inside (m, kg, s, N, rad); degrees appear only at the edges (configuration,
 //! CSV headers, printed tables), and every such name says so (`hip_flexion_deg`).

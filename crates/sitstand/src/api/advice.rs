@@ -10,7 +10,8 @@ use crate::study::detail::{movement_detail, MovementDetail};
 use crate::whatif::advise::{advise_controlled, Advice, AdviceRequest};
 use crate::whatif::search::Lattice;
 
-/// The advice and the two movements it compares, frame by frame.
+/// The advice and the two movements it compares, frame by frame (see [`advise`] for an
+/// example).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AdviceResults {
     /// `advice.json`.

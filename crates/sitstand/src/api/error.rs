@@ -8,6 +8,15 @@ use crate::whatif::sweep::SweepError;
 /// What kind of failure an [`Error`] is: what the CLI's exit code (2, 1, 130), the Python
 /// package's exception (`ValueError`, `RuntimeError`, `KeyboardInterrupt`) and the web server's
 /// status (4xx, 500, 503/504) follow.
+///
+/// ```
+/// use sitstand::api::{Error, ErrorKind};
+///
+/// assert_eq!(Error::Cancelled.kind(), ErrorKind::Cancelled);
+/// assert_eq!(Error::Runtime("disk full".into()).kind(), ErrorKind::Runtime);
+/// let e = Error::Argument { argument: "trials", message: "must be positive".into() };
+/// assert_eq!((e.kind(), e.argument()), (ErrorKind::Input, Some("trials")));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ErrorKind {
     /// The input is wrong: a configuration value, an argument, a file. Nothing was computed.

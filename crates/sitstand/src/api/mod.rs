@@ -51,7 +51,8 @@ mod sweep;
 pub use advice::{advise, AdviceResults};
 pub use error::{Error, ErrorKind};
 pub use motion::{
-    analyze_motion, Lowpass, MotionAnalysis, MotionColumn, MotionInput, MotionSource,
+    analyze_motion, FirstFrameAngles, Lowpass, MotionAnalysis, MotionColumn, MotionInput,
+    MotionSource,
 };
 pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,

@@ -15,6 +15,14 @@ use crate::study::detail::detail_from_states;
 
 /// A motion file's text and the name it is shown by in messages and in `movement.json` (a path
 /// as the user gave it, an upload's name). No file is read: a shell reads it (or receives it).
+///
+/// ```
+/// use sitstand::api::{ErrorKind, MotionInput};
+///
+/// let e = MotionInput::read(std::path::Path::new("/no/such.mot")).unwrap_err();
+/// assert_eq!((e.kind(), e.argument()), (ErrorKind::Input, Some("motion")));
+/// assert!(e.to_string().contains("/no/such.mot"));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MotionInput {
     pub name: String,

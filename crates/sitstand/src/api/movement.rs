@@ -12,6 +12,15 @@ use crate::study::detail::{movement_details, MovementDetail};
 use crate::study::solve::ObjectiveSet;
 
 /// Which movement: the seat-off posture (on the scenario's grid or not) and the objectives.
+///
+/// ```
+/// use sitstand::api::{MovementRequest, Objective};
+///
+/// let r = MovementRequest::new(14.0, 11.0);
+/// assert_eq!(r.objectives, vec![Objective::ActivationSquared]);
+/// let r = r.with_objective(Objective::StressSquared);
+/// assert_eq!((r.hip_x_cm, r.objectives[0]), (14.0, Objective::StressSquared));
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MovementRequest {
     /// Hip joint behind the ankle at seat-off, cm; allowed [-100, 200].
@@ -42,6 +51,20 @@ impl MovementRequest {
 }
 
 /// One movement in full, with the model it was computed with.
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Objective, Scenario};
+///
+/// let mut request = MovementRequest::new(18.0, 67.0);
+/// request.objectives = vec![Objective::ActivationSquared, Objective::StressSquared];
+/// let m = api::run_movement(&Scenario::paper_default(), &request)?;
+/// assert_eq!(m.details.len(), 2);
+/// // Feasibility does not depend on the objective; this movement asks too much of the hip.
+/// assert!(m.details.iter().all(|d| !d.outcome.feasible));
+/// let worst = m.first().outcome.worst_shortfall.unwrap();
+/// assert!(worst.shortfall_nm.abs() > 0.0);
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MovementResults {
     pub scenario: Scenario,
@@ -130,6 +153,13 @@ pub fn run_movement(
 pub const DEFAULT_EXPORT_TIME_STEP_S: f64 = 0.001;
 
 /// Which movement to export.
+///
+/// ```
+/// use sitstand::api::{ExportRequest, MovementRequest, DEFAULT_EXPORT_TIME_STEP_S};
+///
+/// let r = ExportRequest { movement: MovementRequest::new(14.0, 11.0), time_step_s: None };
+/// assert_eq!(r.time_step_s.unwrap_or(DEFAULT_EXPORT_TIME_STEP_S), 0.001);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ExportRequest {
     pub movement: MovementRequest,

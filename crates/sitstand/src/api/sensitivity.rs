@@ -11,6 +11,14 @@ use crate::study::PreparedStudy;
 
 /// How many trials, from which seed (`None`: the scenario's `sensitivity.trials` and
 /// `sensitivity.seed`).
+///
+/// ```
+/// use sitstand::api::SensitivityRequest;
+///
+/// let paper = SensitivityRequest::default(); // the scenario's 10 trials, as in the paper
+/// let big = SensitivityRequest { trials: Some(1000), ..paper };
+/// assert_eq!((big.trials, big.seed), (Some(1000), None));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 pub struct SensitivityRequest {
     pub trials: Option<u32>,

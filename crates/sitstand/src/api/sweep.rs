@@ -9,6 +9,15 @@ use crate::whatif::sweep::{self, SweepPlan, SweepResult};
 use crate::whatif::HipOffsetRule;
 
 /// What to sweep.
+///
+/// ```
+/// use sitstand::api::{HipOffsetRule, SweepRequest};
+///
+/// let mut r = SweepRequest::new(&["body.height_m=1.5:1.9:0.1"]);
+/// r.trials = Some(20);
+/// r.hip_offset = HipOffsetRule::Fixed; // keep chair.hip_above_seat_m as configured
+/// assert_eq!(r.parameters.len(), 1);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepRequest {
     /// One or two `NAME=FROM:TO:STEP` (or `NAME=VALUE`), `NAME` any numeric configuration key,

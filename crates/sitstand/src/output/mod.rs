@@ -11,6 +11,19 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 /// A set of files to write under one directory.
+///
+/// ```
+/// use sitstand::api::OutputSet;
+///
+/// let mut files = OutputSet::new();
+/// files.add("notes/a.txt", b"hello\n".to_vec());
+/// files.add_json("b.json", &serde_json::json!({"x": 1}));
+/// let dir = std::env::temp_dir().join(format!("sitstand-doc-output-{}", std::process::id()));
+/// files.commit(&dir)?;
+/// assert_eq!(std::fs::read_to_string(dir.join("b.json"))?, "{\n  \"x\": 1\n}\n");
+/// # std::fs::remove_dir_all(&dir)?;
+/// # Ok::<(), std::io::Error>(())
+/// ```
 #[derive(Debug, Default, Clone)]
 pub struct OutputSet {
     files: Vec<(PathBuf, Vec<u8>)>,

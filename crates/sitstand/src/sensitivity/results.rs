@@ -147,6 +147,22 @@ pub struct TrialRow {
 }
 
 /// Everything a sensitivity run reports.
+///
+/// ```
+/// use sitstand::api::{self, Control, Objective, Scenario, SensitivityRequest};
+///
+/// let s = Scenario::from_overrides_str(
+///     "[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n",
+///     "example",
+/// )?;
+/// let request = SensitivityRequest { trials: Some(3), seed: None };
+/// let r = api::run_sensitivity(&s, &request, &Control::default())?;
+/// let j1 = r.summary.objective(Objective::ActivationSquared).unwrap();
+/// assert_eq!(j1.solutions, 3 * r.summary.movements as u64);
+/// // `movements_uncertainty.csv` has one row per movement and objective.
+/// assert_eq!(r.movements.len(), 2 * r.summary.movements);
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SensitivityResults {
     pub summary: SensitivitySummary,
@@ -376,6 +392,22 @@ pub struct SensitivityFileError(pub String);
 
 /// What a sensitivity run left in an output directory, read back through the types that wrote it:
 /// `sensitivity.json` and `movements_uncertainty.csv` (either may be missing).
+///
+/// ```
+/// use sitstand::api::{Objective, SavedSensitivity};
+///
+/// let csv = "hip_x_cm,trunk_deg,seat_off_hip_deg,seat_off_knee_deg,seat_off_ankle_deg,normal,\
+///            objective,feasible_fraction,peak_hjcf_mean_n_per_kg,peak_hjcf_sd_n_per_kg,\
+///            peak_hjcf_p025_n_per_kg,peak_hjcf_p975_n_per_kg\n\
+///            14,11,85.5,91.2,17.4,false,activation_squared,1,15.9,1.2,13.5,18.4\n";
+/// let saved = SavedSensitivity {
+///     summary: None,
+///     movements: SavedSensitivity::parse_movements_csv(csv)?,
+/// };
+/// let row = saved.row(Objective::ActivationSquared, 14.0, 11.0).unwrap();
+/// assert_eq!(row.interval(), Some((13.5, 18.4)));
+/// # Ok::<(), sitstand::api::SensitivityFileError>(())
+/// ```
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct SavedSensitivity {
     pub summary: Option<SensitivitySummary>,

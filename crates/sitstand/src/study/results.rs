@@ -54,6 +54,28 @@ pub struct FeaturedMovements {
 }
 
 /// A finished nominal study, as every output reads it.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// let scenario = Scenario::from_overrides_str(
+///     "[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n",
+///     "example",
+/// )?;
+/// let study = api::run_study(&scenario, &Control::default())?;
+/// // Per adopted movement: its posture, and per objective its outcome.
+/// let mass = study.body.mass_kg;
+/// for (k, m) in study.movements.iter().enumerate() {
+///     let j1 = &m.outcomes[0];
+///     if j1.feasible {
+///         let hip_deg = study.seat_off_hip_deg(k);
+///         assert!(hip_deg > 50.0 && j1.peak_hjcf_n / mass > 5.0);
+///     }
+/// }
+/// // The comparison with the paper, row by row.
+/// assert!(study.comparison.iter().any(|r| r.key == "movements_adopted"));
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StudyResults {
     pub scenario: Scenario,
