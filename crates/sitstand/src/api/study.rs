@@ -65,7 +65,7 @@ pub fn muscle_report(scenario: &Scenario) -> Result<MuscleReport, Error> {
 }
 
 /// What a sensitivity run left in a directory, for a study's report.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SensitivityLookup {
     /// Results of a run of the same study (`None`: none, unreadable, or of another study).
     pub sensitivity: Option<SavedSensitivity>,

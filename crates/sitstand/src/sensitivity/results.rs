@@ -408,7 +408,7 @@ pub struct SensitivityFileError(pub String);
 /// assert_eq!(row.interval(), Some((13.5, 18.4)));
 /// # Ok::<(), sitstand::api::SensitivityFileError>(())
 /// ```
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct SavedSensitivity {
     pub summary: Option<SensitivitySummary>,
     pub movements: Vec<UncertaintyRow>,
