@@ -1,7 +1,7 @@
 //! What the figures and the report show of a nominal study, per adopted movement, in the units
 //! they are drawn in (degrees, N/kg, N·m/kg).
 
-use sitstand::api::{peak_hip_extensor_force_n, StudyResults};
+use sitstand::api::StudyResults;
 use sitstand::config::Objective;
 
 /// Peak values of one movement under one objective (feasible movements only).
@@ -58,7 +58,7 @@ impl StudyView {
                         .map(|o| {
                             o.feasible.then(|| Peaks {
                                 hjcf_n_per_kg: o.peak_hjcf_n / mass,
-                                hip_extensor_n_per_kg: peak_hip_extensor_force_n(o) / mass,
+                                hip_extensor_n_per_kg: o.peak_hip_extensor_force_n() / mass,
                             })
                         })
                         .collect(),

@@ -30,7 +30,9 @@ pub type Progress<'a> = &'a (dyn Fn(u64, u64) + Sync);
 /// let control = Control::default().with_cancel(&stop).with_progress(&progress);
 /// assert_eq!(control.check(), Ok(()));
 /// control.report(1, 4);
+/// control.without_progress().report(2, 4); // the part of a call that reports nothing itself
 /// stop.store(true, Ordering::Relaxed);
+/// assert!(control.is_cancelled());
 /// assert_eq!(control.check(), Err(Cancelled));
 /// assert_eq!(*seen.lock().unwrap(), vec![(1, 4)]);
 /// ```

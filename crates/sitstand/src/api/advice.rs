@@ -10,8 +10,19 @@ use crate::study::detail::{movement_detail, MovementDetail};
 use crate::whatif::advise::{advise_controlled, Advice, AdviceRequest};
 use crate::whatif::search::Lattice;
 
-/// The advice and the two movements it compares, frame by frame (see [`advise`] for an
-/// example).
+/// The advice and the two movements it compares, frame by frame.
+///
+/// ```
+/// use sitstand::api::{self, AdviceRequest, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
+/// let request = AdviceRequest { mass_kg: Some(90.0), fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let r = api::advise(&small, &request, &Control::default())?;
+/// assert_eq!((r.scenario.body.mass_kg, r.body.mass_kg), (90.0, 90.0));
+/// let (advised, typical) = (r.advised.unwrap(), r.typical.unwrap());
+/// assert!(advised.outcome.peak_hjcf_n <= typical.outcome.peak_hjcf_n);
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AdviceResults {
     /// `advice.json`.

@@ -64,25 +64,467 @@ pub use study::{
 };
 pub use sweep::{run_sweep, SweepRequest};
 
-pub use crate::config::{ConfigError, Objective, Scenario, DEFAULT_TOML};
-pub use crate::control::{Cancelled, Control, Progress};
+// The scenario and the objectives.
+
+/// A scenario: every parameter of a study (body, chair, postures, movement, muscles,
+/// optimisation, contact, sensitivity, analysis), the embedded default overridden key by key.
+///
+/// ```
+/// use sitstand::api::Scenario;
+///
+/// let s = Scenario::from_overrides_str("[chair]\nseat_height_m = 0.45\n", "my.toml")?;
+/// assert_eq!(s.chair.seat_height_m, 0.45);
+/// let t = s.with_number("movement.duration_s", 2.0)?;
+/// assert!(t.to_toml_string().contains("duration_s = 2.0"));
+/// assert_ne!(s.study_digest(), t.study_digest());
+/// # Ok::<(), sitstand::api::ConfigError>(())
+/// ```
+pub use crate::config::Scenario;
+
+/// A static-optimisation objective: J1 = Σ (F/F_MAX)² or J2 = Σ (F/PCSA)².
+///
+/// ```
+/// use sitstand::api::Objective;
+///
+/// assert_eq!(Objective::ALL.map(|o| o.symbol()), ["J1", "J2"]);
+/// assert_eq!(Objective::StressSquared.key(), "stress_squared");
+/// ```
+pub use crate::config::Objective;
+
+/// A scenario that cannot be used; the message names the key and what is allowed.
+///
+/// ```
+/// use sitstand::api::{ConfigError, Scenario};
+///
+/// let e = Scenario::paper_default().with_number("body.height_m", 9.0).unwrap_err();
+/// assert!(matches!(e, ConfigError::OutOfRange { .. }));
+/// assert!(e.to_string().starts_with("configuration key 'body.height_m' = 9 is out of range"));
+/// ```
+pub use crate::config::ConfigError;
+
+/// The embedded default scenario, verbatim with its comments (`sitstand config`).
+///
+/// ```
+/// assert!(sitstand::api::DEFAULT_TOML.contains("[postures]"));
+/// ```
+pub use crate::config::DEFAULT_TOML;
+
+// Run control.
+
+/// The error a cancelled long call returns inside the library (the front door's
+/// [`Error::Cancelled`]).
+///
+/// ```
+/// use std::sync::atomic::AtomicBool;
+/// use sitstand::api::{Cancelled, Control};
+///
+/// let stop = AtomicBool::new(true);
+/// assert_eq!(Control::default().with_cancel(&stop).check(), Err(Cancelled));
+/// ```
+pub use crate::control::Cancelled;
+pub use crate::control::Control;
+
+/// A progress callback, `(done, total)`.
+///
+/// ```
+/// use sitstand::api::{Control, Progress};
+///
+/// let print: Progress = &|done, total| eprintln!("{done}/{total}");
+/// Control::default().with_progress(print).report(1, 2);
+/// ```
+pub use crate::control::Progress;
+
+/// The muscle table in use beside the paper's Table 1 ([`muscle_report`]).
+///
+/// ```
+/// let r = sitstand::api::muscle_report(&sitstand::api::Scenario::paper_default())?;
+/// let json = serde_json::to_value(&r).unwrap();
+/// assert!(json.is_object());
+/// # Ok::<(), sitstand::api::Error>(())
+/// ```
 pub use crate::muscle::table::MuscleReport;
 pub use crate::output::OutputSet;
-pub use crate::sensitivity::results::{
-    ObjectiveSensitivity, SavedSensitivity, SensitivityFileError, SensitivityResults,
-    SensitivitySummary, TrialRow, UncertaintyRow,
-};
-pub use crate::study::compare::{format_table, ComparisonRow, SitstandValue};
-pub use crate::study::curves::{MovementCurves, StudyCurves};
-pub use crate::study::detail::{FrameDetail, MovementDetail};
-pub use crate::study::results::{
-    FeaturedMovement, FeaturedMovements, MovementResult, StudyResults,
-};
-pub use crate::study::solve::{MovementOutcome, Shortfall};
-pub use crate::study::stats::{LinearFit, MeanSd, Spread};
-pub use crate::study::summary::{peak_hip_extensor_force_n, Summary};
-pub use crate::whatif::advise::{Advice, AdviceRequest, AdvisedMovement, StrengthGroup};
-pub use crate::whatif::sweep::{ObjectivePoint, PointResult, SweepResult};
+
+// Sensitivity results.
+
+/// `sensitivity.json`: per objective the spread of every headline number over the trials.
+///
+/// ```
+/// use sitstand::api::{self, Control, Objective, Scenario, SavedSensitivity, SensitivityRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sensitivity(&small, &SensitivityRequest { trials: Some(2), seed: None }, &Control::default())?;
+/// let text = serde_json::to_string(&r.summary).unwrap();
+/// let back = SavedSensitivity::parse_summary_json(&text).unwrap();
+/// assert_eq!(back, r.summary);
+/// assert_eq!(back.study_digest, small.study_digest());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub use crate::sensitivity::results::SensitivitySummary;
+
+/// One objective's part of [`SensitivitySummary`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Objective, Scenario, SensitivityRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sensitivity(&small, &SensitivityRequest { trials: Some(2), seed: None }, &Control::default())?;
+/// let j2 = r.summary.objective(Objective::StressSquared).unwrap();
+/// assert!(j2.optimal_solutions <= j2.solutions);
+/// assert!((0.0..=1.0).contains(&j2.finding1_fraction));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::results::ObjectiveSensitivity;
+
+/// One row of `trials.csv`: one trial under one objective, with its sampled parameters.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sensitivity(&small, &SensitivityRequest { trials: Some(2), seed: None }, &Control::default())?;
+/// assert_eq!(r.trials.iter().map(|t| t.trial).collect::<Vec<_>>(), [0, 0, 1, 1]);
+/// assert!(r.trials[0].pcsa_cm2.iter().all(|&a| a > 0.0));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::results::TrialRow;
+
+/// One row of `movements_uncertainty.csv` (see [`SavedSensitivity`] for reading the file).
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sensitivity(&small, &SensitivityRequest { trials: Some(3), seed: None }, &Control::default())?;
+/// let solvable = r.movements.iter().find(|m| m.feasible_fraction == 1.0).unwrap();
+/// let (lo, hi) = solvable.interval().unwrap();
+/// assert!(lo <= solvable.peak_hjcf_mean_n_per_kg.unwrap() && solvable.peak_hjcf_mean_n_per_kg.unwrap() <= hi);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::results::UncertaintyRow;
+
+/// A sensitivity file that cannot be read; the message names the file and the record.
+///
+/// ```
+/// use sitstand::api::SavedSensitivity;
+///
+/// let e = SavedSensitivity::parse_movements_csv("hip_x_cm\nabc\n").unwrap_err();
+/// assert!(e.to_string().contains("movements_uncertainty.csv, record 1"));
+/// ```
+pub use crate::sensitivity::results::SensitivityFileError;
+pub use crate::sensitivity::results::{SavedSensitivity, SensitivityResults};
+
+// Study results.
+
+/// One row of the comparison with the paper (`comparison.json`).
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let row = study.comparison.iter().find(|r| r.key == "postures_generated").unwrap();
+/// assert_eq!(row.paper, 2911.0);
+/// assert_eq!(row.sitstand[0].value, Some(135.0));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::compare::ComparisonRow;
+
+/// sitstand's value in one column of a [`ComparisonRow`], with its difference from the paper.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let row = study.comparison.iter().find(|r| r.key == "postures_generated").unwrap();
+/// let v = &row.sitstand[0];
+/// assert_eq!(v.difference, Some(135.0 - 2911.0));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::compare::SitstandValue;
+
+/// The comparison as the plain-text table `sitstand reproduce` prints.
+///
+/// ```
+/// use sitstand::api::{self, format_table, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// assert!(format_table(&study.comparison).contains("2911"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::compare::format_table;
+
+/// The curves of the report's movement inspector (see [`StudyResults::curves`]).
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let c = &study.curves;
+/// assert_eq!((c.frames.len(), c.times_s.len()), (40, 40));
+/// assert_eq!(c.movements.len(), study.movements.len());
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::curves::StudyCurves;
+
+/// One movement's inspector curves under one objective (N, per leg).
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let k = study.movements.iter().position(|m| m.outcomes[0].feasible).unwrap();
+/// let curve = study.curves.movements[k][0].as_ref().unwrap();
+/// let peak = curve.hjcf_n.iter().cloned().fold(0.0, f64::max);
+/// assert!(peak <= study.movements[k].outcomes[0].peak_hjcf_n + 1e-9);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::curves::MovementCurves;
+
+/// One frame of a movement in full (per leg, SI units).
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// let f = &m.first().frames[0];
+/// assert!(f.feasible());
+/// assert!(f.forces_n.iter().zip(&f.max_forces_n).all(|(x, max)| *x <= max * (1.0 + 1e-9)));
+/// assert!((f.hjcf_n[0].hypot(f.hjcf_n[1]) - f.hjcf_magnitude_n).abs() < 1e-9);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::detail::FrameDetail;
+
+/// A movement in full under one objective: its posture, every frame, its outcome and peaks.
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// let d = m.first();
+/// assert!(d.posture.unwrap().adopted());
+/// assert_eq!(d.frames.len(), 156);
+/// assert!(d.peak_moments_nm[0] > 0.0); // the hip extends
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::detail::MovementDetail;
+
+/// A featured movement of Figs 4 and 6, frame by frame under every objective.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let min = study.featured.min_hjcf.as_ref().unwrap();
+/// assert_eq!(min.details.len(), study.objectives.len());
+/// assert_eq!(min.details[0].outcome, study.movements[min.movement].outcomes[0]);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::results::FeaturedMovement;
+
+/// The normal movement and those of least and greatest peak contact force.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let f = api::run_study(&small, &Control::default())?.featured;
+/// let peak = |m: &api::FeaturedMovement| m.details[0].outcome.peak_hjcf_n;
+/// assert!(peak(f.min_hjcf.as_ref().unwrap()) <= peak(f.max_hjcf.as_ref().unwrap()));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::results::FeaturedMovements;
+
+/// One adopted movement of a study: its posture, peaks and per-objective outcomes.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let m = &study.movements[0];
+/// assert!(study.postures[m.posture].adopted());
+/// assert_eq!(m.outcomes.len(), study.objectives.len());
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::results::MovementResult;
+pub use crate::study::results::StudyResults;
+
+/// What a movement gives under one objective: feasibility, worst shortfall, peaks.
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// let o = m.first().outcome;
+/// assert!(o.feasible && o.worst_shortfall.is_none());
+/// assert!(o.peak_hip_extensor_force_n() > 0.0);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::solve::MovementOutcome;
+
+/// The worst unmet moment of an unsolvable movement.
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(18.0, 67.0))?;
+/// let w = m.first().outcome.worst_shortfall.unwrap();
+/// assert_eq!(w.joint.key(), "hip");
+/// assert!(w.shortfall_nm > 0.0);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::solve::Shortfall;
+
+/// A least-squares line with R².
+///
+/// ```
+/// let f = sitstand::api::LinearFit::of([(0.0, 1.0), (1.0, 3.0), (2.0, 5.0)]).unwrap();
+/// assert!((f.slope - 2.0).abs() < 1e-12 && (f.r_squared - 1.0).abs() < 1e-12);
+/// ```
+pub use crate::study::stats::LinearFit;
+
+/// Mean and sample SD.
+///
+/// ```
+/// let m = sitstand::api::MeanSd::of([1.0, 2.0, 3.0]).unwrap();
+/// assert_eq!((m.mean, m.sd, m.n), (2.0, 1.0, 3));
+/// ```
+pub use crate::study::stats::MeanSd;
+
+/// Minimum, 5th percentile, median, 95th percentile and maximum.
+///
+/// ```
+/// let s = sitstand::api::Spread::of((0..=100).map(f64::from)).unwrap();
+/// assert_eq!((s.min, s.p05, s.median, s.p95, s.max), (0.0, 5.0, 50.0, 95.0, 100.0));
+/// ```
+pub use crate::study::stats::Spread;
+
+/// `summary.json`: the paper's quantities from a study.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let s = api::run_study(&small, &Control::default())?.summary;
+/// assert_eq!(s.postures_generated, 135);
+/// assert!(s.objectives["activation_squared"].movements_feasible <= s.movements_adopted);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::study::summary::Summary;
+
+// What-if results.
+
+/// The advice for one person (`advice.json`): see [`advise`].
+///
+/// ```
+/// use sitstand::api::{self, AdviceRequest, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
+/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let a = api::advise(&small, &request, &Control::default())?.advice;
+/// assert!(a.movement.is_some() && a.explanation.is_none());
+/// assert!(a.search.fine_postures_evaluated > 0);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::advise::Advice;
+
+/// One person's constraints and the search settings (`None` keeps the scenario's value).
+///
+/// ```
+/// use sitstand::api::{AdviceRequest, Scenario, StrengthGroup};
+///
+/// let r = AdviceRequest {
+///     height_m: Some(1.60),
+///     strength: vec![(StrengthGroup::KneeExtensors, 0.7)],
+///     ..AdviceRequest::default()
+/// };
+/// let person = r.scenario(&Scenario::paper_default())?;
+/// assert_eq!(person.body.height_m, 1.60);
+/// assert_eq!(person.muscles.vastus.strength_scale, 0.7);
+/// # Ok::<(), sitstand::api::ConfigError>(())
+/// ```
+pub use crate::whatif::advise::AdviceRequest;
+
+/// One movement as advice: where the feet go, how far to lean, the expected force.
+///
+/// ```
+/// use sitstand::api::{self, AdviceRequest, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
+/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let m = api::advise(&small, &request, &Control::default())?.advice.movement.unwrap();
+/// assert_eq!(m.ankle_in_front_of_hip_cm, m.hip_x_cm);
+/// assert!(m.heel_in_front_of_hip_cm < m.ankle_in_front_of_hip_cm);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::advise::AdvisedMovement;
+
+/// A set of muscles whose strength is scaled together.
+///
+/// ```
+/// use sitstand::api::StrengthGroup;
+///
+/// let g = StrengthGroup::parse("hip_extensors").unwrap();
+/// assert_eq!(g.muscles().len(), 2);
+/// assert!(StrengthGroup::names().contains(&"gluteus_maximus"));
+/// ```
+pub use crate::whatif::advise::StrengthGroup;
+
+/// The headline quantities of one objective at one sweep point.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sweep(&small, &SweepRequest::new(&["movement.duration_s=1.5"]), &Control::default())?;
+/// let j1 = &r.points[0].objectives[0];
+/// assert!(j1.movements_feasible > 0 && j1.min_peak_hjcf.is_some());
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::sweep::ObjectivePoint;
+
+/// Everything a sweep reports at one point.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sweep(&small, &SweepRequest::new(&["body.mass_kg=60:80:20"]), &Control::default())?;
+/// assert_eq!(r.points.iter().map(|p| p.body_mass_kg).collect::<Vec<_>>(), [60.0, 80.0]);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::sweep::PointResult;
+
+/// A finished sweep (`sweep.json`): see [`run_sweep`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sweep(&small, &SweepRequest::new(&["movement.duration_s=1:2:1"]), &Control::default())?;
+/// assert_eq!(r.parameters[0].values, [1.0, 2.0]);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::sweep::SweepResult;
+
+/// How `chair.hip_above_seat_m` follows `body.height_m` in sweeps and advice.
+///
+/// ```
+/// use sitstand::api::{AdviceRequest, HipOffsetRule, Scenario};
+///
+/// let base = Scenario::paper_default();
+/// let tall = |rule| AdviceRequest { height_m: Some(1.9), hip_offset: rule, ..AdviceRequest::default() }.scenario(&base);
+/// let (scaled, fixed) = (tall(HipOffsetRule::ScaleWithHeight)?, tall(HipOffsetRule::Fixed)?);
+/// assert_eq!(fixed.chair.hip_above_seat_m, base.chair.hip_above_seat_m);
+/// assert!(scaled.chair.hip_above_seat_m > base.chair.hip_above_seat_m);
+/// # Ok::<(), sitstand::api::ConfigError>(())
+/// ```
 pub use crate::whatif::HipOffsetRule;
 
 use crate::muscle::table::MuscleTable;

@@ -42,6 +42,25 @@ impl MotionInput {
 }
 
 /// Which column of the file gave a joint angle, and its sign.
+///
+/// ```
+/// # fn bend() -> sitstand::api::MotionInput {
+/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
+/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
+/// #     for i in 0..=200 {
+/// #         let t = i as f64 * 0.01;
+/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
+/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
+/// #     }
+/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
+/// # }
+/// use sitstand::api::{self, Objective, Scenario};
+///
+/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
+/// let knee = &r.source.columns["knee_flexion"];
+/// assert_eq!((knee.column.as_str(), knee.sign), ("knee_angle_r", -1.0));
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MotionColumn {
     pub column: String,
@@ -49,6 +68,25 @@ pub struct MotionColumn {
 }
 
 /// The low-pass filter applied before differentiation.
+///
+/// ```
+/// # fn bend() -> sitstand::api::MotionInput {
+/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
+/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
+/// #     for i in 0..=200 {
+/// #         let t = i as f64 * 0.01;
+/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
+/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
+/// #     }
+/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
+/// # }
+/// use sitstand::api::{self, Objective, Scenario};
+///
+/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
+/// let f = r.source.lowpass.as_ref().unwrap();
+/// assert_eq!((f.cutoff_hz, f.order, f.padding), (6.0, 4, "even"));
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Lowpass {
     pub kind: &'static str,
@@ -59,6 +97,26 @@ pub struct Lowpass {
 }
 
 /// Where an analysed movement came from and how it was made (`movement.json`'s `source`).
+///
+/// ```
+/// # fn bend() -> sitstand::api::MotionInput {
+/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
+/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
+/// #     for i in 0..=200 {
+/// #         let t = i as f64 * 0.01;
+/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
+/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
+/// #     }
+/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
+/// # }
+/// use sitstand::api::{self, Objective, Scenario};
+///
+/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
+/// let s = &r.source;
+/// assert_eq!((s.motion_file.as_str(), s.table_name.as_str(), s.in_degrees), ("bend.mot", "bend", Some(true)));
+/// assert_eq!((s.first_time_s, s.last_time_s), (0.0, 2.0));
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MotionSource {
     pub motion_file: String,
@@ -78,6 +136,25 @@ pub struct MotionSource {
 }
 
 /// Joint angles of the first frame, degrees.
+///
+/// ```
+/// # fn bend() -> sitstand::api::MotionInput {
+/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
+/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
+/// #     for i in 0..=200 {
+/// #         let t = i as f64 * 0.01;
+/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
+/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
+/// #     }
+/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
+/// # }
+/// use sitstand::api::{self, Objective, Scenario};
+///
+/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
+/// let a = r.source.first_frame_angles_deg;
+/// assert!(a.hip.abs() < 1.0 && a.knee.abs() < 1.0);
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FirstFrameAngles {
     pub hip: f64,
@@ -86,6 +163,25 @@ pub struct FirstFrameAngles {
 }
 
 /// A measured movement analysed.
+///
+/// ```
+/// # fn bend() -> sitstand::api::MotionInput {
+/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
+/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
+/// #     for i in 0..=200 {
+/// #         let t = i as f64 * 0.01;
+/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
+/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
+/// #     }
+/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
+/// # }
+/// use sitstand::api::{self, Objective, Scenario};
+///
+/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
+/// assert_eq!(r.movement.first().frames.len(), r.source.frames);
+/// assert!(r.movement.first().posture.is_none()); // a measured movement has no grid posture
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MotionAnalysis {
     pub movement: MovementResults,

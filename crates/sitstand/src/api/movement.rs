@@ -150,6 +150,10 @@ pub fn run_movement(
 /// the first and last frames of a cosine movement: the moments then differ from sitstand's by up
 /// to ~1e-3 N·m at 10 ms and ~1.5e-5 N·m at 1 ms (the error falls as the step squared;
 /// docs/opensim.md).
+///
+/// ```
+/// assert_eq!(sitstand::api::DEFAULT_EXPORT_TIME_STEP_S, 0.001);
+/// ```
 pub const DEFAULT_EXPORT_TIME_STEP_S: f64 = 0.001;
 
 /// Which movement to export.
@@ -169,6 +173,16 @@ pub struct ExportRequest {
 }
 
 /// A movement ready for OpenSim.
+///
+/// ```
+/// use sitstand::api::{self, ExportRequest, MovementRequest, Scenario};
+///
+/// let request = ExportRequest { movement: MovementRequest::new(14.0, 11.0), time_step_s: Some(0.01) };
+/// let e = api::export_opensim(&Scenario::paper_default(), &request)?;
+/// assert_eq!((e.time_step_s, e.movement.scenario.movement.time_step_s), (0.01, 0.01));
+/// assert!(!e.description.contains('='));
+/// # Ok::<(), api::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OpenSimExport {
     pub movement: MovementResults,

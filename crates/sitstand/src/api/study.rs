@@ -65,6 +65,18 @@ pub fn muscle_report(scenario: &Scenario) -> Result<MuscleReport, Error> {
 }
 
 /// What a sensitivity run left in a directory, for a study's report.
+///
+/// ```
+/// use sitstand::api::{self, Scenario};
+///
+/// let dir = std::env::temp_dir().join(format!("sitstand-doc-lookup-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// std::fs::write(dir.join("sensitivity.json"), "not json").unwrap();
+/// let found = api::saved_sensitivity_for(&dir, &Scenario::paper_default());
+/// assert!(found.sensitivity.is_none());
+/// assert!(found.warning.unwrap().contains("sensitivity.json"));
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SensitivityLookup {
     /// Results of a run of the same study (`None`: none, unreadable, or of another study).

@@ -219,6 +219,13 @@ pub fn peak_hip_extensor_force_n(o: &MovementOutcome) -> f64 {
     o.peak_forces_n[Muscle::GluteusMaximus.index()] + o.peak_forces_n[Muscle::Hamstrings.index()]
 }
 
+impl MovementOutcome {
+    /// Peak GMAX + peak HAM (N): the paper's "peak hip extensor muscle force".
+    pub fn peak_hip_extensor_force_n(&self) -> f64 {
+        peak_hip_extensor_force_n(self)
+    }
+}
+
 fn extensor_forces(outcomes: &[&MovementOutcome], mass: f64) -> Option<ExtensorForces> {
     if outcomes.is_empty() {
         return None;
