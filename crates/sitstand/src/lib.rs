@@ -4,22 +4,32 @@
 //! simulation of Inai, Takabayashi, Edama & Kubo (2018), *Effect of hip joint angle at seat-off on
 //! hip joint contact force during sit-to-stand movement*, BioMedical Engineering OnLine 17:177.
 //!
+//! **The front door is [`api`]**: one function per command (`run_study`, `run_movement`,
+//! `run_sensitivity`, `run_sweep`, `advise`, `analyze_motion`, …), the scenario, typed results,
+//! run control and one error type. The command line, the Python package and the web server are
+//! shells over it (docs/api.md).
+//!
 //! Data flows one way:
 //! [`config`] → [`body`] → [`posture`] → [`trajectory`] → [`dynamics`] → [`muscle`] and
-//! [`optim`] (static optimisation) → [`contact`] → [`study`] (the nominal study), [`sensitivity`],
-//! [`whatif`] (sweeps, advice) → [`output`] and [`interop`] (OpenSim files) → [`recording`]
-//! (measured recordings end to end).
-//! No module uses a module later in the chain. The identifiers [`joint::Joint`] and
+//! [`optim`] (static optimisation) → [`contact`] → [`study`] (the nominal study, the movement
+//! solver, typed results), [`sensitivity`], [`whatif`] (sweeps, advice) → [`output`] and
+//! [`interop`] (OpenSim files) → [`recording`] (measured recordings end to end) → [`api`].
+//! No module uses a module later in the chain, and no modules import each other (a test checks
+//! both on the source, `tests/module_order.rs`). The identifiers [`joint::Joint`] and
 //! [`muscle_id::Muscle`] live in leaf modules ([`joint`], [`muscle_id`]) that every stage may use,
-//! from the configuration on ([`muscle`] re-exports `Muscle`); [`paper`] holds the paper's numbers
-//! for comparison only.
+//! from the configuration on ([`muscle`] re-exports `Muscle`); so do run control ([`control`])
+//! and the way tables are written ([`csv_format`]); [`paper`] holds the paper's numbers for
+//! comparison only.
 //!
 //! Units are SI inside (m, kg, s, N, rad); degrees appear only at the edges (configuration,
 //! CSV headers, printed tables), and every such name says so (`hip_flexion_deg`).
 
+pub mod api;
 pub mod body;
 pub mod config;
 pub mod contact;
+pub mod control;
+pub mod csv_format;
 pub mod dynamics;
 pub mod interop;
 pub mod joint;

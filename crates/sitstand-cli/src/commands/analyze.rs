@@ -25,7 +25,7 @@ use super::recording_files::{recording_output, rows, RiseRow, Source};
 use super::recordings_page::page;
 use crate::args::AnalyzeArgs;
 use crate::common::{
-    commit, interrupt_flag, load_scenario, load_table, progress_bar, set_threads, Failure, Result,
+    commit, interrupt_flag, load_scenario, progress_bar, set_threads, Failure, Result,
 };
 
 /// One recording to analyse.
@@ -256,7 +256,7 @@ fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
 
 /// The person of `--height-m`, `--mass-kg` and `--model`.
 fn the_person(a: &AnalyzeArgs) -> Result<Person> {
-    let base = load_scenario(a.config.as_deref())?;
+    let base = load_scenario(a.config.config.as_deref())?;
     let model = match &a.model {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| {
@@ -286,8 +286,9 @@ fn the_person(a: &AnalyzeArgs) -> Result<Person> {
 
 pub fn run(a: AnalyzeArgs) -> Result<()> {
     let person = the_person(&a)?;
-    let table = load_table(&person.scenario)?;
-    set_threads(a.threads)?;
+    let table =
+        sitstand::study::load_table(&person.scenario).map_err(|e| Failure::Input(e.to_string()))?;
+    set_threads(a.threads.threads)?;
     let trials = a.trials.unwrap_or(person.scenario.sensitivity.trials);
     if trials > 10_000 {
         return Err(Failure::Input(format!(
@@ -302,7 +303,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
         }
     }
     let options = AnalysisOptions {
-        objective: a.objective.into(),
+        objective: a.objective.objective.into(),
         trials,
         from_s: a.from_s,
         to_s: a.to_s,
@@ -317,7 +318,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
                 grf: a.grf.clone(),
             };
             let done = analyse(&job, &person, &table, &options, figures)?;
-            commit(&done.files, &a.out)?;
+            commit(&done.files, &a.out.out)?;
             for w in &done.warnings {
                 eprintln!("sitstand: warning: {}: {w}", job.name);
             }
@@ -374,14 +375,16 @@ fn batch(
     // --out (nor is it created) unless every recording succeeds.
     let out_name = a
         .out
+        .out
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "out".into());
-    let staging = a.out.with_file_name(format!(
+    let staging = a.out.out.with_file_name(format!(
         ".{out_name}.sitstand-staging-{}",
         std::process::id()
     ));
-    let bar = progress_bar("recordings", jobs.len() as u64, false);
+    let bar = progress_bar("recordings", false);
+    bar.set_length(jobs.len() as u64);
     let results: Vec<Result<Staged>> = jobs
         .par_iter()
         .map(|job| {
@@ -439,10 +442,10 @@ fn batch(
         }
         println!("{line}");
     }
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| Failure::Runtime(format!("cannot create '{}': {e}", a.out.display())))?;
+    std::fs::create_dir_all(&a.out.out)
+        .map_err(|e| Failure::Runtime(format!("cannot create '{}': {e}", a.out.out.display())))?;
     for job in &jobs {
-        let dest = a.out.join(&job.name);
+        let dest = a.out.out.join(&job.name);
         if dest.exists() {
             std::fs::remove_dir_all(&dest).map_err(|e| {
                 Failure::Runtime(format!("cannot replace '{}': {e}", dest.display()))
@@ -457,11 +460,11 @@ fn batch(
     }
     let _ = std::fs::remove_dir_all(&staging);
     let files = page(&all_rows, &warnings)?;
-    commit(&files, &a.out)?;
+    commit(&files, &a.out.out)?;
     eprintln!(
         "wrote {} recording folder(s) under {}",
         jobs.len(),
-        a.out.display()
+        a.out.out.display()
     );
     Ok(())
 }
@@ -495,7 +498,8 @@ pub fn recording_for_advice(
         model.as_ref().map(|(p, m)| (p.as_str(), m)),
     )
     .map_err(|e| Failure::Input(format!("the person (--height-m, --mass-kg, --model): {e}")))?;
-    let table = load_table(&person.scenario)?;
+    let table =
+        sitstand::study::load_table(&person.scenario).map_err(|e| Failure::Input(e.to_string()))?;
     let job = Job {
         name: stem(motion),
         motion: motion.to_path_buf(),

@@ -23,8 +23,8 @@ use sitstand::output::{body_json, csv_bytes, frames_csv, muscles_json, num, Outp
 use sitstand::recording::analysis::{LegRise, RecordingAnalysis, RiseAnalysis};
 use sitstand::recording::Person;
 
-use super::movement_files::detail_summary;
 use crate::common::{Failure, Result};
+use sitstand::output::movement_json;
 
 /// Where a recording came from.
 #[derive(Debug, Clone)]
@@ -298,7 +298,7 @@ fn residual_csv(leg: &LegRise) -> Option<Vec<u8>> {
 }
 
 fn leg_json(leg: &LegRise, mass: f64) -> serde_json::Value {
-    let mut v = detail_summary(&leg.detail, mass);
+    let mut v = movement_json(&leg.detail, mass, None);
     let o = v.as_object_mut().expect("an object");
     // The measured movement has no grid posture: its seat-off posture is measured.
     for k in [

@@ -15,7 +15,7 @@ use sitstand_report::plot::{
     begin_panel, end_panel, legend, Corner, Labels, LegendEntry, Panel, Scale, Swatch,
 };
 use sitstand_report::style::{Marker, INK, MUTED, NAVY, VERMILLION};
-use sitstand_report::svg::{datum, escape, Anchor, Stroke, Svg};
+use sitstand_report::svg::{escape, Anchor, Attrs, Stroke, Svg};
 use sitstand_report::Figure;
 
 use super::recording_files::RiseRow;
@@ -46,12 +46,12 @@ fn synthetic() -> Marker {
     }
 }
 
-fn root(name: &str, label: &str, n: usize) -> String {
-    format!(
-        r#"class="figure" data-figure="{}" data-points="{n}" role="img" aria-label="{}""#,
-        escape(name),
-        escape(label)
-    )
+fn root(name: &str, label: &str, n: usize) -> Attrs {
+    Attrs::class("figure")
+        .set("data-figure", name)
+        .set("data-points", n)
+        .set("role", "img")
+        .set("aria-label", label)
 }
 
 fn range(values: impl Iterator<Item = f64>, lo: f64, hi: f64) -> (f64, f64) {
@@ -116,7 +116,7 @@ fn paired(
         }
         if let Some(b) = t {
             let (x, y) = panel.at(b.0, b.1);
-            synthetic().draw(&mut svg, x, y, r#"class="synthetic""#);
+            synthetic().draw(&mut svg, x, y, &Attrs::class("synthetic"));
         }
         if let Some(a) = m {
             let (x, y) = panel.at(a.0, a.1);
@@ -124,14 +124,12 @@ fn paired(
                 &mut svg,
                 x,
                 y,
-                &format!(
-                    r#"class="rise" data-recording="{}" data-rise="{}" data-leg="{}" data-x="{}" data-y="{}""#,
-                    escape(&r.recording),
-                    r.repetition,
-                    r.leg,
-                    datum(a.0),
-                    datum(a.1)
-                ),
+                &Attrs::class("rise")
+                    .set("data-recording", &r.recording)
+                    .set("data-rise", r.repetition)
+                    .set("data-leg", &r.leg)
+                    .num("data-x", a.0)
+                    .num("data-y", a.1),
             );
         }
     }
@@ -183,13 +181,11 @@ fn peaks_figure(rows: &[RiseRow]) -> Figure {
             svg.line(px, py0, px, py1, &Stroke::solid(INK, 1.0));
         }
         let (px, py) = panel.at(x, r.peak_hjcf_n_per_kg);
-        let attrs = format!(
-            r#"class="rise" data-recording="{}" data-rise="{}" data-leg="{}" data-feasible="{}""#,
-            escape(&r.recording),
-            r.repetition,
-            r.leg,
-            r.feasible
-        );
+        let attrs = Attrs::class("rise")
+            .set("data-recording", &r.recording)
+            .set("data-rise", r.repetition)
+            .set("data-leg", &r.leg)
+            .set("data-feasible", r.feasible);
         if r.feasible {
             marker(&r.leg).draw(&mut svg, px, py, &attrs);
         } else {
@@ -199,7 +195,7 @@ fn peaks_figure(rows: &[RiseRow]) -> Figure {
                 "×",
                 12.0,
                 Anchor::Middle,
-                &format!(r#"fill="{INK}" {attrs}"#),
+                &Attrs::new().set("fill", INK).with(&attrs),
             );
         }
     }

@@ -1,9 +1,13 @@
-//! The paper's figures, each drawn to one SVG document.
+//! The figures, each drawn to one SVG document: the paper's (Figs 3–6), the sweep figure and
+//! the advice figures, one file per figure family.
 
+pub mod advice;
 pub mod fig3;
 pub mod fig4;
 pub mod fig5;
 pub mod fig6;
+pub mod series;
+pub mod sweep;
 
 /// One finished figure.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,10 +39,9 @@ impl Figure {
 }
 
 /// Root attributes of a figure's SVG element.
-pub(crate) fn root_attrs(name: &str, label: &str) -> String {
-    format!(
-        r#"class="figure" data-figure="{}" role="img" aria-label="{}""#,
-        crate::svg::escape(name),
-        crate::svg::escape(label)
-    )
+pub(crate) fn root_attrs(name: &str, label: &str) -> crate::svg::Attrs {
+    crate::svg::Attrs::class("figure")
+        .set("data-figure", name)
+        .set("role", "img")
+        .set("aria-label", label)
 }

@@ -5,12 +5,25 @@
 
 mod tables;
 
-pub use tables::{body_json, frames_csv, movements_csv, muscles_json};
+pub use tables::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 /// A set of files to write under one directory.
+///
+/// ```
+/// use sitstand::api::OutputSet;
+///
+/// let mut files = OutputSet::new();
+/// files.add("notes/a.txt", b"hello\n".to_vec());
+/// files.add_json("b.json", &serde_json::json!({"x": 1}));
+/// let dir = std::env::temp_dir().join(format!("sitstand-doc-output-{}", std::process::id()));
+/// files.commit(&dir)?;
+/// assert_eq!(std::fs::read_to_string(dir.join("b.json"))?, "{\n  \"x\": 1\n}\n");
+/// # std::fs::remove_dir_all(&dir)?;
+/// # Ok::<(), std::io::Error>(())
+/// ```
 #[derive(Debug, Default, Clone)]
 pub struct OutputSet {
     files: Vec<(PathBuf, Vec<u8>)>,
@@ -104,23 +117,4 @@ impl OutputSet {
     }
 }
 
-/// Serialises rows with a header into CSV bytes.
-pub fn csv_bytes(header: &[String], rows: impl IntoIterator<Item = Vec<String>>) -> Vec<u8> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(header)
-        .expect("writing CSV to memory cannot fail");
-    for r in rows {
-        w.write_record(&r)
-            .expect("writing CSV to memory cannot fail");
-    }
-    w.into_inner().expect("writing CSV to memory cannot fail")
-}
-
-/// A float as written to CSV: shortest round-trip representation; empty for NaN.
-pub fn num(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v}")
-    } else {
-        String::new()
-    }
-}
+pub use crate::csv_format::{csv_bytes, num};

@@ -20,11 +20,10 @@ use crate::interop::measured::MotionError;
 use crate::interop::sto::{Layout, StoTable};
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
-use crate::optim::StaticOptimiser;
 use crate::sensitivity::sampling::trial;
 use crate::study::detail::{detail_from_states, MovementDetail};
 use crate::study::prepare::{prepare_frame, PreparedFrame};
-use crate::study::solve::{solve_frame, OutcomeAccumulator};
+use crate::study::solve::{MovementSolver, ObjectiveSet, Stop};
 use crate::study::stats::Spread;
 
 /// Foot pitch beyond which a warning is given (deg): its median over a rise, or its range.
@@ -226,15 +225,13 @@ fn peak_interval(
     let mut peaks = Vec::new();
     for t in 0..trials {
         let params = trial(&person.scenario, &nominal, t).1;
-        let mut optimiser = StaticOptimiser::new(&person.scenario.optimisation, objective);
-        let mut acc = OutcomeAccumulator::default();
-        for (i, f) in frames.iter().enumerate() {
-            let (sol, _, hjcf) = solve_frame(&params, &mut optimiser, f);
-            if !acc.push(i, f.time_s, &sol, hjcf) {
-                break;
-            }
-        }
-        let o = acc.finish();
+        let mut solver = MovementSolver::new(
+            &person.scenario.optimisation,
+            ObjectiveSet::single(objective),
+        );
+        let o = solver
+            .solve(frames, &params, Stop::AtFirstFailure)
+            .as_slice()[0];
         if o.feasible {
             peaks.push(o.peak_hjcf_n);
         }

@@ -2,16 +2,20 @@
 //! what-if sweeps (preparation once, then fast solves per parameter set).
 
 pub mod compare;
+pub mod curves;
 pub mod detail;
+pub mod featured;
 pub mod headline;
 pub mod nominal;
 pub mod prepare;
+pub mod results;
 pub mod solve;
 pub mod stats;
 pub mod summary;
 
 pub use nominal::NominalStudy;
 pub use prepare::PreparedStudy;
+pub use results::StudyResults;
 pub use summary::Summary;
 
 use crate::config::Scenario;
