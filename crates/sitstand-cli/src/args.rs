@@ -238,7 +238,9 @@ pub struct AdviseArgs {
     /// knee_extensors, plantarflexors, or one muscle such as gluteus_maximus); repeatable.
     #[arg(long = "strength", value_name = "GROUP=SCALE")]
     pub strength: Vec<String>,
-    /// Random parameter sets for the interval of the peak force.
+    /// Random model-parameter sets (muscle size, moment arms, force–length properties, drawn as
+    /// in `sitstand sensitivity`) the advised movement is solved under, for the 5–95 % interval
+    /// of its peak force and how many of them can perform it (default: 100; 0 = no interval).
     #[arg(long)]
     pub trials: Option<u32>,
     #[command(flatten)]

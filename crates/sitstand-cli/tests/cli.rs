@@ -213,8 +213,8 @@ fn movement_frames_reassemble_eq7() {
     };
     let f = |r: &Vec<String>, name: &str| r[col(name)].parse::<f64>().unwrap();
     for r in &rows {
-        let mut x = f(r, "hip_joint_force_x_n");
-        let mut y = f(r, "hip_joint_force_y_n");
+        let mut x = f(r, "hip_intersegmental_force_x_n");
+        let mut y = f(r, "hip_intersegmental_force_y_n");
         for m in [
             "iliopsoas",
             "gluteus_maximus",
@@ -225,9 +225,9 @@ fn movement_frames_reassemble_eq7() {
             x -= force * f(r, &format!("line_of_action_{m}_x"));
             y -= force * f(r, &format!("line_of_action_{m}_y"));
         }
-        assert!((x - f(r, "hjcf_x_n")).abs() < 1e-6 * (1.0 + x.abs()));
-        assert!((y - f(r, "hjcf_y_n")).abs() < 1e-6 * (1.0 + y.abs()));
-        assert!((x.hypot(y) - f(r, "hjcf_n")).abs() < 1e-6 * (1.0 + x.hypot(y)));
+        assert!((x - f(r, "hip_contact_force_x_n")).abs() < 1e-6 * (1.0 + x.abs()));
+        assert!((y - f(r, "hip_contact_force_y_n")).abs() < 1e-6 * (1.0 + y.abs()));
+        assert!((x.hypot(y) - f(r, "hip_contact_force_n")).abs() < 1e-6 * (1.0 + x.hypot(y)));
         // Moments from the muscle forces and the signed moment arms of muscles.json.
         for m in ["vastus", "soleus"] {
             assert!(f(r, &format!("force_{m}_n")) <= f(r, &format!("fmax_{m}_n")) + 1e-9);

@@ -148,7 +148,7 @@ const MOMENTS: [&str; 3] = [
     "ankle_plantarflexion_moment_nm",
 ];
 const FORCES: [&str; 5] = [
-    "hjcf_n",
+    "hip_contact_force_n",
     "force_gluteus_maximus_n",
     "force_hamstrings_n",
     "force_vastus_n",
@@ -258,9 +258,18 @@ fn exported_results_are_sitstands_in_opensim_signs() {
             r[col(&h, "force_vastus_n")]
         );
         let c = |l: &str| contact.column(l).unwrap()[i];
-        assert_eq!(c("hip_r_on_femur_r_in_ground_fx"), -r[col(&h, "hjcf_x_n")]);
-        assert_eq!(c("hip_r_on_femur_r_in_ground_fy"), -r[col(&h, "hjcf_y_n")]);
-        assert_eq!(c("hip_r_contact_force_magnitude"), r[col(&h, "hjcf_n")]);
+        assert_eq!(
+            c("hip_r_on_femur_r_in_ground_fx"),
+            -r[col(&h, "hip_contact_force_x_n")]
+        );
+        assert_eq!(
+            c("hip_r_on_femur_r_in_ground_fy"),
+            -r[col(&h, "hip_contact_force_y_n")]
+        );
+        assert_eq!(
+            c("hip_r_contact_force_magnitude"),
+            r[col(&h, "hip_contact_force_n")]
+        );
     }
 }
 

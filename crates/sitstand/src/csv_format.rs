@@ -35,13 +35,33 @@ pub fn csv_rows<T: serde::Serialize>(rows: &[T], empty: &T) -> Vec<u8> {
     w.into_inner().expect("writing CSV to memory cannot fail")
 }
 
-/// A float as written to CSV: shortest round-trip representation; empty for NaN.
+/// A float as written to CSV: shortest round-trip representation; empty for NaN; a negative
+/// zero is written `0` (it is the same number, and `-0` reads as a sign that is not there).
 pub fn num(v: f64) -> String {
-    if v.is_finite() {
+    if v == 0.0 {
+        "0".into()
+    } else if v.is_finite() {
         format!("{v}")
     } else {
         String::new()
     }
+}
+
+/// A value that stands for a decimal — a grid point (`min + i·step`), a frame time
+/// (`duration · i / n`), a sum of configured lengths (seat height + hip above seat) — rounded to
+/// 13 significant digits, so that it is written as that decimal (0.463, not 0.46299999999999997;
+/// 0.03, not 0.030000000000000002). Rounding moves it by at most 5·10⁻¹⁴ of its size: only for
+/// reporting, never fed back into a computation. A negative zero becomes zero.
+pub fn decimal(v: f64) -> f64 {
+    if !v.is_finite() || v == 0.0 {
+        return if v == 0.0 { 0.0 } else { v };
+    }
+    format!("{v:.12e}").parse().unwrap_or(v)
+}
+
+/// [`num`] of [`decimal`]: a grid or configuration value as the decimal it stands for.
+pub fn dec(v: f64) -> String {
+    num(decimal(v))
 }
 
 /// serde adaptors for numeric cells written with [`num`]: use as
@@ -127,5 +147,20 @@ mod tests {
         assert_eq!(back[0], rows[0]);
         assert!(back[1].x.is_nan() && back[1].y.is_none());
         assert_eq!(csv_rows(&rows[..0], &rows[0]), b"x,y,flag\n");
+    }
+
+    #[test]
+    fn grid_values_are_written_as_the_decimals_they_stand_for() {
+        assert_eq!(dec(0.35 + 0.113), "0.463");
+        assert_eq!(dec(1.55 * 3.0 / 155.0), "0.03");
+        assert_eq!(dec(0.1 + 0.2), "0.3");
+        assert_eq!(dec(14.25), "14.25");
+        assert_eq!(dec(-0.0), "0");
+        assert_eq!(num(-0.0), "0");
+        assert_eq!(dec(123456.789), "123456.789");
+        assert_eq!(dec(-2.5e-7), "-0.00000025");
+        assert_eq!(dec(f64::NAN), "");
+        // Computed values keep every digit with num.
+        assert_eq!(num(0.1 + 0.2), "0.30000000000000004");
     }
 }

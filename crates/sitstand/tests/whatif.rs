@@ -314,17 +314,21 @@ fn sweep_intervals_are_the_sensitivity_analysis_trials() {
     for o in &r.points[0].objectives {
         let i = o.intervals.unwrap();
         let x = &s.objectives[o.objective.key()];
-        assert_eq!(i.slope_n_per_kg_per_deg, x.slope_n_per_kg_per_deg);
+        let spread = |t: Option<sitstand::api::TrialSpread>| t.map(|t| t.spread);
+        assert_eq!(spread(i.slope_n_per_kg_per_deg), x.slope_n_per_kg_per_deg);
         assert_eq!(
-            i.normal_peak_hjcf_n_per_kg,
+            spread(i.normal_peak_hjcf_n_per_kg),
             x.normal_mean_peak_hjcf_n_per_kg
         );
         assert_eq!(
-            i.min_peak_hjcf_seat_off_hip_deg,
+            spread(i.min_peak_hjcf_seat_off_hip_deg),
             x.min_peak_hjcf_seat_off_hip_deg
         );
-        let optimal: f64 = i.movements_feasible.map_or(0.0, |m| m.median);
+        let optimal: f64 = i.movements_feasible.map_or(0.0, |m| m.spread.median);
         assert!(optimal > 0.0);
+        // Every interval says how many trials it rests on (at a 0.40 m seat, all of them).
+        assert_eq!(i.trials, 4);
+        assert_eq!(i.normal_peak_hjcf_n_per_kg.unwrap().trials, 4);
     }
 }
 
@@ -349,4 +353,57 @@ fn results_do_not_depend_on_the_thread_count() {
         .build()
         .unwrap();
     assert_eq!(one.install(go), three.install(go));
+}
+
+/// What limits an advice is checked by relaxing it: each binding constraint's excluded movement
+/// fails that constraint alone, so the advice with the constraint relaxed is at most as high as
+/// that movement (hip window: widened by --config; strength: every muscle twice as strong).
+#[test]
+fn relaxing_a_binding_constraint_admits_the_lower_movement_it_names() {
+    let table = MuscleTable::embedded_default();
+    let person = AdviceRequest {
+        height_m: Some(1.60),
+        mass_kg: Some(90.0),
+        strength: vec![(StrengthGroup::All, 0.7)],
+        trials: None,
+        ..AdviceRequest::default()
+    };
+    let base = Scenario::paper_default();
+    let a = advise(&person.scenario(&base).unwrap(), &table, &person);
+    let limits = a.limits.as_ref().expect("a movement qualifies");
+    let peak = a.movement.as_ref().unwrap().peak_hjcf_n.unwrap();
+    let find = |c: Constraint| limits.binding.iter().find(|b| b.constraint == c);
+    let window = find(Constraint::HipWindow).expect("the hip window binds");
+    assert!(window.excluded.peak_hjcf_n < peak);
+    assert!(window.excluded.seat_off_hip_deg < base.postures.hip_flexion_min_deg);
+    let mut wide = base.clone();
+    wide.postures.hip_flexion_min_deg = 40.0;
+    let relaxed = advise(&person.scenario(&wide).unwrap(), &table, &person);
+    let relaxed_peak = relaxed.movement.unwrap().peak_hjcf_n.unwrap();
+    assert!(
+        relaxed_peak <= window.excluded.peak_hjcf_n + 1e-6,
+        "{relaxed_peak} > {}",
+        window.excluded.peak_hjcf_n
+    );
+    // Strength binds at 70 %; at twice that (140 %) the advice is at most the movement it named.
+    let strong = find(Constraint::Strength).expect("strength binds at 70 %");
+    assert!(strong.excluded.peak_hjcf_n < strong.excluded.advised_peak_hjcf_n);
+    let stronger = AdviceRequest {
+        strength: vec![(StrengthGroup::All, 1.4)],
+        ..person.clone()
+    };
+    let b = advise(&stronger.scenario(&base).unwrap(), &table, &stronger);
+    assert!(b.movement.unwrap().peak_hjcf_n.unwrap() <= strong.excluded.peak_hjcf_n + 1e-6);
+    // A limit the person gave that lies above the advised hip flexion does not bind.
+    let limited = AdviceRequest {
+        max_hip_flexion_deg: Some(95.0),
+        ..person.clone()
+    };
+    let c = advise(&limited.scenario(&base).unwrap(), &table, &limited);
+    let l = c.limits.unwrap();
+    assert!(l
+        .binding
+        .iter()
+        .all(|b| b.constraint != Constraint::HipFlexionLimit));
+    assert!(l.not_binding[0].contains("hip-flexion limit of 95° does not bind"));
 }

@@ -47,7 +47,11 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             .map(|s| strength(s))
             .collect::<Result<Vec<_>>>()?,
         objective: a.objective.objective.into(),
-        trials: a.trials,
+        trials: match a.trials {
+            None => AdviceRequest::default().trials,
+            Some(0) => None,
+            n => n,
+        },
         fine_step_cm: a.fine_step_cm,
         fine_step_deg: a.fine_step_deg,
         exhaustive: a.exhaustive,

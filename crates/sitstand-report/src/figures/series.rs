@@ -10,8 +10,21 @@ pub fn nan(v: Option<f64>) -> f64 {
     v.unwrap_or(f64::NAN)
 }
 
-/// One point of a series: x, y (NaN = missing) and an optional whisker (low, high).
-pub type SeriesPoint = (f64, f64, Option<(f64, f64)>);
+/// An interval over random parameter sets: 5th and 95th percentile, the median, and the number
+/// of sets behind it of those run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Whisker {
+    pub lo: f64,
+    pub hi: f64,
+    pub median: f64,
+    pub trials: u32,
+    pub of: u32,
+}
+
+/// One point of a series: x, y (NaN = missing: no value with the nominal parameters) and an
+/// optional whisker. A whisker without a point is drawn dashed with a cross at the trials' median
+/// and "k/N" beside it, so that an interval never passes for a nominal value.
+pub type SeriesPoint = (f64, f64, Option<Whisker>);
 
 /// A line of points drawn with one style.
 #[derive(Debug, Clone, PartialEq)]
@@ -66,7 +79,7 @@ pub fn series_panel(
         .iter()
         .flat_map(|s| {
             s.points.iter().flat_map(|p| {
-                let (lo, hi) = p.2.unwrap_or((p.1, p.1));
+                let (lo, hi) = p.2.map_or((p.1, p.1), |w| (w.lo, w.hi));
                 [p.1, lo, hi]
             })
         })
@@ -101,13 +114,39 @@ pub fn series_panel(
             ),
         );
         let whisker = Stroke::solid(s.stroke.colour, 1.0);
+        let orphan = Stroke::dashed(s.stroke.colour, 1.0, "2 2");
         for p in &s.points {
-            if let Some((lo, hi)) = p.2 {
+            if let Some(w) = p.2 {
                 let x = panel.x.map(p.0);
-                let (y0, y1) = (panel.y.map(lo), panel.y.map(hi));
-                svg.line(x, y0, x, y1, &whisker);
-                svg.line(x - 3.0, y0, x + 3.0, y0, &whisker);
-                svg.line(x - 3.0, y1, x + 3.0, y1, &whisker);
+                let (y0, y1) = (panel.y.map(w.lo), panel.y.map(w.hi));
+                let nominal = p.1.is_finite();
+                let st = if nominal { &whisker } else { &orphan };
+                svg.open_group(
+                    &Attrs::class(if nominal {
+                        "whisker"
+                    } else {
+                        "whisker no-nominal"
+                    })
+                    .set("data-trials", w.trials)
+                    .set("data-of", w.of),
+                );
+                svg.line(x, y0, x, y1, st);
+                svg.line(x - 3.0, y0, x + 3.0, y0, st);
+                svg.line(x - 3.0, y1, x + 3.0, y1, st);
+                if !nominal {
+                    let ym = panel.y.map(w.median);
+                    svg.line(x - 3.5, ym - 3.5, x + 3.5, ym + 3.5, &whisker);
+                    svg.line(x - 3.5, ym + 3.5, x + 3.5, ym - 3.5, &whisker);
+                    svg.text(
+                        x + 5.0,
+                        y1.min(y0) + 3.0,
+                        &format!("{}/{}", w.trials, w.of),
+                        8.5,
+                        Anchor::Start,
+                        &Attrs::new().set("fill", MUTED),
+                    );
+                }
+                svg.close_group();
             }
             if p.1.is_finite() {
                 let (x, y) = panel.at(p.0, p.1);

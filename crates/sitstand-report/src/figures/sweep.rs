@@ -6,18 +6,27 @@
 //! the sweep ran trials. Two parameters: one figure per parameter with one series per value of
 //! the other, first objective only.
 
-use sitstand::api::{ObjectivePoint, PointResult, Spread, SweepResult};
+use sitstand::api::{ObjectivePoint, PointResult, SweepResult, TrialSpread, Verdict};
 
-use super::series::{nan, palette_style, series_panel, Series};
+use super::series::{nan, palette_style, series_panel, Series, Whisker};
 use super::{root_attrs, Figure};
 use crate::plot::{legend_at, legend_size, Labels, LegendEntry, Swatch};
-use crate::style::{objective_label, objective_style, Marker, INK};
-use crate::svg::{Anchor, Attrs, Stroke, Svg};
+use crate::style::{objective_label, objective_style, Marker, INK, VERMILLION};
+use crate::svg::{text_width, Anchor, Attrs, Stroke, Svg};
 
 /// The six quantities of a sweep figure, for one objective at one point.
-fn quantity(q: usize, p: &PointResult, o: &ObjectivePoint) -> (f64, Option<(f64, f64)>) {
+fn quantity(q: usize, p: &PointResult, o: &ObjectivePoint) -> (f64, Option<Whisker>) {
     let i = o.intervals;
-    let band = |s: Option<Spread>| s.map(|s| (s.p05, s.p95));
+    let of = i.map_or(0, |i| i.trials);
+    let band = |s: Option<TrialSpread>| {
+        s.map(|s| Whisker {
+            lo: s.spread.p05,
+            hi: s.spread.p95,
+            median: s.spread.median,
+            trials: s.trials,
+            of,
+        })
+    };
     match q {
         0 => (
             nan(o.normal_peak_hjcf_n_per_kg.map(|m| m.mean)),
@@ -60,7 +69,7 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
     let param = &result.parameters[axis];
     let other = (result.parameters.len() == 2).then(|| 1 - axis);
     let name = format!("sweep_{}", param.key.replace('.', "_"));
-    let label = format!("Sweep of {}", param.key);
+    let label = format!("Sweep of {}", param.label);
     // Series = objectives (one parameter) or values of the other parameter (two).
     struct Line {
         label: String,
@@ -88,7 +97,7 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
             .iter()
             .enumerate()
             .map(|(k, &v)| Line {
-                label: format!("{} = {v}", result.parameters[b].key),
+                label: format!("{} = {v}", result.parameters[b].label),
                 style: palette_style(k),
                 objective: 0,
                 other_value: Some(v),
@@ -115,7 +124,7 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
             points,
         }
     };
-    let x_label = param.key.as_str();
+    let x_label = param.label.as_str();
     let panels: [(&str, &str, Vec<usize>); 6] = [
         ("Peak hip contact force", "Peak HJCF (N/kg)", vec![0, 1]),
         ("Solvable movements", "Movements", vec![2]),
@@ -148,11 +157,39 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
     if let Some(n) = result.trials {
         entries.push(LegendEntry::new(
             Swatch::Whisker(Stroke::solid(INK, 1.0)),
-            format!("5–95 % over {n} random parameter sets"),
+            format!("5–95 % over the random parameter sets that have a value (of {n})"),
         ));
+        let orphans = result.points.iter().any(|p| {
+            (0..6).any(|q| {
+                p.objectives.iter().any(|o| {
+                    let (y, w) = quantity(q, p, o);
+                    !y.is_finite() && w.is_some()
+                })
+            })
+        });
+        if orphans {
+            entries.push(LegendEntry::new(
+                Swatch::Whisker(Stroke::dashed(INK, 1.0, "2 2")),
+                "dashed, × at the median, k/N: no value with the nominal parameters; only k of the N sets have one",
+            ));
+        }
     }
     let (_, legend_h) = legend_size(&entries);
-    let top = 38.0 + legend_h + 40.0;
+    let notes = figure_notes(result, axis);
+    let note_lines: Vec<(String, bool)> = notes
+        .iter()
+        .flat_map(|(text, warn)| {
+            wrap(text, WIDTH - 100.0, 10.5)
+                .into_iter()
+                .map(move |l| (l, *warn))
+        })
+        .collect();
+    let notes_h = if note_lines.is_empty() {
+        0.0
+    } else {
+        8.0 + 14.0 * note_lines.len() as f64
+    };
+    let top = 38.0 + legend_h + notes_h + 40.0;
     let height = top + 3.0 * (PANEL_H + 86.0);
     let mut svg = Svg::new(WIDTH, height);
     svg.text(
@@ -173,6 +210,17 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
             .set("fill", INK),
     );
     legend_at(&mut svg, 78.0, 38.0, &entries);
+    for (k, (line, warn)) in note_lines.iter().enumerate() {
+        svg.text(
+            78.0,
+            38.0 + legend_h + 18.0 + 14.0 * k as f64,
+            line,
+            10.5,
+            Anchor::Start,
+            &Attrs::class(if *warn { "note disagrees" } else { "note" })
+                .set("fill", if *warn { VERMILLION } else { INK }),
+        );
+    }
     for (n, (title, y_label, quantities)) in panels.iter().enumerate() {
         let (col, row) = (n % 2, n / 2);
         let left = 78.0 + col as f64 * (PANEL_W + 120.0);
@@ -220,6 +268,7 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
             &series,
         );
     }
+    let literature: String = notes.iter().map(|(t, _)| format!(" {t}")).collect();
     let caption = format!(
         "The study repeated for each value of {}: peak hip joint contact force (series line: \
          mean over the solvable normal movements; fine dots: the least over all solvable \
@@ -227,8 +276,10 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
          flexion, the seat-off hip flexion of the least-force movement, the peak hip extension \
          moment (series line: mean over the normal movements; fine dots: the least over all \
          adopted movements; black: the same for every objective) and the normal movements' hip \
-         moment impulse ∫M dt (per leg, divided by body mass).",
-        param.key
+         moment impulse ∫M dt (per leg, divided by body mass). J1 and J2: the two \
+         static-optimisation objectives (muscle forces minimising the sum of squared activations, \
+         of squared stresses).{literature}",
+        param.label
     );
     Figure::new(
         &name,
@@ -236,6 +287,63 @@ pub fn sweep_figure(result: &SweepResult, axis: usize) -> Figure {
         caption,
         svg.finish(&root_attrs(&name, &label).set("data-points", result.points.len())),
     )
+}
+
+/// The notes a sweep figure carries: the comparisons with the literature along its axis
+/// (`true`: a disagreement, drawn in red) and the values without adopted movements.
+fn figure_notes(result: &SweepResult, axis: usize) -> Vec<(String, bool)> {
+    let key = &result.parameters[axis].key;
+    let mut notes: Vec<(String, bool)> = result
+        .literature
+        .iter()
+        .filter(|c| &c.key == key)
+        .map(|c| (c.message.clone(), c.verdict == Verdict::Disagrees))
+        .collect();
+    let empty: Vec<String> = result
+        .points
+        .iter()
+        .filter(|p| p.why_none_adopted.is_some())
+        .map(|p| {
+            p.values
+                .iter()
+                .map(|&v| sitstand::output::dec(v))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    if !empty.is_empty() {
+        notes.push((
+            format!(
+                "No movement adopted at {} (gaps in the lines): sweep.csv's why_none_adopted says which filters removed them.",
+                empty.join("; ")
+            ),
+            false,
+        ));
+    }
+    notes
+}
+
+/// Words of `text` in lines no wider than `width` px at `size` px.
+fn wrap(text: &str, width: f64, size: f64) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        let candidate = if line.is_empty() {
+            word.to_string()
+        } else {
+            format!("{line} {word}")
+        };
+        if text_width(&candidate, size) > width && !line.is_empty() {
+            lines.push(std::mem::take(&mut line));
+            line = word.to_string();
+        } else {
+            line = candidate;
+        }
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
 }
 
 /// One figure per swept parameter.

@@ -527,6 +527,26 @@ pub use crate::whatif::sweep::SweepResult;
 /// ```
 pub use crate::whatif::HipOffsetRule;
 
+/// The table a shell prints for a sweep: the columns explained, a line per point and objective,
+/// why a value has no movements, and how the sweep compares with the literature.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sweep(&small, &SweepRequest::new(&["chair.seat_height_m=0.40:0.50:0.05"]), &Control::default())?;
+/// let text = api::sweep_table(&r);
+/// assert!(text.starts_with("sitstand sweep — seat height (m)"));
+/// assert!(text.contains("J1: muscle forces that minimise the sum of squared activations"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::output::table_text as sweep_table;
+
+/// How a sweep compares with a published finding (see [`SweepResult::literature`]).
+pub use crate::whatif::literature::{LiteratureCheck, Verdict};
+/// An interval over the random parameter sets with the number of sets behind it.
+pub use crate::whatif::sweep::TrialSpread;
+
 use crate::muscle::table::MuscleTable;
 
 /// The scenario, validated, and the muscle table it names.

@@ -179,7 +179,7 @@ pub fn hip_contact_table(detail: &MovementDetail, description: &str) -> StoTable
     let mut t = StoTable::new("Hip joint contact force", Some(false), labels);
     t.comments = vec![
         format!("sitstand hip joint contact force (Inai et al. 2018, Eq. 7), right leg, objective {}: {description}", detail.objective.symbol()),
-        "Convention: force of the pelvis (acetabulum) on the femoral head, in the ground frame (X forward, Y up, Z right), N; it is minus the femoral head's force on the pelvis, which is sitstand's hjcf_x_n and hjcf_y_n (frames.csv): the hip joint force from inverse dynamics (thigh on HAT) minus the pulls of iliopsoas, gluteus maximus, rectus femoris and hamstrings on the pelvis along their lines of action (muscles.json)".into(),
+        "Convention: force of the pelvis (acetabulum) on the femoral head, in the ground frame (X forward, Y up, Z right), N; it is minus the femoral head's force on the pelvis, which is sitstand's hip_contact_force_x_n and hip_contact_force_y_n (frames.csv): the hip joint force from inverse dynamics (thigh on HAT) minus the pulls of iliopsoas, gluteus maximus, rectus femoris and hamstrings on the pelvis along their lines of action (muscles.json)".into(),
         "hip_r_contact_force_magnitude is the paper's HJCF, the norm of the vector; this is not OpenSim's JointReaction analysis".into(),
         feasibility_comment(detail),
     ];

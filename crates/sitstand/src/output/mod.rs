@@ -117,4 +117,4 @@ impl OutputSet {
     }
 }
 
-pub use crate::csv_format::{csv_bytes, num};
+pub use crate::csv_format::{csv_bytes, dec, decimal, num};

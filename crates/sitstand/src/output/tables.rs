@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use super::{csv_bytes, num};
+use super::{csv_bytes, dec, decimal, num};
 use crate::body::BodyModel;
 use crate::config::{DistalSegment, Scenario};
 use crate::contact::{HipContactModel, HIP_MUSCLES};
@@ -51,7 +51,7 @@ pub fn movements_csv(study: &StudyResults) -> Vec<u8> {
     }
     let movement_of = study.movement_of_posture();
     let rows = study.postures.iter().map(|post| {
-        let mut r = vec![num(post.hip_x_cm), num(post.trunk_deg)];
+        let mut r = vec![dec(post.hip_x_cm), dec(post.trunk_deg)];
         for j in Joint::ALL {
             r.push(
                 post.angles
@@ -146,9 +146,9 @@ pub fn movement_json(
         "infeasible_frames": d.outcome.infeasible_frames,
         "worst_shortfall": d.outcome.worst_shortfall,
         "peak_hjcf_n_per_kg": d.outcome.feasible.then(|| d.outcome.peak_hjcf_n / mass),
-        "peak_hjcf_time_s": d.outcome.peak_hjcf_time_s,
-        "peak_moments_nm_per_kg": d.peak_moments_nm.map(|v| v / mass),
-        "peak_static_moments_nm_per_kg": d.peak_static_moments_nm.map(|v| v / mass),
+        "peak_hjcf_time_s": decimal(d.outcome.peak_hjcf_time_s),
+        "peak_moments_nm_per_kg": per_joint(d.peak_moments_nm, mass),
+        "peak_static_moments_nm_per_kg": per_joint(d.peak_static_moments_nm, mass),
     });
     if let (Some(s), Some(obj)) = (source, v.as_object_mut()) {
         obj.insert("source".into(), s);
@@ -156,7 +156,23 @@ pub fn movement_json(
     v
 }
 
-/// `frames.csv`: one row per frame of one movement.
+/// Peak moments per joint, named by their positive direction (`hip_extension`, …), divided by
+/// `mass_kg`.
+fn per_joint(moments_nm: [f64; 3], mass_kg: f64) -> serde_json::Value {
+    Joint::ALL
+        .iter()
+        .map(|j| {
+            (
+                j.moment_name().to_string(),
+                serde_json::json!(moments_nm[j.index()] / mass_kg),
+            )
+        })
+        .collect::<serde_json::Map<_, _>>()
+        .into()
+}
+
+/// `frames.csv`: one row per frame of one movement (docs/outputs.md: every column, its unit and
+/// sign; forces and moments per leg).
 pub fn frames_csv(detail: &MovementDetail) -> Vec<u8> {
     let mut header: Vec<String> = vec!["time_s".into()];
     for j in Joint::ALL {
@@ -171,14 +187,21 @@ pub fn frames_csv(detail: &MovementDetail) -> Vec<u8> {
     for j in Joint::ALL {
         header.push(format!("static_{}_moment_nm", j.moment_name()));
     }
-    header.push("hip_joint_force_x_n".into());
-    header.push("hip_joint_force_y_n".into());
+    // The net (intersegmental) force of the thigh on the HAT from inverse dynamics; the contact
+    // force (Eq. 7) subtracts the hip muscles' pulls from it.
+    header.push("hip_intersegmental_force_x_n".into());
+    header.push("hip_intersegmental_force_y_n".into());
     for m in Muscle::ALL {
         header.push(format!("force_{}_n", m.key()));
         header.push(format!("fmax_{}_n", m.key()));
         header.push(format!("fibre_length_ratio_{}", m.key()));
     }
-    for h in ["hjcf_x_n", "hjcf_y_n", "hjcf_n", "feasible"] {
+    for h in [
+        "hip_contact_force_x_n",
+        "hip_contact_force_y_n",
+        "hip_contact_force_n",
+        "feasible",
+    ] {
         header.push(h.into());
     }
     for j in Joint::ALL {
@@ -199,7 +222,7 @@ pub fn frames_csv(detail: &MovementDetail) -> Vec<u8> {
     header.push("unmet_joint".into());
     header.push("unmet_moment_nm".into());
     let rows = detail.frames.iter().map(|f| {
-        let mut r = vec![num(f.time_s)];
+        let mut r = vec![dec(f.time_s)];
         r.extend(f.angles_rad.0.iter().map(|v| num(v.to_degrees())));
         r.extend(f.velocities_rad_per_s.0.iter().map(|v| num(v.to_degrees())));
         r.extend(f.moments_nm.iter().map(|&v| num(v)));

@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use super::explain::Explanation;
 use super::keys::{self, HipOffsetRule};
+use super::limits::AdviceLimits;
 use crate::config::{ConfigError, Objective, Scenario};
 use crate::muscle::Muscle;
 use crate::study::stats::{MeanSd, Spread};
@@ -55,6 +56,10 @@ impl StrengthGroup {
     }
 }
 
+/// Random parameter sets behind an advice's interval unless the request says otherwise: enough
+/// for its 5th and 95th percentiles to rest on several trials each (about 0.05 s more).
+pub const DEFAULT_ADVICE_TRIALS: u32 = 100;
+
 /// One person's constraints and the search settings. `None` keeps the scenario's value.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AdviceRequest {
@@ -65,7 +70,8 @@ pub struct AdviceRequest {
     /// Strength scales, applied in order (a later entry overrides an earlier one).
     pub strength: Vec<(StrengthGroup, f64)>,
     pub objective: Objective,
-    /// Random parameter sets for the interval of the peak force (`None`: no interval).
+    /// Random parameter sets for the interval of the peak force (`None`: no interval; the
+    /// default is [`DEFAULT_ADVICE_TRIALS`]).
     pub trials: Option<u32>,
     pub fine_step_cm: f64,
     pub fine_step_deg: f64,
@@ -83,7 +89,7 @@ impl Default for AdviceRequest {
             max_hip_flexion_deg: None,
             strength: Vec::new(),
             objective: Objective::ActivationSquared,
-            trials: None,
+            trials: Some(DEFAULT_ADVICE_TRIALS),
             fine_step_cm: 0.25,
             fine_step_deg: 0.25,
             exhaustive: false,
@@ -201,6 +207,12 @@ pub struct Advice {
     /// Mean (SD) peak HJCF of the qualifying normal movements of the coarse grid, N.
     pub normal_mean_peak_hjcf_n: Option<MeanSd>,
     pub explanation: Option<Explanation>,
+    /// What limits the advised movement (when one qualifies): the binding constraints, the
+    /// person's limits that do not bind, the model's limits.
+    pub limits: Option<AdviceLimits>,
+    /// Cautions, e.g. an advised movement the muscles perform in only some of the random
+    /// parameter sets.
+    pub warnings: Vec<String>,
     /// The plain-language summary, line by line.
     pub summary: Vec<String>,
     pub configuration_digest: String,

@@ -20,10 +20,12 @@ pub use super::advice::{
 };
 use super::explain::explain;
 use super::interval::{movement_interval, trial_parameters, MovementInterval};
+use super::limits::advice_limits;
 use super::refine::refine;
 use super::search::{best, Candidate, Evaluator, Lattice, Rejecting};
 use crate::config::Scenario;
 use crate::control::{Cancelled, Control};
+use crate::csv_format::decimal;
 use crate::muscle::table::MuscleTable;
 use crate::muscle::{Muscle, MuscleParameters};
 use crate::posture::Rejection;
@@ -65,10 +67,27 @@ impl Context<'_> {
             peak_hjcf_n: o.map(|o| o.peak_hjcf_n),
             peak_hjcf_n_per_kg: o.map(|o| o.peak_hjcf_n / mass),
             peak_hjcf_body_weights: o.map(|o| o.peak_hjcf_n / self.weight_n),
-            peak_hjcf_time_s: o.map(|o| o.peak_hjcf_time_s),
+            peak_hjcf_time_s: o.map(|o| decimal(o.peak_hjcf_time_s)),
             interval,
         }
     }
+}
+
+/// Cautions about the advised movement: solvable in only some of the random parameter sets.
+fn warnings(m: &AdvisedMovement) -> Vec<String> {
+    let mut w = Vec::new();
+    if let Some(i) = m.interval {
+        if i.feasible_trials < i.trials {
+            w.push(format!(
+                "Caution: the model's muscles can perform the advised movement in only {} of {} random model-parameter sets (the uncertainty of muscle size, moment arms and force–length properties); in the other {} some frame needs more force than the muscles have, so a real person like you may find it hard. The interval above is over the {} sets that succeed.",
+                i.feasible_trials,
+                i.trials,
+                i.trials - i.feasible_trials,
+                i.feasible_trials
+            ));
+        }
+    }
+    w
 }
 
 /// The typical normal movement of a coarse grid (see [`Advice::typical_normal`]), solved.
@@ -182,15 +201,21 @@ pub fn advise_controlled(
     let movement = found.as_ref().map(|c| ctx.movement(c));
     control.check()?;
     control.report(3, ADVICE_STAGES);
-    let explanation = found.is_none().then(|| explain(ev, &params, &coarse));
+    let explanation = found
+        .is_none()
+        .then(|| explain(ev, &params, &coarse, &fine_lattice));
+    let limits = found
+        .as_ref()
+        .map(|c| advice_limits(ev, &params, &coarse, &fine_lattice, c));
+    let warnings = movement.as_ref().map_or(Vec::new(), warnings);
 
     let s = scenario;
     let effective = Effective {
         height_m: s.body.height_m,
         mass_kg: s.body.mass_kg,
         seat_height_m: s.chair.seat_height_m,
-        hip_above_seat_m: s.chair.hip_above_seat_m,
-        seat_off_hip_height_m: s.chair.seat_off_hip_height_m(),
+        hip_above_seat_m: decimal(s.chair.hip_above_seat_m),
+        seat_off_hip_height_m: decimal(s.chair.seat_off_hip_height_m()),
         max_hip_flexion_deg: s.postures.max_hip_flexion_deg,
         movement_duration_s: s.movement.duration_s,
         strength_scale: Muscle::ALL
@@ -219,6 +244,8 @@ pub fn advise_controlled(
         typical_normal: typical,
         normal_mean_peak_hjcf_n: normal_mean,
         explanation,
+        limits,
+        warnings,
         summary: Vec::new(),
         configuration_digest: s.digest(),
     };

@@ -11,7 +11,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::search::{Candidate, Evaluator};
+use super::search::{Candidate, Evaluator, Lattice, Rejecting};
 use crate::joint::Joint;
 use crate::muscle::MuscleParameters;
 use crate::posture::Rejection;
@@ -28,10 +28,13 @@ pub enum Constraint {
     Balance,
     /// The muscles cannot produce the required joint moments.
     Strength,
+    /// The scenario's range of seat-off hip positions and trunk leans.
+    SearchRange,
 }
 
 impl Constraint {
-    fn of(r: Rejection) -> Constraint {
+    /// The constraint a posture filter stands for.
+    pub fn of(r: Rejection) -> Constraint {
         match r {
             Rejection::Unreachable => Constraint::Reach,
             Rejection::HipWindow => Constraint::HipWindow,
@@ -75,7 +78,61 @@ fn range_deg(cs: &[Candidate], joint: Joint) -> (f64, f64) {
         })
 }
 
-fn describe(evaluator: &Evaluator, r: Rejection, only: &[Candidate]) -> String {
+/// The least seat-off hip flexion of a posture that passes every filter but the hip-flexion limit,
+/// on the fine lattice `fine` around the grid postures `only` (ruled out by that limit alone) —
+/// the same lattice the advice is searched on, so that the number said here is the one an advice
+/// without the limit reaches (not the coarse grid's, up to a grid step more). Coarse to fine as in
+/// [`super::refine`]: the neighbourhood of the few least-flexed postures, then around the least
+/// found, until a round finds none less flexed.
+fn least_hip_flexion(evaluator: &Evaluator, only: &[Candidate], fine: &Lattice) -> Option<f64> {
+    let mut relaxed = evaluator.scenario.clone();
+    relaxed.postures.max_hip_flexion_deg = super::limits::NO_HIP_LIMIT_DEG;
+    let ev = Evaluator::new(&relaxed, evaluator.table, evaluator.objective);
+    let p = &evaluator.scenario.postures;
+    let (ri, rj) = (
+        (p.hip_x_step_cm / fine.hip_x_step_cm - 1e-9).ceil() as i64,
+        (p.trunk_step_deg / fine.trunk_step_deg - 1e-9).ceil() as i64,
+    );
+    let mut centres: Vec<Candidate> = only.to_vec();
+    centres.sort_by(|a, b| a.hip_flexion_deg().total_cmp(&b.hip_flexion_deg()));
+    centres.truncate(super::refine::SEEDS);
+    let mut least = centres.first().map(Candidate::hip_flexion_deg)?;
+    let mut seen = std::collections::BTreeSet::new();
+    for _ in 0..super::refine::MAX_ROUNDS {
+        let mut todo = std::collections::BTreeSet::new();
+        for c in &centres {
+            let (ci, cj) = fine.index_of(c.hip_x_cm, c.trunk_deg);
+            for i in ci - ri..=ci + ri {
+                for j in cj - rj..=cj + rj {
+                    if fine.contains(i, j) && seen.insert((i, j)) {
+                        todo.insert((i, j));
+                    }
+                }
+            }
+        }
+        let points: Vec<(f64, f64)> = todo.iter().map(|&(i, j)| fine.at(i, j)).collect();
+        let round = points
+            .par_iter()
+            .map(|&(x, t)| ev.posture(x, t, Rejecting::UntilFirst))
+            .filter(|c| c.rejections.is_empty())
+            .min_by(|a, b| {
+                a.hip_flexion_deg()
+                    .total_cmp(&b.hip_flexion_deg())
+                    .then(a.hip_x_cm.total_cmp(&b.hip_x_cm))
+                    .then(a.trunk_deg.total_cmp(&b.trunk_deg))
+            });
+        match round {
+            Some(c) if c.hip_flexion_deg() < least => {
+                least = c.hip_flexion_deg();
+                centres = vec![c];
+            }
+            _ => break,
+        }
+    }
+    Some(least)
+}
+
+fn describe(evaluator: &Evaluator, r: Rejection, only: &[Candidate], fine: &Lattice) -> String {
     let p = &evaluator.scenario.postures;
     let window = |j: Joint, name: &str, what: &str| {
         let (lo, hi) = p.window_deg(j);
@@ -95,9 +152,10 @@ fn describe(evaluator: &Evaluator, r: Rejection, only: &[Candidate]) -> String {
         Rejection::AnkleWindow => window(Joint::Ankle, "ankle", "dorsiflexion"),
         Rejection::HipFlexionLimit => {
             let (a, _) = range_deg(only, Joint::Hip);
+            let least = least_hip_flexion(evaluator, only, fine).unwrap_or(a);
             format!(
-                "the hip-flexion limit of {}° (--max-hip-flexion-deg): every otherwise acceptable movement needs at least {a:.1}° of hip flexion at seat-off",
-                p.max_hip_flexion_deg
+                "the hip-flexion limit of {}° (--max-hip-flexion-deg): every otherwise acceptable movement needs at least {least:.1}° of hip flexion at seat-off (searched on the {} cm × {}° lattice)",
+                p.max_hip_flexion_deg, fine.hip_x_step_cm, fine.trunk_step_deg
             )
         }
         Rejection::Balance => "balance: the body's centre of mass leaves the feet (heel to toe) during the movement".into(),
@@ -139,11 +197,13 @@ fn strength_blocker(adopted: &[Candidate]) -> Blocker {
     }
 }
 
-/// Explains a search in which no candidate qualifies (`candidates`: the coarse grid, evaluated).
+/// Explains a search in which no candidate qualifies (`candidates`: the coarse grid, evaluated;
+/// `fine`: the lattice the advice searched).
 pub fn explain(
     evaluator: &Evaluator,
     params: &MuscleParameters,
     candidates: &[Candidate],
+    fine: &Lattice,
 ) -> Explanation {
     let rejected_by: Vec<(&'static str, usize)> = Rejection::ALL
         .iter()
@@ -195,7 +255,7 @@ pub fn explain(
             constraint: Constraint::of(r),
             postures_admitted_if_relaxed: only.len(),
             solvable_if_relaxed: solvable,
-            message: describe(evaluator, r, &only),
+            message: describe(evaluator, r, &only, fine),
         });
     }
     let message = message(candidates.len(), &adopted, &blockers, &rejected_by);

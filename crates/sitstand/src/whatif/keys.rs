@@ -61,6 +61,77 @@ fn collect(table: &toml::Table, prefix: &str, out: &mut Vec<String>) {
     }
 }
 
+/// Up to `n` keys of `allowed` nearest to a misspelt `key`, nearest first: by the normalised
+/// Damerau–Levenshtein similarity of the whole dotted key and of its last part (the better of the
+/// two; `strsim`), keys below 0.5 dropped. A key whose last part is exactly the given last part
+/// comes first (`seat_height_m` → `chair.seat_height_m`).
+pub fn nearest(key: &str, allowed: &[String], n: usize) -> Vec<String> {
+    let last = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
+    let given_last = last(key);
+    let mut scored: Vec<(f64, &String)> = allowed
+        .iter()
+        .map(|k| {
+            let exact_last = !given_last.is_empty() && last(k) == given_last;
+            let whole = strsim::normalized_damerau_levenshtein(key, k);
+            let tail = strsim::normalized_damerau_levenshtein(&given_last, &last(k));
+            let score = if exact_last { 2.0 } else { whole.max(tail) };
+            (score, k)
+        })
+        .filter(|(s, _)| *s >= 0.5)
+        .collect();
+    scored.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(b.1)));
+    scored.into_iter().take(n).map(|(_, k)| k.clone()).collect()
+}
+
+/// A swept key as an axis label, in words with its unit: `chair.seat_height_m` → "seat height
+/// (m)". Known keys have their own words; any other is read from its parts (section, name, the
+/// unit suffix: `_m`, `_cm`, `_deg`, `_s`, `_kg`, `_hz`, `_n_per_cm2`, …) with the key after it.
+pub fn label(key: &str) -> String {
+    let known = match key {
+        SEAT_HEIGHT => Some("seat height (m)"),
+        HIP_ABOVE_SEAT => Some("hip-joint height above the seat (m)"),
+        BODY_HEIGHT => Some("body height (m)"),
+        "body.mass_kg" => Some("body mass (kg)"),
+        "movement.duration_s" => Some("movement time, seat-off to standing (s)"),
+        "postures.max_hip_flexion_deg" => Some("hip-flexion limit (deg)"),
+        "postures.hip_x_step_cm" => Some("grid step of the hip position (cm)"),
+        "postures.trunk_step_deg" => Some("grid step of the trunk lean (deg)"),
+        "muscles.force_length.width" => Some("force–length curve width γ"),
+        _ => None,
+    };
+    if let Some(k) = known {
+        return k.to_string();
+    }
+    let parts: Vec<&str> = key.split('.').collect();
+    let name = parts.last().copied().unwrap_or(key);
+    let units: [(&str, &str); 12] = [
+        ("_n_per_cm2", "N/cm²"),
+        ("_m_per_s2", "m/s²"),
+        ("_per_s", "1/s"),
+        ("_deg", "deg"),
+        ("_cm2", "cm²"),
+        ("_cm", "cm"),
+        ("_kg", "kg"),
+        ("_hz", "Hz"),
+        ("_mm", "mm"),
+        ("_m", "m"),
+        ("_s", "s"),
+        ("_n", "N"),
+    ];
+    let (stem, unit) = units
+        .iter()
+        .find_map(|(suffix, unit)| name.strip_suffix(suffix).map(|s| (s, Some(*unit))))
+        .unwrap_or((name, None));
+    let mut words = stem.replace('_', " ");
+    if parts.len() >= 3 && parts[0] == "muscles" {
+        words = format!("{} {words}", parts[1].replace('_', " "));
+    }
+    match unit {
+        Some(u) => format!("{words} ({u}; {key})"),
+        None => format!("{words} ({key})"),
+    }
+}
+
 /// The base scenario with each `(key, value)` applied in order (validated after each), and the
 /// hip offset adjusted by `rule` when the height changes and the offset is not itself assigned.
 pub fn apply(
@@ -136,6 +207,43 @@ mod tests {
         )
         .unwrap();
         assert_relative_eq!(s.chair.seat_off_hip_height_m(), 0.613, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn misspelt_keys_get_the_nearest_keys() {
+        let keys = numeric_keys(&Scenario::paper_default());
+        assert_eq!(nearest("chair.seat_hight_m", &keys, 3)[0], SEAT_HEIGHT);
+        assert_eq!(nearest("seat_height_m", &keys, 3)[0], SEAT_HEIGHT);
+        assert_eq!(
+            nearest("movement.duraton_s", &keys, 3)[0],
+            "movement.duration_s"
+        );
+        assert_eq!(
+            nearest("muscles.gluteus_maximus.strenght_scale", &keys, 3)[0],
+            "muscles.gluteus_maximus.strength_scale"
+        );
+        assert!(nearest("zzzzzzzzzzzzzzzz", &keys, 3).is_empty());
+        assert!(nearest("chair.seat_hight_m", &keys, 5).len() <= 5);
+    }
+
+    #[test]
+    fn axis_labels_say_what_and_which_unit() {
+        assert_eq!(label(SEAT_HEIGHT), "seat height (m)");
+        assert_eq!(
+            label("movement.duration_s"),
+            "movement time, seat-off to standing (s)"
+        );
+        assert_eq!(
+            label("muscles.gluteus_maximus.strength_scale"),
+            "gluteus maximus strength scale (muscles.gluteus_maximus.strength_scale)"
+        );
+        assert_eq!(
+            label("postures.knee_flexion_min_deg"),
+            "knee flexion min (deg; postures.knee_flexion_min_deg)"
+        );
+        for k in numeric_keys(&Scenario::paper_default()) {
+            assert!(!label(&k).is_empty() && !label(&k).starts_with(' '), "{k}");
+        }
     }
 
     #[test]

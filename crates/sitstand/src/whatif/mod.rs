@@ -17,12 +17,15 @@ pub mod advise;
 pub mod explain;
 pub mod interval;
 pub mod keys;
+pub mod limits;
+pub mod literature;
 pub mod output;
 pub mod refine;
 pub mod search;
 pub mod summary;
 pub mod sweep;
 
+pub use advice::DEFAULT_ADVICE_TRIALS;
 pub use advise::{advise, Advice, AdviceRequest, StrengthGroup};
 pub use keys::HipOffsetRule;
 pub use search::{Candidate, Evaluator, Lattice};

@@ -1,6 +1,8 @@
 //! The plain-language summary of an [`Advice`]: what to do, what it costs, compared with what.
 
 use super::advice::{Advice, AdvisedMovement};
+use super::limits::{MODEL_LIMITS, NO_HIP_LIMIT_DEG};
+use crate::config::Objective;
 
 fn force(n: f64, weight_n: f64) -> String {
     format!("{n:.0} N per hip ({:.2} body weights)", n / weight_n)
@@ -10,13 +12,14 @@ fn interval(m: &AdvisedMovement, weight_n: f64) -> Option<String> {
     let i = m.interval?;
     Some(match i.peak_hjcf_n {
         Some(s) => format!(
-            "over {} random model-parameter sets it is solvable in {} and peaks at {:.0}–{:.0} N ({:.2}–{:.2} body weights, 5th–95th percentile)",
+            "over {} random model-parameter sets it is solvable in {} and peaks at {:.0}–{:.0} N ({:.2}–{:.2} body weights; 5th–95th percentile of those {})",
             i.trials,
             i.feasible_trials,
             s.p05,
             s.p95,
             s.p05 / weight_n,
-            s.p95 / weight_n
+            s.p95 / weight_n,
+            i.feasible_trials
         ),
         None => format!(
             "over {} random model-parameter sets it is solvable in none",
@@ -35,20 +38,26 @@ impl Advice {
 
 fn lines(a: &Advice, weight_n: f64) -> Vec<String> {
     let e = &a.effective;
+    let hip_limit = if e.max_hip_flexion_deg >= NO_HIP_LIMIT_DEG {
+        "no hip-flexion limit".to_string()
+    } else {
+        format!("hip flexion up to {}°", e.max_hip_flexion_deg)
+    };
     let mut out = vec![format!(
-        "Sit-to-stand advice ({}): body {:.2} m, {:.1} kg; seat {:.2} m (hip {:.3} m above the floor at lift-off); hip flexion up to {}°; movement time {} s.",
+        "Sit-to-stand advice ({}: {}): body {:.2} m, {:.1} kg; seat {:.2} m (hip {:.3} m above the floor at lift-off); {hip_limit}; movement time {} s.",
         a.objective.symbol(),
+        objective_words(a.objective),
         e.height_m,
         e.mass_kg,
         e.seat_height_m,
         e.seat_off_hip_height_m,
-        e.max_hip_flexion_deg,
         e.movement_duration_s
     )];
     let Some(m) = &a.movement else {
         if let Some(x) = &a.explanation {
             out.push(x.message.clone());
         }
+        out.push(MODEL_LIMITS.to_string());
         return out;
     };
     out.push(format!(
@@ -69,11 +78,16 @@ fn lines(a: &Advice, weight_n: f64) -> Vec<String> {
             force(n, weight_n),
             m.peak_hjcf_time_s.unwrap_or(f64::NAN)
         );
-        if let Some(i) = interval(m, weight_n) {
-            line.push_str(&format!("; {i}"));
+        match interval(m, weight_n) {
+            Some(i) => line.push_str(&format!("; {i}")),
+            None => line.push_str(" (no interval: no random parameter sets were asked for)"),
         }
         line.push('.');
         out.push(line);
+    }
+    out.extend(a.warnings.iter().cloned());
+    if let Some(l) = &a.limits {
+        out.push(l.message.clone());
     }
     if let Some(t) = &a.typical_normal {
         let what = format!(
@@ -115,5 +129,18 @@ fn lines(a: &Advice, weight_n: f64) -> Vec<String> {
             ));
         }
     }
+    out.push(MODEL_LIMITS.to_string());
     out
+}
+
+/// What an objective minimises, in words.
+pub fn objective_words(o: Objective) -> &'static str {
+    match o {
+        Objective::ActivationSquared => {
+            "muscle forces shared to minimise the sum of squared activations"
+        }
+        Objective::StressSquared => {
+            "muscle forces shared to minimise the sum of squared muscle stresses"
+        }
+    }
 }

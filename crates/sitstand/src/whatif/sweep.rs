@@ -21,10 +21,14 @@ use serde::Serialize;
 use thiserror::Error;
 
 use super::keys::{self, HipOffsetRule};
+use super::literature::{self, LiteratureCheck};
 use crate::config::{grid_count, ConfigError, Objective, Scenario};
 use crate::control::Control;
+use crate::csv_format::decimal;
+use crate::joint::Joint;
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
+use crate::posture::Rejection;
 use crate::sensitivity::run::TrialMetrics;
 use crate::sensitivity::{self, Cancelled, SensitivityRun};
 use crate::study::headline::{seat_off_hip_deg, Headline};
@@ -38,10 +42,25 @@ pub const MAX_PARAMETERS: usize = 2;
 /// Points of a sweep, at most.
 pub const MAX_POINTS: usize = 2000;
 
+/// "did you mean …?" for the nearest keys, or where to find them all.
+fn suggestion(nearest: &[String]) -> String {
+    let all = "`sitstand config` lists every key";
+    match nearest {
+        [] => format!("no key is close to it ({all})"),
+        [one] => format!("did you mean {one}? ({all})"),
+        [init @ .., last] => format!("did you mean {} or {last}? ({all})", init.join(", ")),
+    }
+}
+
+/// Keys suggested for a misspelt one, at most.
+pub const SUGGESTED_KEYS: usize = 5;
+
 /// One swept value: `key` from `from` to `to` (inclusive) in steps of `step`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepParameter {
     pub key: String,
+    /// The key in words with its unit, for axes and tables ([`keys::label`]).
+    pub label: String,
     pub from: f64,
     pub to: f64,
     pub step: f64,
@@ -54,12 +73,15 @@ pub struct SweepParameter {
 pub enum SweepError {
     #[error("--param '{spec}': {message}; expected NAME=FROM:TO:STEP (or NAME=VALUE), e.g. chair.seat_height_m=0.35:0.55:0.05")]
     Syntax { spec: String, message: String },
-    #[error("--param '{spec}': '{key}' is not a numeric configuration key{hint}; allowed: {}", allowed.join(", "))]
+    #[error(
+        "--param '{spec}': '{key}' is not a numeric configuration key; {}",
+        suggestion(suggestions)
+    )]
     UnknownKey {
         spec: String,
         key: String,
-        hint: String,
-        allowed: Vec<String>,
+        /// The nearest numeric keys ([`keys::nearest`]), nearest first (at most five).
+        suggestions: Vec<String>,
     },
     #[error("--param {key}: {message}")]
     Range { key: String, message: String },
@@ -73,11 +95,6 @@ pub enum SweepError {
     TooManyPoints { points: usize },
     #[error("--param at {point}: {source}")]
     Config { point: String, source: ConfigError },
-}
-
-/// A value rounded to 13 significant digits (removes float noise such as 0.30000000000000004).
-fn snap(v: f64) -> f64 {
-    format!("{v:.12e}").parse().unwrap_or(v)
 }
 
 fn number(spec: &str, what: &str, text: &str) -> Result<f64, SweepError> {
@@ -102,28 +119,10 @@ impl SweepParameter {
         let key = key.trim();
         let allowed = keys::numeric_keys(base);
         if !allowed.iter().any(|k| k == key) {
-            let last = key.rsplit('.').next().unwrap_or(key);
-            let close: Vec<&String> = allowed
-                .iter()
-                .filter(|k| !last.is_empty() && k.rsplit('.').next() == Some(last))
-                .collect();
-            let hint = if close.is_empty() {
-                String::new()
-            } else {
-                format!(
-                    " (did you mean {}?)",
-                    close
-                        .iter()
-                        .map(|s| s.as_str())
-                        .collect::<Vec<_>>()
-                        .join(" or ")
-                )
-            };
             return Err(SweepError::UnknownKey {
                 spec: spec.to_string(),
                 key: key.to_string(),
-                hint,
-                allowed,
+                suggestions: keys::nearest(key, &allowed, SUGGESTED_KEYS),
             });
         }
         let parts: Vec<&str> = range.split(':').collect();
@@ -161,8 +160,9 @@ impl SweepParameter {
         if n > MAX_POINTS {
             return Err(SweepError::TooManyPoints { points: n });
         }
-        let values = (0..n).map(|i| snap(from + i as f64 * step)).collect();
+        let values = (0..n).map(|i| decimal(from + i as f64 * step)).collect();
         Ok(SweepParameter {
+            label: keys::label(&key),
             key,
             from,
             to,
@@ -268,15 +268,38 @@ pub struct MinMovement {
     pub peak_hjcf_n_per_kg: f64,
 }
 
-/// Spreads over the random parameter sets of a point (see [`Spread`]: min, p05, median, p95, max).
+/// A spread over the random parameter sets that have the quantity: a trial in which no normal
+/// movement is solvable has no normal-movement mean, so an interval may rest on fewer trials
+/// than were run — `trials` says on how many.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TrialSpread {
+    /// Trials with a value (of [`PointIntervals::trials`]).
+    pub trials: u32,
+    /// min, p05, median, p95, max over those trials.
+    #[serde(flatten)]
+    pub spread: Spread,
+}
+
+impl TrialSpread {
+    fn of(values: impl IntoIterator<Item = f64>) -> Option<TrialSpread> {
+        let v: Vec<f64> = values.into_iter().collect();
+        Spread::of(v.iter().copied()).map(|spread| TrialSpread {
+            trials: v.len() as u32,
+            spread,
+        })
+    }
+}
+
+/// Spreads over the random parameter sets of a point (see [`TrialSpread`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PointIntervals {
+    /// Trials run.
     pub trials: u32,
-    pub movements_feasible: Option<Spread>,
-    pub normal_peak_hjcf_n_per_kg: Option<Spread>,
-    pub min_peak_hjcf_n_per_kg: Option<Spread>,
-    pub min_peak_hjcf_seat_off_hip_deg: Option<Spread>,
-    pub slope_n_per_kg_per_deg: Option<Spread>,
+    pub movements_feasible: Option<TrialSpread>,
+    pub normal_peak_hjcf_n_per_kg: Option<TrialSpread>,
+    pub min_peak_hjcf_n_per_kg: Option<TrialSpread>,
+    pub min_peak_hjcf_seat_off_hip_deg: Option<TrialSpread>,
+    pub slope_n_per_kg_per_deg: Option<TrialSpread>,
 }
 
 /// The headline quantities of one objective at one point.
@@ -291,6 +314,9 @@ pub struct ObjectivePoint {
     /// Fig. 5a: peak HJCF (N/kg) against seat-off hip flexion (deg), solvable movements.
     pub fit_peak_hjcf_vs_seat_off_hip: Option<LinearFit>,
     pub intervals: Option<PointIntervals>,
+    /// When movements are adopted but none is solvable: why (the joint whose moment the muscles
+    /// cannot meet, and in how many movements).
+    pub why_none_solvable: Option<String>,
 }
 
 /// Everything reported at one point.
@@ -318,6 +344,10 @@ pub struct PointResult {
     /// The least peak hip extension moment over the adopted movements (Yoshioka et al. 2007's
     /// "minimum peak joint moment", here with full dynamics), N·m/kg.
     pub min_peak_hip_extension_moment_nm_per_kg: Option<f64>,
+    /// Postures failing each filter of adoption.
+    pub rejected_by: Vec<FilterCount>,
+    /// When no movement is adopted: which filters removed the postures, in words.
+    pub why_none_adopted: Option<String>,
     pub objectives: Vec<ObjectivePoint>,
 }
 
@@ -330,6 +360,9 @@ pub struct SweepResult {
     pub seed: u64,
     pub base_configuration_digest: String,
     pub points: Vec<PointResult>,
+    /// How the sweep compares with published measurements, where it can be
+    /// ([`super::literature`]).
+    pub literature: Vec<LiteratureCheck>,
 }
 
 /// ∫ M dt over a movement's frames (trapezoidal), for joint `j`, in N·m·s.
@@ -366,13 +399,120 @@ fn objective_point(
         }),
         fit_peak_hjcf_vs_seat_off_hip: h.fit,
         intervals: None,
+        why_none_solvable: (h.feasible == 0 && !outcomes.is_empty()).then(|| unsolvable(outcomes)),
     }
+}
+
+/// Why no adopted movement is solvable: the joint that falls short in most of them.
+fn unsolvable(outcomes: &[MovementOutcome]) -> String {
+    let mut by_joint = [0usize; 3];
+    for o in outcomes {
+        if let Some(w) = o.worst_shortfall {
+            by_joint[w.joint.index()] += 1;
+        }
+    }
+    let (j, n) = Joint::ALL
+        .iter()
+        .map(|j| (j, by_joint[j.index()]))
+        .max_by_key(|(j, n)| (*n, std::cmp::Reverse(j.index())))
+        .expect("three joints");
+    format!(
+        "none of the {} adopted movements is solvable: the muscles cannot produce the {} moment in {n} of them (at the first frame that fails)",
+        outcomes.len(),
+        j.moment_name().replace('_', " ")
+    )
+}
+
+/// Postures failing one filter: in all, and with no other reason.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FilterCount {
+    /// The filter's key (`knee_window`, `balance`, …; `movements.csv`'s `reject_reason`).
+    pub filter: &'static str,
+    pub postures: usize,
+    /// … of which rejected by this filter only.
+    pub only_reason: usize,
+}
+
+/// Postures per filter, and — when none is adopted — which filters removed them, in words.
+fn filter_counts(prepared: &PreparedStudy) -> (Vec<FilterCount>, Option<String>) {
+    let counts: Vec<FilterCount> = Rejection::ALL
+        .iter()
+        .map(|&r| FilterCount {
+            filter: r.key(),
+            postures: prepared
+                .postures
+                .iter()
+                .filter(|p| p.rejections.contains(r))
+                .count(),
+            only_reason: prepared
+                .postures
+                .iter()
+                .filter(|p| p.rejections.iter().eq([r]))
+                .count(),
+        })
+        .collect();
+    if prepared.movements() > 0 {
+        return (counts, None);
+    }
+    let scenario = &prepared.scenario;
+    let p = &scenario.postures;
+    let range = |j: Joint| {
+        prepared
+            .postures
+            .iter()
+            .filter_map(|p| p.angles.map(|q| q.get(j).to_degrees()))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v), b.max(v))
+            })
+    };
+    let words = |r: Rejection| -> String {
+        let window = |j: Joint, name: &str| {
+            let (lo, hi) = p.window_deg(j);
+            let (a, b) = range(j);
+            format!("the seat-off {name} window ({lo}–{hi}°; here {a:.0} to {b:.0}°)")
+        };
+        match r {
+            Rejection::Unreachable => format!(
+                "reach (the legs cannot reach a hip {:.3} m above the floor)",
+                decimal(scenario.chair.seat_off_hip_height_m())
+            ),
+            Rejection::HipWindow => window(Joint::Hip, "hip flexion"),
+            Rejection::KneeWindow => window(Joint::Knee, "knee flexion"),
+            Rejection::AnkleWindow => window(Joint::Ankle, "ankle dorsiflexion"),
+            Rejection::HipFlexionLimit => {
+                format!("the hip-flexion limit ({}°)", p.max_hip_flexion_deg)
+            }
+            Rejection::Balance => "balance (the centre of mass leaves the feet)".into(),
+        }
+    };
+    let total = prepared.postures.len();
+    let mut failing: Vec<&FilterCount> = counts.iter().filter(|c| c.postures > 0).collect();
+    failing.sort_by_key(|c| std::cmp::Reverse(c.postures));
+    let parts: Vec<String> = failing
+        .iter()
+        .map(|c| {
+            let r = Rejection::ALL
+                .into_iter()
+                .find(|r| r.key() == c.filter)
+                .expect("a filter of Rejection::ALL");
+            format!(
+                "{} rejects {} of {total} ({} for that reason alone)",
+                words(r),
+                c.postures,
+                c.only_reason
+            )
+        })
+        .collect();
+    (
+        counts,
+        Some(format!("no movement adopted: {}", parts.join("; "))),
+    )
 }
 
 /// The intervals of one objective (index `o` of the run) over a sensitivity run's trials.
 fn intervals(run: &SensitivityRun, o: usize) -> PointIntervals {
     let spread = |f: &dyn Fn(&TrialMetrics) -> Option<f64>| {
-        Spread::of(run.records.iter().filter_map(|r| f(&r.metrics[o])))
+        TrialSpread::of(run.records.iter().filter_map(|r| f(&r.metrics[o])))
     };
     PointIntervals {
         trials: run.trials,
@@ -393,6 +533,7 @@ pub fn run_point(
 ) -> Result<PointResult, Cancelled> {
     let s = &point.scenario;
     let prepared = PreparedStudy::new_controlled(s, table, control)?;
+    let (rejected_by, why_none_adopted) = filter_counts(&prepared);
     let mass = prepared.body.mass_kg;
     let nominal = MuscleParameters::from_scenario(s);
     let normal: Vec<usize> = (0..prepared.movements())
@@ -423,8 +564,8 @@ pub fn run_point(
     Ok(PointResult {
         values: point.values.clone(),
         seat_height_m: s.chair.seat_height_m,
-        hip_above_seat_m: s.chair.hip_above_seat_m,
-        seat_off_hip_height_m: s.chair.seat_off_hip_height_m(),
+        hip_above_seat_m: decimal(s.chair.hip_above_seat_m),
+        seat_off_hip_height_m: decimal(s.chair.seat_off_hip_height_m()),
         body_height_m: s.body.height_m,
         body_mass_kg: s.body.mass_kg,
         movement_duration_s: s.movement.duration_s,
@@ -447,6 +588,8 @@ pub fn run_point(
         min_peak_hip_extension_moment_nm_per_kg: (0..prepared.movements())
             .map(|k| prepared.peaks(k).dynamic_nm[0] / mass)
             .reduce(f64::min),
+        rejected_by,
+        why_none_adopted,
         objectives,
     })
 }
@@ -492,6 +635,7 @@ pub fn run_controlled(
             .first()
             .map_or(0, |p| p.scenario.sensitivity.seed),
         base_configuration_digest: plan.base_digest.clone(),
+        literature: literature::checks(&plan.parameters, &points),
         points,
     })
 }
