@@ -10,8 +10,32 @@ use sitstand::api::Objective;
 #[derive(Debug, Parser)]
 #[command(name = "sitstand", version, about, long_about = None)]
 pub struct Cli {
+    /// Start every command from a named preset: `literature` (default: literature parameter
+    /// values, force–length width γ = 0.45) or `paper-calibrated` (γ = 0.8, fitted to reproduce
+    /// the paper's contact forces, not a published value; its results are labelled so).
+    /// `--config FILE` overrides on top of it.
+    #[arg(long, global = true, value_enum, value_name = "PRESET")]
+    pub preset: Option<PresetArg>,
     #[command(subcommand)]
     pub command: Command,
+}
+
+/// `--preset`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PresetArg {
+    /// Literature parameter values (the default).
+    Literature,
+    /// The force–length curve widened to γ = 0.8 to reproduce the paper (VALIDATION.md §3).
+    PaperCalibrated,
+}
+
+impl From<PresetArg> for sitstand::api::Preset {
+    fn from(p: PresetArg) -> Self {
+        match p {
+            PresetArg::Literature => sitstand::api::Preset::Literature,
+            PresetArg::PaperCalibrated => sitstand::api::Preset::PaperCalibrated,
+        }
+    }
 }
 
 #[derive(Debug, Subcommand)]
@@ -310,4 +334,41 @@ pub struct AnalyzeArgs {
     pub out: OutArg,
     #[command(flatten)]
     pub threads: ThreadsArg,
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// Issue 13, point 7: no `--help` line without a description, in any command.
+    #[test]
+    fn every_command_and_argument_has_a_description() {
+        fn walk(cmd: &clap::Command, path: &str, missing: &mut Vec<String>) {
+            for a in cmd.get_arguments() {
+                let id = a.get_id().as_str();
+                if matches!(id, "help" | "version") {
+                    continue;
+                }
+                let help = a.get_help().map(|h| h.to_string()).unwrap_or_default();
+                if help.trim().is_empty() {
+                    missing.push(format!("{path} --{id}"));
+                }
+            }
+            for sub in cmd.get_subcommands() {
+                if sub.get_name() == "help" {
+                    continue;
+                }
+                let about = sub.get_about().map(|h| h.to_string()).unwrap_or_default();
+                if about.trim().is_empty() {
+                    missing.push(format!("{path} {}", sub.get_name()));
+                }
+                walk(sub, &format!("{path} {}", sub.get_name()), missing);
+            }
+        }
+        let cmd = super::Cli::command();
+        cmd.clone().debug_assert();
+        let mut missing = Vec::new();
+        walk(&cmd, "sitstand", &mut missing);
+        assert!(missing.is_empty(), "without a description: {missing:?}");
+    }
 }

@@ -83,9 +83,19 @@ impl From<ReportError> for Failure {
 
 pub type Result<T> = std::result::Result<T, Failure>;
 
-/// The scenario: the embedded default, overridden by `--config FILE` when given.
+/// The `--preset` of this run (set once from the parsed arguments, before any command runs).
+static PRESET: std::sync::OnceLock<Option<api::Preset>> = std::sync::OnceLock::new();
+
+/// Records the `--preset` every command's scenario starts from.
+pub fn set_preset(preset: Option<api::Preset>) {
+    let _ = PRESET.set(preset);
+}
+
+/// The scenario: the embedded default under `--preset` (when given), overridden by
+/// `--config FILE` when given.
 pub fn load_scenario(config: Option<&Path>) -> Result<Scenario> {
-    Ok(api::load_scenario(config)?)
+    let preset = PRESET.get().copied().flatten();
+    Ok(api::load_scenario_with_preset(config, preset)?)
 }
 
 /// Sets the worker-thread count (absent = rayon's default: one per core).

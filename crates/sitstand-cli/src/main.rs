@@ -10,6 +10,7 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let cli = args::Cli::parse();
+    common::set_preset(cli.preset.map(Into::into));
     match commands::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {

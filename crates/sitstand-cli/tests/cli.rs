@@ -403,3 +403,58 @@ fn sensitivity_bands_are_used_only_for_their_own_study() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("another study"), "{}", stderr(&o));
 }
+
+/// Issue 13, point 6: Fig. 5a draws a sensitivity whisker only for a movement with a nominal
+/// point; the intervals of movements solvable only under some draws are counted, not drawn.
+#[test]
+fn fig5a_draws_whiskers_only_where_there_is_a_nominal_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let o = sitstand(&[
+        "sensitivity",
+        "--trials",
+        "10",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sitstand(&["reproduce", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Movements with an interval, with and without a nominal (J1) point.
+    let feasible: std::collections::HashSet<(String, String)> =
+        csv::Reader::from_path(out.join("movements.csv"))
+            .unwrap()
+            .deserialize::<std::collections::HashMap<String, String>>()
+            .map(|r| r.unwrap())
+            .filter(|r| r["feasible_activation_squared"] == "true")
+            .map(|r| (r["hip_x_cm"].clone(), r["trunk_deg"].clone()))
+            .collect();
+    let (mut with, mut without) = (0, 0);
+    for r in csv::Reader::from_path(out.join("movements_uncertainty.csv"))
+        .unwrap()
+        .deserialize::<std::collections::HashMap<String, String>>()
+    {
+        let r = r.unwrap();
+        if r["objective"] != "activation_squared" || r["peak_hjcf_p025_n_per_kg"].is_empty() {
+            continue;
+        }
+        if feasible.contains(&(r["hip_x_cm"].clone(), r["trunk_deg"].clone())) {
+            with += 1;
+        } else {
+            without += 1;
+        }
+    }
+    assert!(without > 0, "the case the issue names exists");
+    let svg = std::fs::read_to_string(out.join("figures/fig5a_hjcf_vs_seat_off_hip.svg")).unwrap();
+    let band = svg.split("class=\"band\"").nth(1).expect("a band group");
+    let count: usize = band
+        .split("data-count=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(count, with, "whiskers = movements with a nominal point");
+    assert!(svg.contains(&format!("{without} without a point, not drawn")));
+}

@@ -10,7 +10,7 @@ use sitstand::api::{
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 use sitstand::sensitivity::results::{SENSITIVITY_JSON, TRIALS_CSV, UNCERTAINTY_CSV};
 
-use crate::{figure_files, movement_files, study_files, OutputFile, ReportError};
+use crate::{figure_files, labelled_movement_files, study_files, OutputFile, ReportError};
 
 fn add_all(files: &mut OutputSet, more: Vec<OutputFile>) {
     for f in more {
@@ -64,13 +64,19 @@ fn one_movement(
             &m.muscle_table_digest,
         ),
     );
-    files.add_json(
-        "movement.json",
-        &movement_json(detail, m.body.mass_kg, source),
-    );
+    let mut json = movement_json(detail, m.body.mass_kg, source);
+    if let (false, Some(obj)) = (m.scenario.preset.is_literature(), json.as_object_mut()) {
+        obj.insert("preset".into(), serde_json::json!(m.scenario.preset));
+        obj.insert("model".into(), serde_json::json!(m.scenario.model_line()));
+    }
+    files.add_json("movement.json", &json);
     add_all(
         &mut files,
-        movement_files(&m.body, std::slice::from_ref(detail))?,
+        labelled_movement_files(
+            &m.body,
+            std::slice::from_ref(detail),
+            m.scenario.preset_label(),
+        )?,
     );
     Ok(files)
 }
@@ -102,10 +108,12 @@ pub fn sweep(results: &SweepResult) -> Result<OutputSet, ReportError> {
     let mut files = OutputSet::new();
     files.add("sweep.csv", sitstand::whatif::output::sweep_csv(results));
     files.add_json("sweep.json", results);
-    add_all(
-        &mut files,
-        figure_files(&crate::figures::sweep::sweep_figures(results))?,
-    );
+    let label = (!results.preset.is_literature()).then(|| results.preset.label());
+    let figures: Vec<crate::figures::Figure> = crate::figures::sweep::sweep_figures(results)
+        .into_iter()
+        .map(|f| f.labelled(label))
+        .collect();
+    add_all(&mut files, figure_files(&figures)?);
     Ok(files)
 }
 
@@ -113,12 +121,16 @@ pub fn sweep(results: &SweepResult) -> Result<OutputSet, ReportError> {
 pub fn advise(results: &AdviceResults) -> Result<OutputSet, ReportError> {
     let mut files = OutputSet::new();
     files.add_json("advice.json", &results.advice);
-    let figures = crate::figures::advice::advice_figures(
+    let label = results.scenario.preset_label();
+    let figures: Vec<crate::figures::Figure> = crate::figures::advice::advice_figures(
         &results.body,
         &results.advice,
         results.advised.as_ref(),
         results.typical.as_ref(),
-    );
+    )
+    .into_iter()
+    .map(|f| f.labelled(label))
+    .collect();
     add_all(&mut files, figure_files(&figures)?);
     Ok(files)
 }

@@ -126,7 +126,8 @@ pub fn study_figures(
             ));
         }
     }
-    figs
+    let label = results.scenario.preset_label();
+    figs.into_iter().map(|f| f.labelled(label)).collect()
 }
 
 /// SVG and PNG files of figures, PNGs rendered in parallel (byte-identical whatever the thread
@@ -189,6 +190,16 @@ pub fn movement_files(
     body: &BodyModel,
     details: &[MovementDetail],
 ) -> Result<Vec<OutputFile>, ReportError> {
+    labelled_movement_files(body, details, None)
+}
+
+/// [`movement_files`] with a model label on each figure ([`Figure::labelled`]; `None` for the
+/// literature default).
+pub fn labelled_movement_files(
+    body: &BodyModel,
+    details: &[MovementDetail],
+    label: Option<&str>,
+) -> Result<Vec<OutputFile>, ReportError> {
     let Some(d) = details.first() else {
         return Ok(Vec::new());
     };
@@ -203,5 +214,6 @@ pub fn movement_files(
             &format!("Movement ({what})"),
         ),
     ];
+    let figs: Vec<Figure> = figs.into_iter().map(|f| f.labelled(label)).collect();
     figure_files(&figs)
 }

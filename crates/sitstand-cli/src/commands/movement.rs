@@ -3,6 +3,7 @@
 use sitstand::api::{self, MovementRequest};
 
 use super::print;
+
 use crate::args::MovementArgs;
 use crate::common::{commit, load_scenario, Result};
 
@@ -13,7 +14,6 @@ pub fn run(a: MovementArgs) -> Result<()> {
     let m = api::run_movement(&scenario, &request)?;
     let files = sitstand_report::files::movement(&m)?;
     commit(&files, &a.out.out)?;
-    print::posture_line(&m);
     print::outcome(&m);
     Ok(())
 }

@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use sitstand::api::{self, Control, SensitivityRequest, Spread};
+use sitstand::api::{self, Control, SensitivityRequest};
 
 use crate::args::SensitivityArgs;
 use crate::common::{
@@ -35,43 +35,11 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
     check_interrupt(&cancel)?;
     commit(&files, &a.out.out)?;
 
-    let summary = &results.summary;
-    let trials = summary.trials;
-    println!(
-        "sitstand sensitivity — {} trials (seed {}, {} perturbations, k: {})",
-        trials,
-        summary.seed,
-        key(&summary.distribution),
-        key(&summary.k_operation)
+    print!(
+        "{}",
+        api::text::sensitivity_text(&results.summary, &scenario.model_line())
     );
-    for (key, s) in &summary.objectives {
-        let spread = |x: &Option<Spread>| {
-            x.map_or("–".into(), |s| {
-                format!("{:.3} [{:.3}, {:.3}]", s.median, s.p05, s.p95)
-            })
-        };
-        println!(
-            "[{key}] optimal solutions {} of {} ({:.1} %; paper {} of {}); slope {} N/kg/deg; R² {}; normal peak HJCF {} N/kg; finding 1 in {:.0} %, finding 2 in {:.0} % of trials",
-            s.optimal_solutions,
-            s.solutions,
-            100.0 * s.optimal_fraction,
-            s.paper_optimal_solutions,
-            s.paper_solutions,
-            spread(&s.slope_n_per_kg_per_deg),
-            spread(&s.r_squared),
-            spread(&s.normal_mean_peak_hjcf_n_per_kg),
-            100.0 * s.finding1_fraction,
-            100.0 * s.finding2_fraction,
-        );
-    }
+    let trials = results.summary.trials;
     eprintln!("{} trials in {:.2} s", trials, elapsed.as_secs_f64());
     Ok(())
-}
-
-/// The configuration name of an enum value (as written in TOML).
-fn key(value: &impl serde::Serialize) -> String {
-    serde_json::to_value(value)
-        .ok()
-        .and_then(|v| v.as_str().map(String::from))
-        .unwrap_or_default()
 }

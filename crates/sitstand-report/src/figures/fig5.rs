@@ -27,8 +27,14 @@ pub struct Series {
     /// (adopted-movement index, x, y).
     pub points: Vec<(usize, f64, f64)>,
     pub fit: Option<Fit>,
-    /// (x, low, high) whiskers.
+    /// (x, low, high) whiskers, only for movements with a nominal point (solvable with the
+    /// nominal parameters): a whisker without a point would pass for a value the model does not
+    /// give.
     pub band: Vec<(f64, f64, f64)>,
+    /// Movements with an interval over the trials but no nominal point (not drawn).
+    pub band_without_point: usize,
+    /// Fewest trials behind a drawn whisker, and the trials run.
+    pub band_trials: Option<(u32, u32)>,
 }
 
 /// A scatter figure's text.
@@ -162,9 +168,21 @@ pub fn scatter(text: &ScatterText, series: &[Series]) -> Figure {
             ));
         }
         if !s.band.is_empty() {
+            let trials = s.band_trials.map_or(String::new(), |(k, n)| {
+                if k == n {
+                    format!(" ({n} trials)")
+                } else {
+                    format!(" ({k}–{n} of {n} trials)")
+                }
+            });
+            let omitted = if s.band_without_point > 0 {
+                format!("; {} without a point, not drawn", s.band_without_point)
+            } else {
+                String::new()
+            };
             entries.push(LegendEntry::new(
                 Swatch::Whisker(st.band),
-                format!("{sym} sensitivity: 2.5–97.5 % range"),
+                format!("{sym} 2.5–97.5 %{trials}{omitted}"),
             ));
         }
     }
@@ -251,46 +269,61 @@ pub fn series(
     view.objectives
         .iter()
         .enumerate()
-        .map(|(i, &o)| Series {
-            objective: o,
-            points: view
-                .feasible(i)
-                .map(|(m, p)| {
-                    let (x, y) = COORDS[panel](m, &p);
-                    (m.k, x, y)
-                })
-                .collect(),
-            fit: fits(summary, o)[panel],
-            band: band(view, sensitivity, o, panel),
+        .map(|(i, &o)| {
+            let (band, band_without_point, band_trials) = band(view, sensitivity, i, o, panel);
+            Series {
+                objective: o,
+                points: view
+                    .feasible(i)
+                    .map(|(m, p)| {
+                        let (x, y) = COORDS[panel](m, &p);
+                        (m.k, x, y)
+                    })
+                    .collect(),
+                fit: fits(summary, o)[panel],
+                band,
+                band_without_point,
+                band_trials,
+            }
         })
         .collect()
 }
 
+/// Whiskers of the sensitivity run where the y axis is the peak contact force (see [`band`]):
+/// the whiskers, how many movements have an interval but no nominal point, and the fewest
+/// trials behind a drawn whisker with the trials run.
+type Band = (Vec<(f64, f64, f64)>, usize, Option<(u32, u32)>);
+
 /// Whiskers of the sensitivity run where the y axis is the peak contact force: at the seat-off
-/// hip angle the run reports (5a), or at the movement's nominal peak hip extension moment (5b).
-fn band(
-    view: &StudyView,
-    sensitivity: &Sensitivity,
-    o: Objective,
-    panel: usize,
-) -> Vec<(f64, f64, f64)> {
-    let rows = sensitivity.band(o);
-    match panel {
-        0 => rows.into_iter().map(|(x, lo, hi, _)| (x, lo, hi)).collect(),
-        1 => rows
-            .into_iter()
-            .filter_map(|(_, lo, hi, r)| {
-                view.movements
-                    .iter()
-                    .find(|m| {
-                        (m.hip_x_cm - r.hip_x_cm).abs() < 1e-6
-                            && (m.trunk_deg - r.trunk_deg).abs() < 1e-6
-                    })
-                    .map(|m| (m.peak_hip_moment_nm_per_kg, lo, hi))
-            })
-            .collect(),
-        _ => Vec::new(),
+/// hip angle the run reports (5a), or at the movement's nominal peak hip extension moment (5b) —
+/// for the movements solvable with the nominal parameters (objective `i` of the view) only.
+fn band(view: &StudyView, sensitivity: &Sensitivity, i: usize, o: Objective, panel: usize) -> Band {
+    if panel > 1 {
+        return (Vec::new(), 0, None);
     }
+    let trials = sensitivity.summary.as_ref().map(|s| s.trials);
+    let mut whiskers = Vec::new();
+    let mut without_point = 0;
+    let mut fewest: Option<u32> = None;
+    for (x, lo, hi, r) in sensitivity.band(o) {
+        let nominal = view
+            .feasible(i)
+            .find(|(m, _)| r.is_at(m.hip_x_cm, m.trunk_deg))
+            .map(|(m, _)| m);
+        let Some(m) = nominal else {
+            without_point += 1;
+            continue;
+        };
+        if let Some(n) = trials {
+            let k = (r.feasible_fraction * n as f64).round() as u32;
+            fewest = Some(fewest.map_or(k, |f| f.min(k)));
+        }
+        whiskers.push(match panel {
+            0 => (x, lo, hi),
+            _ => (m.peak_hip_moment_nm_per_kg, lo, hi),
+        });
+    }
+    (whiskers, without_point, fewest.zip(trials))
 }
 
 /// Figs 5a–d.
@@ -299,14 +332,28 @@ pub fn figures(view: &StudyView, summary: &Summary, sensitivity: &Sensitivity) -
         .iter()
         .enumerate()
         .map(|(i, &(name, label, title, x, y, unit))| {
+            let series = series(view, summary, sensitivity, i);
+            let omitted: usize = series.iter().map(|s| s.band_without_point).sum();
             let caption = format!(
-                "{title}. One point per movement solved at every frame (feasible), per objective; \
-                 lines are least-squares fits over those points.{}",
+                "{title}. One point per movement solved at every frame (feasible), per objective \
+                 (J1: muscle forces minimising the sum of squared activations; J2: of squared \
+                 stresses); lines are least-squares fits over those points.{}",
                 if i < 2 && !sensitivity.movements.is_empty() {
-                    " Whiskers: 2.5–97.5 % range of the movement's peak contact force over the \
-                     sensitivity run's parameter draws."
+                    format!(
+                        " Whiskers: 2.5–97.5 % range of the movement's peak contact force over the \
+                         sensitivity run's parameter draws in which it is solvable, drawn only for \
+                         movements solvable with the nominal parameters{}.",
+                        if omitted > 0 {
+                            format!(
+                                " ({omitted} intervals of movements solvable only under some draws \
+                                 have no point and are not drawn; movements_uncertainty.csv lists them)"
+                            )
+                        } else {
+                            String::new()
+                        }
+                    )
                 } else {
-                    ""
+                    String::new()
                 }
             );
             scatter(
@@ -319,7 +366,7 @@ pub fn figures(view: &StudyView, summary: &Summary, sensitivity: &Sensitivity) -
                     slope_unit: unit,
                     caption: &caption,
                 },
-                &series(view, summary, sensitivity, i),
+                &series,
             )
         })
         .collect()

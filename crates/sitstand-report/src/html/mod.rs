@@ -73,6 +73,20 @@ pub fn report(inputs: &StudyInputs, figs: &[Figure]) -> String {
         "<p class=\"lead\">Inai, Takabayashi, Edama &amp; Kubo (2018), <em>Effect of hip joint angle at seat-off on hip joint contact force during sit-to-stand movement</em>, BioMedical Engineering OnLine 17:177 — recomputed by {} {}.</p>",
         inputs.results.summary.provenance.program, inputs.results.summary.provenance.version
     );
+    let scenario = &inputs.results.scenario;
+    if scenario.preset_label().is_some() {
+        let _ = writeln!(
+            h,
+            "<p class=\"model-label calibrated\" id=\"model-label\"><strong>{}</strong></p>",
+            crate::svg::escape(&scenario.model_line())
+        );
+    } else {
+        let _ = writeln!(
+            h,
+            "<p class=\"model-label\" id=\"model-label\">{}</p>",
+            crate::svg::escape(&scenario.model_line())
+        );
+    }
     h.push_str("<nav><a href=\"#comparison\">Paper vs sitstand</a><a href=\"#findings-section\">Findings</a><a href=\"#figures\">Figures</a><a href=\"#deviations\">Deviations</a><a href=\"#provenance\">Provenance</a></nav>\n</header>\n<main>\n");
 
     h.push_str("<section id=\"comparison\">\n<h2>Paper vs sitstand</h2>\n<h3>Counts</h3>\n");

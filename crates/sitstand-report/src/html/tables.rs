@@ -276,8 +276,9 @@ pub fn provenance(inputs: &StudyInputs) -> String {
             }
         )
     };
-    let rows: [(&str, String); 8] = [
+    let rows: [(&str, String); 9] = [
         ("Program", format!("{} {}", p.program, p.version)),
+        ("Model (preset)", format!("{} — {}", p.preset.key(), p.model)),
         ("Configuration digest (SHA-256 of scenario.toml)", p.configuration_digest.clone()),
         ("Muscle table", p.muscle_table.clone()),
         ("Muscle table digest (SHA-256)", p.muscle_table_digest.clone()),

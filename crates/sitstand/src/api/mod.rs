@@ -60,7 +60,8 @@ pub use movement::{
 };
 pub use sensitivity::{run_sensitivity, SensitivityRequest};
 pub use study::{
-    load_scenario, muscle_report, run_study, saved_sensitivity_for, SensitivityLookup,
+    load_scenario, load_scenario_with_preset, muscle_report, run_study, saved_sensitivity_for,
+    SensitivityLookup,
 };
 pub use sweep::{run_sweep, SweepRequest};
 
@@ -101,6 +102,32 @@ pub use crate::config::Objective;
 /// assert!(e.to_string().starts_with("configuration key 'body.height_m' = 9 is out of range"));
 /// ```
 pub use crate::config::ConfigError;
+
+/// A named starting point for a scenario: the literature values (default) or the
+/// paper-calibrated force–length width (see [`load_scenario_with_preset`]).
+///
+/// ```
+/// use sitstand::api::Preset;
+///
+/// assert_eq!(Preset::parse("paper-calibrated"), Some(Preset::PaperCalibrated));
+/// assert_eq!(Preset::default(), Preset::Literature);
+/// ```
+pub use crate::config::Preset;
+
+/// What a shell prints for a study, a sensitivity run and a movement, every abbreviation
+/// explained (the same text in every shell).
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let s = Scenario::paper_default();
+/// let m = api::run_movement(&s, &MovementRequest::new(14.0, 11.0))?;
+/// let text = api::text::movement_text(m.first(), &m.body, &s.model_line());
+/// assert!(text.contains("J1 (activations²): peak hip joint contact force"));
+/// assert!(api::text::GLOSSARY.contains("HJCF: hip joint contact force"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::text;
 
 /// The embedded default scenario, verbatim with its comments (`sitstand config`).
 ///

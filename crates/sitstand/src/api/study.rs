@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use super::{inputs, Error};
-use crate::config::Scenario;
+use crate::config::{Preset, Scenario};
 use crate::control::Control;
 use crate::muscle::table::MuscleReport;
 use crate::sensitivity::results::SavedSensitivity;
@@ -22,10 +22,29 @@ use crate::study::StudyResults;
 /// # Ok::<(), api::Error>(())
 /// ```
 pub fn load_scenario(path: Option<&Path>) -> Result<Scenario, Error> {
-    match path {
-        Some(p) => Ok(Scenario::from_file(p)?),
-        None => Ok(Scenario::paper_default()),
-    }
+    load_scenario_with_preset(path, None)
+}
+
+/// [`load_scenario`] starting from a named preset instead of the literature values: the
+/// embedded default, then the preset's values, then the file's (a file naming another preset is
+/// an input error). Results under [`Preset::PaperCalibrated`] are labelled so in every printout,
+/// file and figure.
+///
+/// ```
+/// use sitstand::api::{self, Preset};
+///
+/// let s = api::load_scenario_with_preset(None, Some(Preset::PaperCalibrated))?;
+/// assert_eq!(s.preset, Preset::PaperCalibrated);
+/// assert_eq!(s.muscles.force_length.width, 0.8);
+/// assert!(s.model_line().contains("PAPER-CALIBRATED"));
+/// assert!(s.to_toml_string().starts_with("preset = \"paper-calibrated\""));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn load_scenario_with_preset(
+    path: Option<&Path>,
+    preset: Option<Preset>,
+) -> Result<Scenario, Error> {
+    Ok(Scenario::load(path, preset)?)
 }
 
 /// The paper's whole study for `scenario`: the seat-off grid and its filters, every adopted

@@ -9,6 +9,7 @@ use sha2::{Digest, Sha256};
 use toml::{Table, Value};
 
 use super::error::ConfigError;
+use super::preset::Preset;
 use super::scenario::Scenario;
 use super::validate::validate;
 
@@ -24,11 +25,17 @@ impl Scenario {
 
     /// Reads a TOML file overriding any subset of the default's keys.
     pub fn from_file(path: &Path) -> Result<Scenario, ConfigError> {
+        Scenario::from_file_with(path, None)
+    }
+
+    /// [`Scenario::from_file`] over a preset's values.
+    pub fn from_file_with(path: &Path, preset: Option<Preset>) -> Result<Scenario, ConfigError> {
         let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        let mut scenario = Scenario::from_overrides_str(&text, &path.display().to_string())?;
+        let mut scenario =
+            Scenario::from_preset_and_overrides(preset, &text, &path.display().to_string())?;
         // A relative muscle-table path is relative to the configuration file.
         let table = Path::new(&scenario.muscles.table);
         if !scenario.muscles.table.is_empty() && table.is_relative() {
@@ -42,15 +49,94 @@ impl Scenario {
     /// Parses override text (`source` names it in errors), merges it into the default and
     /// validates the result.
     pub fn from_overrides_str(text: &str, source: &str) -> Result<Scenario, ConfigError> {
+        Scenario::from_preset_and_overrides(None, text, source)
+    }
+
+    /// The embedded default, then `preset`'s values (or those of the text's own `preset = "…"`
+    /// key), then the override text. A preset given both ways must be the same.
+    pub fn from_preset_and_overrides(
+        preset: Option<Preset>,
+        text: &str,
+        source: &str,
+    ) -> Result<Scenario, ConfigError> {
         let mut merged = default_table();
-        let overrides: Table = text
+        let mut overrides: Table =
+            text.parse()
+                .map_err(|e: toml::de::Error| ConfigError::Parse {
+                    source_name: source.to_string(),
+                    message: e.to_string(),
+                })?;
+        let named = match overrides.remove("preset") {
+            None => None,
+            Some(Value::String(name)) => {
+                Some(Preset::parse(&name).ok_or_else(|| ConfigError::Invalid {
+                    key: "preset".into(),
+                    message: format!("unknown preset '{name}'; allowed: {}", preset_names()),
+                })?)
+            }
+            Some(v) => {
+                return Err(ConfigError::TypeMismatch {
+                    key: "preset".into(),
+                    expected: "a string".into(),
+                    found: v.type_str().to_string(),
+                })
+            }
+        };
+        let preset = match (preset, named) {
+            (Some(a), Some(b)) if a != b => {
+                return Err(ConfigError::Invalid {
+                    key: "preset".into(),
+                    message: format!(
+                        "'{source}' names preset '{}' but '{}' was asked for",
+                        b.key(),
+                        a.key()
+                    ),
+                })
+            }
+            (a, b) => a.or(b).unwrap_or_default(),
+        };
+        let preset_values: Table = preset
+            .overrides()
             .parse()
-            .map_err(|e: toml::de::Error| ConfigError::Parse {
-                source_name: source.to_string(),
-                message: e.to_string(),
-            })?;
+            .expect("preset overrides are valid TOML");
+        merge(&mut merged, preset_values, "")?;
         merge(&mut merged, overrides, "")?;
+        if !preset.is_literature() {
+            merged.insert("preset".into(), Value::String(preset.key().into()));
+        }
         Scenario::from_table(merged, source)
+    }
+
+    /// [`Scenario::from_file`] (or the embedded default, without a file) under a preset.
+    pub fn load(path: Option<&Path>, preset: Option<Preset>) -> Result<Scenario, ConfigError> {
+        match path {
+            None => Scenario::from_preset_and_overrides(preset, "", "<embedded default>"),
+            Some(p) => Scenario::from_file_with(p, preset),
+        }
+    }
+
+    /// The scenario's preset and force–length curve, in one line for printouts.
+    pub fn model_line(&self) -> String {
+        let width = self.muscles.force_length.width;
+        let curve = match self.muscles.force_length.curve {
+            super::ForceLengthCurve::Constant => "no force–length effect (f_ce = 1)".to_string(),
+            super::ForceLengthCurve::Gaussian => format!("force–length curve width γ = {width}"),
+        };
+        match self.preset {
+            Preset::PaperCalibrated => format!(
+                "Model: PAPER-CALIBRATED preset ({curve}, chosen because it reproduces the paper's normal peak contact force — not a published value; the literature default is γ = 0.45, VALIDATION.md §3)."
+            ),
+            Preset::Literature if width == 0.45 => format!(
+                "Model: literature parameters ({curve}, Thelen 2003; --preset paper-calibrated gives the paper-calibrated γ = 0.8)."
+            ),
+            Preset::Literature => format!("Model: literature parameters with {curve} from the configuration."),
+        }
+    }
+
+    /// The label results under this scenario carry in figures and reports: `None` for the
+    /// literature default, the preset's label otherwise.
+    pub fn preset_label(&self) -> Option<&'static str> {
+        (!self.preset.is_literature()).then(|| self.preset.label())
     }
 
     /// Returns a copy with the numeric value at a dotted key (e.g. `movement.duration_s`)
@@ -153,6 +239,10 @@ impl Scenario {
         validate(&scenario)?;
         Ok(scenario)
     }
+}
+
+fn preset_names() -> String {
+    Preset::ALL.map(|p| p.key()).join(", ")
 }
 
 fn default_table() -> Table {

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::preset::Preset;
 use crate::joint::Joint;
 use crate::muscle_id::Muscle;
 
@@ -12,6 +13,10 @@ use crate::muscle_id::Muscle;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
+    /// The named preset the scenario starts from ([`Preset`]); left out of the serialised
+    /// scenario (and its digest) for the default, the literature values.
+    #[serde(default, skip_serializing_if = "Preset::is_literature")]
+    pub preset: Preset,
     pub body: BodyConfig,
     pub anthropometry: Anthropometry,
     pub chair: ChairConfig,

@@ -4,6 +4,7 @@
 //! directory became unwritable — is reported with the files already replaced).
 
 mod tables;
+pub mod text;
 
 pub use tables::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 

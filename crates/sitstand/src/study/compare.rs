@@ -117,10 +117,11 @@ pub fn format_table(rows: &[ComparisonRow]) -> String {
             } else {
                 String::new()
             };
-            let column = if v.column == "all" {
-                String::new()
-            } else {
-                format!("[{}] ", v.column)
+            let column = match v.column.as_str() {
+                "all" => String::new(),
+                "activation_squared" => "[J1] ".into(),
+                "stress_squared" => "[J2] ".into(),
+                c => format!("[{c}] "),
             };
             out.push_str(&format!(
                 "{:<58} {:>8} {:>14} {:>14} {:>9}  {}{}\n",

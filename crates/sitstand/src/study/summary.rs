@@ -125,6 +125,11 @@ pub struct Summary {
 pub struct Provenance {
     pub program: &'static str,
     pub version: &'static str,
+    /// The scenario's preset: `literature` or `paper-calibrated` (calibrated to the paper's
+    /// results, not published parameter values).
+    pub preset: crate::config::Preset,
+    /// The model in one line ([`crate::config::Scenario::model_line`]).
+    pub model: String,
     pub configuration_digest: String,
     pub muscle_table: String,
     pub muscle_table_digest: String,
@@ -200,6 +205,8 @@ impl Summary {
             provenance: Provenance {
                 program: "sitstand",
                 version: env!("CARGO_PKG_VERSION"),
+                preset: p.scenario.preset,
+                model: p.scenario.model_line(),
                 configuration_digest: p.scenario.digest(),
                 muscle_table: study.table_name.clone(),
                 muscle_table_digest: study.table_digest.clone(),

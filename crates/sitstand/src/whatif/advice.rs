@@ -215,5 +215,9 @@ pub struct Advice {
     pub warnings: Vec<String>,
     /// The plain-language summary, line by line.
     pub summary: Vec<String>,
+    /// The scenario's preset (`paper-calibrated` advice is labelled so).
+    pub preset: crate::config::Preset,
+    /// The model in one line ([`Scenario::model_line`]).
+    pub model: String,
     pub configuration_digest: String,
 }

@@ -247,6 +247,8 @@ pub fn advise_controlled(
         limits,
         warnings,
         summary: Vec::new(),
+        preset: s.preset,
+        model: s.model_line(),
         configuration_digest: s.digest(),
     };
     advice.summary = advice.summary_lines(weight_n);

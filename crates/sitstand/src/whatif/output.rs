@@ -188,11 +188,12 @@ pub fn table_text(r: &SweepResult) -> String {
         .map(|p| format!("{} [{}]", p.label, p.key))
         .collect();
     let mut out = format!(
-        "sitstand sweep — {}{}\n",
+        "sitstand sweep — {}{}\n{}\n",
         labels.join(" × "),
         r.trials.map_or(String::new(), |n| format!(
             "; {n} random model-parameter sets per value"
-        ))
+        )),
+        r.model
     );
     out.push_str(
         "Columns: obj = the static-optimisation objective (J1: muscle forces that minimise the sum of squared activations; J2: of squared stresses); \

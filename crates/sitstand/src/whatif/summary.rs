@@ -57,6 +57,7 @@ fn lines(a: &Advice, weight_n: f64) -> Vec<String> {
         if let Some(x) = &a.explanation {
             out.push(x.message.clone());
         }
+        out.push(a.model.clone());
         out.push(MODEL_LIMITS.to_string());
         return out;
     };
@@ -129,6 +130,7 @@ fn lines(a: &Advice, weight_n: f64) -> Vec<String> {
             ));
         }
     }
+    out.push(a.model.clone());
     out.push(MODEL_LIMITS.to_string());
     out
 }

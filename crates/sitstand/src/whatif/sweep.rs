@@ -183,6 +183,8 @@ pub struct PlannedPoint {
 /// A validated sweep: every point's scenario built and checked before anything runs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepPlan {
+    pub preset: crate::config::Preset,
+    pub model: String,
     pub parameters: Vec<SweepParameter>,
     pub hip_offset: HipOffsetRule,
     pub points: Vec<PlannedPoint>,
@@ -251,6 +253,8 @@ impl SweepPlan {
             })
             .collect::<Result<Vec<_>, SweepError>>()?;
         Ok(SweepPlan {
+            preset: base.preset,
+            model: base.model_line(),
             parameters,
             hip_offset,
             points,
@@ -354,6 +358,10 @@ pub struct PointResult {
 /// A finished sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepResult {
+    /// The base scenario's preset (`paper-calibrated` results are labelled so).
+    pub preset: crate::config::Preset,
+    /// The base scenario's model in one line ([`Scenario::model_line`]).
+    pub model: String,
     pub parameters: Vec<SweepParameter>,
     pub hip_offset: HipOffsetRule,
     pub trials: Option<u32>,
@@ -627,6 +635,8 @@ pub fn run_controlled(
         control.report(i as u64 + 1, plan.points.len() as u64);
     }
     Ok(SweepResult {
+        preset: plan.preset,
+        model: plan.model.clone(),
         parameters: plan.parameters.clone(),
         hip_offset: plan.hip_offset,
         trials,
