@@ -8,37 +8,137 @@ use std::process::Command;
 
 const DOC: &str = include_str!("../../../docs/outputs.md");
 
-const PLACEHOLDERS: [(&str, &str); 10] = [
-    ("<muscle>", "(iliopsoas|gluteus_maximus|vastus|rectus_femoris|hamstrings|tibialis_anterior|soleus|gastrocnemius)"),
-    ("<hip_muscle>", "(iliopsoas|gluteus_maximus|rectus_femoris|hamstrings)"),
-    ("<objective>", "(activation_squared|stress_squared)"),
-    ("<joint>", "(hip|knee|ankle)"),
-    ("<angle>", "(hip_flexion|knee_flexion|ankle_dorsiflexion)"),
-    ("<moment>", "(hip_extension|knee_extension|ankle_plantarflexion)"),
-    ("<key>", "[a-z0-9_]+(\\.[a-z0-9_]+)+"),
-    ("<quantity>", "[a-z_]+"),
-    ("<coordinate>", "[a-z_]+"),
-    ("<…>", ".+"),
+/// A placeholder of a documented name and what it stands for: a list of alternatives, or a
+/// character class (one or more characters; `dotted`: two or more such words joined by dots).
+enum Part {
+    Literal(String),
+    OneOf(&'static [&'static str]),
+    Word { dotted: bool },
+    Anything,
+}
+
+const MUSCLES: &[&str] = &[
+    "iliopsoas",
+    "gluteus_maximus",
+    "vastus",
+    "rectus_femoris",
+    "hamstrings",
+    "tibialis_anterior",
+    "soleus",
+    "gastrocnemius",
 ];
 
-/// A documented name as a regular expression (anchored).
-fn pattern(name: &str) -> regex::Regex {
-    let mut p = regex::escape(name);
-    for (k, v) in PLACEHOLDERS {
-        p = p.replace(&regex::escape(k), v);
+const PLACEHOLDERS: [(&str, fn() -> Part); 10] = [
+    ("<muscle>", || Part::OneOf(MUSCLES)),
+    ("<hip_muscle>", || {
+        Part::OneOf(&[
+            "iliopsoas",
+            "gluteus_maximus",
+            "rectus_femoris",
+            "hamstrings",
+        ])
+    }),
+    ("<objective>", || {
+        Part::OneOf(&["activation_squared", "stress_squared"])
+    }),
+    ("<joint>", || Part::OneOf(&["hip", "knee", "ankle"])),
+    ("<angle>", || {
+        Part::OneOf(&["hip_flexion", "knee_flexion", "ankle_dorsiflexion"])
+    }),
+    ("<moment>", || {
+        Part::OneOf(&["hip_extension", "knee_extension", "ankle_plantarflexion"])
+    }),
+    ("<key>", || Part::Word { dotted: true }),
+    ("<quantity>", || Part::Word { dotted: false }),
+    ("<coordinate>", || Part::Word { dotted: false }),
+    ("<…>", || Part::Anything),
+];
+
+/// A documented name with its placeholders (`<muscle>`, `<key>`, …), matched whole; a trailing
+/// `[]` also matches an empty array (written without elements). A hand-written matcher: the
+/// `regex` crate would build with another feature set here than in the rest of the workspace, and
+/// so twice (scripts/check_features.py).
+struct Pattern {
+    parts: Vec<Part>,
+    /// The same name without its trailing `[]`.
+    without_brackets: Option<Vec<Part>>,
+}
+
+fn parts(name: &str) -> Vec<Part> {
+    let mut parts = Vec::new();
+    let mut rest = name;
+    'outer: while !rest.is_empty() {
+        for (k, make) in PLACEHOLDERS {
+            if let Some(r) = rest.strip_prefix(k) {
+                parts.push(make());
+                rest = r;
+                continue 'outer;
+            }
+        }
+        let c = rest.chars().next().unwrap();
+        match parts.last_mut() {
+            Some(Part::Literal(s)) => s.push(c),
+            _ => parts.push(Part::Literal(c.to_string())),
+        }
+        rest = &rest[c.len_utf8()..];
     }
-    // A trailing `[]` also matches an empty array (written without elements).
-    let p = p
-        .strip_suffix("\\[\\]")
-        .map_or(p.clone(), |s| format!("{s}(\\[\\])?"));
-    regex::Regex::new(&format!("^{p}$")).unwrap()
+    parts
+}
+
+impl Pattern {
+    fn new(name: &str) -> Pattern {
+        Pattern {
+            parts: parts(name),
+            without_brackets: name.strip_suffix("[]").map(parts),
+        }
+    }
+
+    fn is_match(&self, s: &str) -> bool {
+        matches(&self.parts, s)
+            || self
+                .without_brackets
+                .as_ref()
+                .is_some_and(|p| matches(p, s))
+    }
+}
+
+/// Backtracking match of `parts` against the whole of `s`.
+fn matches(parts: &[Part], s: &str) -> bool {
+    let Some((first, rest)) = parts.split_first() else {
+        return s.is_empty();
+    };
+    match first {
+        Part::Literal(l) => s.strip_prefix(l.as_str()).is_some_and(|t| matches(rest, t)),
+        Part::OneOf(alts) => alts
+            .iter()
+            .any(|a| s.strip_prefix(a).is_some_and(|t| matches(rest, t))),
+        Part::Word { dotted } => {
+            let word = |c: char| {
+                c.is_ascii_lowercase() || c == '_' || (*dotted && (c.is_ascii_digit() || c == '.'))
+            };
+            (1..=s.len()).filter(|&i| s.is_char_boundary(i)).any(|i| {
+                let head = &s[..i];
+                head.chars().all(word)
+                    && (!dotted || (head.contains('.') && head.split('.').all(|w| !w.is_empty())))
+                    && matches(rest, &s[i..])
+            })
+        }
+        Part::Anything => (1..=s.len())
+            .filter(|&i| s.is_char_boundary(i))
+            .any(|i| matches(rest, &s[i..])),
+    }
+}
+
+/// A documented name as a pattern (anchored).
+fn pattern(name: &str) -> Pattern {
+    Pattern::new(name)
 }
 
 /// One documented name and whether it covers its sub-fields (a typed object such as {MeanSd},
 /// or a `<…>` path).
 struct Entry {
     name: String,
-    re: regex::Regex,
+    re: Pattern,
     subtree: bool,
 }
 
@@ -111,9 +211,13 @@ fn leaves(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
     }
 }
 
+/// Whether a leaf path is documented: by its name, by a typed parent (`subtree`), or — for the
+/// elements of an array of numbers (`a.b[]`) — by the array's name (`a.b`, type `[x, y]`).
 fn covered(entries: &[Entry], path: &str) -> bool {
+    let array = path.strip_suffix("[]");
     entries.iter().any(|e| {
         e.re.is_match(path)
+            || array.is_some_and(|a| e.re.is_match(a))
             || (e.subtree
                 && path
                     .match_indices('.')
