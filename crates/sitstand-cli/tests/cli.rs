@@ -458,3 +458,40 @@ fn fig5a_draws_whiskers_only_where_there_is_a_nominal_point() {
     assert_eq!(count, with, "whiskers = movements with a nominal point");
     assert!(svg.contains(&format!("{without} without a point, not drawn")));
 }
+
+/// Issue 13, point 9 (regression): an out-of-grid movement whose unmet moment is negative (the
+/// ankle must pull in dorsiflexion) printed "the ankle plantarflexion moment falls short by
+/// -54.0 N·m"; the printout names the moment's direction by its sign and its size unsigned,
+/// while frames.csv keeps the signed value (docs/outputs.md).
+#[test]
+fn regression_negative_shortfall_is_named_by_its_direction() {
+    let (_dir, out, o) = movement(30.0, 0.0);
+    let s = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(s.contains("not solvable"), "{s}");
+    assert!(!s.contains("by -"), "{s}");
+    let (h, rows) = read_csv(&out.join("frames.csv"));
+    let col = |name: &str| h.iter().position(|x| x == name).unwrap();
+    let m: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("movement.json")).unwrap()).unwrap();
+    let w = &m["worst_shortfall"];
+    let (joint, nm) = (
+        w["joint"].as_str().unwrap(),
+        w["shortfall_nm"].as_f64().unwrap(),
+    );
+    assert!(nm < 0.0, "the case the issue names: {w}");
+    let direction = match joint {
+        "hip" => "hip flexion",
+        "knee" => "knee flexion",
+        _ => "ankle dorsiflexion",
+    };
+    assert!(
+        s.contains(&format!(
+            "the {direction} moment falls short by {:.1} N·m",
+            nm.abs()
+        )),
+        "{s}"
+    );
+    assert!(rows
+        .iter()
+        .any(|r| r[col("unmet_joint")] == joint && r[col("unmet_moment_nm")].starts_with('-')));
+}

@@ -57,6 +57,17 @@ impl Joint {
             Joint::Ankle => "ankle_plantarflexion",
         }
     }
+
+    /// Name of the direction of a moment of sign `moment` (N·m, sitstand's convention): the
+    /// positive direction ([`Joint::moment_name`]) for a positive or zero moment, the angle's
+    /// direction (hip flexion, knee flexion, ankle dorsiflexion) for a negative one.
+    pub fn moment_direction(self, moment: f64) -> &'static str {
+        if moment < 0.0 {
+            self.angle_name()
+        } else {
+            self.moment_name()
+        }
+    }
 }
 
 /// Hip flexion, knee flexion and ankle dorsiflexion, in radians (or their time derivatives,

@@ -150,11 +150,10 @@ pub fn movement_text(detail: &MovementDetail, body: &BodyModel, model_line: &str
         ));
     } else if let Some(w) = o.worst_shortfall {
         out.push_str(&format!(
-            "{name}: not solvable: {} frames infeasible; worst at t = {:.2} s, the {} moment falls short by {:.1} N·m per leg\n",
+            "{name}: not solvable: {} frames infeasible; worst at t = {:.2} s, {}\n",
             o.infeasible_frames,
             w.time_s,
-            w.joint.moment_name().replace('_', " "),
-            w.shortfall_nm
+            w.in_words()
         ));
     }
     out.push_str(model_line);

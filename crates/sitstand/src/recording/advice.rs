@@ -138,8 +138,9 @@ pub fn advise_from_recording(
                 };
                 let change = b.peak_hjcf_change_n.map_or(String::new(), |c| {
                     format!(
-                        ": peak {:+.1} N/kg ({:+.0} %)",
-                        c / mass,
+                        ": peak hip contact force {:.1} N/kg {} ({:+.0} %)",
+                        c.abs() / mass,
+                        if c <= 0.0 { "lower" } else { "higher" },
                         100.0 * c / measured_peak.unwrap()
                     )
                 });

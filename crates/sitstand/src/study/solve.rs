@@ -104,6 +104,21 @@ pub struct Shortfall {
     pub shortfall_nm: f64,
 }
 
+impl Shortfall {
+    /// The unmet moment in words, its direction named by its sign and its size unsigned:
+    /// "the ankle dorsiflexion moment falls short by 54.0 N·m per leg" for a shortfall of
+    /// −54.0 N·m at the ankle (a negative plantarflexion moment is a dorsiflexion moment).
+    pub fn in_words(&self) -> String {
+        format!(
+            "the {} moment falls short by {:.1} N·m per leg",
+            self.joint
+                .moment_direction(self.shortfall_nm)
+                .replace('_', " "),
+            self.shortfall_nm.abs()
+        )
+    }
+}
+
 /// What a movement gives under one objective and one parameter set.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct MovementOutcome {

@@ -411,23 +411,26 @@ fn objective_point(
     }
 }
 
-/// Why no adopted movement is solvable: the joint that falls short in most of them.
+/// Why no adopted movement is solvable: the unmet moment (joint and direction) in most of them.
 fn unsolvable(outcomes: &[MovementOutcome]) -> String {
-    let mut by_joint = [0usize; 3];
+    // By joint, then by direction: the positive moment (extension, plantarflexion) or the
+    // negative one (flexion, dorsiflexion).
+    let mut by_moment = [[0usize; 2]; 3];
     for o in outcomes {
         if let Some(w) = o.worst_shortfall {
-            by_joint[w.joint.index()] += 1;
+            by_moment[w.joint.index()][usize::from(w.shortfall_nm < 0.0)] += 1;
         }
     }
-    let (j, n) = Joint::ALL
+    let (j, negative, n) = Joint::ALL
         .iter()
-        .map(|j| (j, by_joint[j.index()]))
-        .max_by_key(|(j, n)| (*n, std::cmp::Reverse(j.index())))
+        .flat_map(|j| [(j, false), (j, true)])
+        .map(|(j, neg)| (j, neg, by_moment[j.index()][usize::from(neg)]))
+        .max_by_key(|(j, neg, n)| (*n, std::cmp::Reverse((j.index(), *neg))))
         .expect("three joints");
     format!(
         "none of the {} adopted movements is solvable: the muscles cannot produce the {} moment in {n} of them (at the first frame that fails)",
         outcomes.len(),
-        j.moment_name().replace('_', " ")
+        j.moment_direction(if negative { -1.0 } else { 1.0 }).replace('_', " ")
     )
 }
 
