@@ -45,5 +45,19 @@ if [[ "${SITSTAND_SKIP_OPENSIM:-0}" != 1 ]]; then
   stage "OpenSim interoperability (tests/opensim)" tests/opensim/run.sh
 fi
 
+# README.md's install step, as written, into a temporary root (it reuses target/: seconds), and
+# the installed command runs from the PATH. crates/sitstand-cli/tests/readme.rs runs the README's
+# example commands.
+readme_install() {
+  local root line
+  root=$(mktemp -d)
+  line=$(grep -m1 '^cargo install --path' README.md)
+  echo "$line  (CARGO_INSTALL_ROOT=$root)"
+  CARGO_INSTALL_ROOT=$root bash -c "$line"
+  PATH="$root/bin:$PATH" sitstand --version
+  rm -rf "$root"
+}
+stage "README install step (cargo install, temporary root)" readme_install
+
 printf '\n=== all stages passed in %d s\n' "$SECONDS"
 printf '%s\n' "${times[@]}"

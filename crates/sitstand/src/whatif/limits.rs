@@ -36,7 +36,7 @@ pub const NEIGHBOURHOOD_STEPS: i64 = 2;
 pub const NO_HIP_LIMIT_DEG: f64 = 180.0;
 
 /// The model's limits, said with every advice (docs/whatif.md, "Limits").
-pub const MODEL_LIMITS: &str = "Model limits: a 2-D (sagittal) model with both legs alike and no arms; the movement is prescribed — from seat-off, every joint follows a cosine profile to standing in the set time, and nothing before seat-off (the forward lean, the push-off momentum) is modelled; the muscles are a generic model (8 per leg, literature parameters), not measured on you. This is a simulation result, not clinical advice.";
+pub const MODEL_LIMITS: &str = "Model limits: a 2-D (sagittal) model with both legs alike and no arms; the movement is prescribed — from seat-off, every joint follows a cosine profile to standing in the set time, and nothing before seat-off (the forward lean, the push-off momentum) is modelled; the muscles are a generic model (8 per leg; parameters as the model line says), not measured on you. This is a simulation result, not clinical advice.";
 
 /// A movement of lower peak force that one constraint alone rules out.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
