@@ -10,6 +10,7 @@ const DOC: &str = include_str!("../../../docs/outputs.md");
 
 /// A placeholder of a documented name and what it stands for: a list of alternatives, or a
 /// character class (one or more characters; `dotted`: two or more such words joined by dots).
+#[derive(Clone)]
 enum Part {
     Literal(String),
     OneOf(&'static [&'static str]),
@@ -28,30 +29,34 @@ const MUSCLES: &[&str] = &[
     "gastrocnemius",
 ];
 
-const PLACEHOLDERS: [(&str, fn() -> Part); 10] = [
-    ("<muscle>", || Part::OneOf(MUSCLES)),
-    ("<hip_muscle>", || {
+const PLACEHOLDERS: [(&str, Part); 10] = [
+    ("<muscle>", Part::OneOf(MUSCLES)),
+    (
+        "<hip_muscle>",
         Part::OneOf(&[
             "iliopsoas",
             "gluteus_maximus",
             "rectus_femoris",
             "hamstrings",
-        ])
-    }),
-    ("<objective>", || {
-        Part::OneOf(&["activation_squared", "stress_squared"])
-    }),
-    ("<joint>", || Part::OneOf(&["hip", "knee", "ankle"])),
-    ("<angle>", || {
-        Part::OneOf(&["hip_flexion", "knee_flexion", "ankle_dorsiflexion"])
-    }),
-    ("<moment>", || {
-        Part::OneOf(&["hip_extension", "knee_extension", "ankle_plantarflexion"])
-    }),
-    ("<key>", || Part::Word { dotted: true }),
-    ("<quantity>", || Part::Word { dotted: false }),
-    ("<coordinate>", || Part::Word { dotted: false }),
-    ("<…>", || Part::Anything),
+        ]),
+    ),
+    (
+        "<objective>",
+        Part::OneOf(&["activation_squared", "stress_squared"]),
+    ),
+    ("<joint>", Part::OneOf(&["hip", "knee", "ankle"])),
+    (
+        "<angle>",
+        Part::OneOf(&["hip_flexion", "knee_flexion", "ankle_dorsiflexion"]),
+    ),
+    (
+        "<moment>",
+        Part::OneOf(&["hip_extension", "knee_extension", "ankle_plantarflexion"]),
+    ),
+    ("<key>", Part::Word { dotted: true }),
+    ("<quantity>", Part::Word { dotted: false }),
+    ("<coordinate>", Part::Word { dotted: false }),
+    ("<…>", Part::Anything),
 ];
 
 /// A documented name with its placeholders (`<muscle>`, `<key>`, …), matched whole; a trailing
@@ -68,9 +73,9 @@ fn parts(name: &str) -> Vec<Part> {
     let mut parts = Vec::new();
     let mut rest = name;
     'outer: while !rest.is_empty() {
-        for (k, make) in PLACEHOLDERS {
+        for (k, part) in &PLACEHOLDERS {
             if let Some(r) = rest.strip_prefix(k) {
-                parts.push(make());
+                parts.push(part.clone());
                 rest = r;
                 continue 'outer;
             }
