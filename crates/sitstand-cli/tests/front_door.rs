@@ -193,6 +193,12 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         name: "export/motion_gait10dof18musc.mot".into(),
         text: std::fs::read_to_string(d.join("export/motion_gait10dof18musc.mot")).unwrap(),
     };
-    let x = api::analyze_motion(&s, &motion, Objective::ActivationSquared).unwrap();
-    assert_same(d, "analyze", &files::analyze(&x).unwrap());
+    let subject = api::subject(&s, &api::PersonRequest::default()).unwrap();
+    let x = api::analyze_motion(
+        &subject,
+        &api::RecordingRequest::of(motion),
+        &api::RecordingOptions::default(),
+    )
+    .unwrap();
+    assert_same(d, "analyze", &files::analyze(&x, true).unwrap());
 }

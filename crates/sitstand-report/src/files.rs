@@ -4,12 +4,13 @@
 //! ([`OutputSet::commit`]: every file complete or none).
 
 use sitstand::api::{
-    AdviceResults, MotionAnalysis, MovementResults, OpenSimExport, OutputSet, SavedSensitivity,
-    SensitivityResults, StudyResults, SweepResult,
+    AdviceResults, MotionAdviceResults, MovementResults, OpenSimExport, OutputSet,
+    RecordingResults, SavedSensitivity, SensitivityResults, StudyResults, SweepResult,
 };
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 use sitstand::sensitivity::results::{SENSITIVITY_JSON, TRIALS_CSV, UNCERTAINTY_CSV};
 
+pub use crate::recording_files::RiseRow;
 use crate::{figure_files, movement_files, study_files, OutputFile, ReportError};
 
 fn add_all(files: &mut OutputSet, more: Vec<OutputFile>) {
@@ -47,10 +48,9 @@ pub fn reproduce(
     Ok(files)
 }
 
-fn one_movement(
-    m: &MovementResults,
-    source: Option<serde_json::Value>,
-) -> Result<OutputSet, ReportError> {
+/// `sitstand movement`: `frames.csv`, `body.json`, `muscles.json`, `movement.json` and the
+/// movement's figures (Figs 4 and 6), for the first requested objective.
+pub fn movement(m: &MovementResults) -> Result<OutputSet, ReportError> {
     let detail = m.first();
     let mut files = OutputSet::new();
     files.add("frames.csv", frames_csv(detail));
@@ -66,7 +66,7 @@ fn one_movement(
     );
     files.add_json(
         "movement.json",
-        &movement_json(detail, m.body.mass_kg, source),
+        &movement_json(detail, m.body.mass_kg, None),
     );
     add_all(
         &mut files,
@@ -75,17 +75,27 @@ fn one_movement(
     Ok(files)
 }
 
-/// `sitstand movement`: `frames.csv`, `body.json`, `muscles.json`, `movement.json` and the
-/// movement's figures (Figs 4 and 6), for the first requested objective.
-pub fn movement(results: &MovementResults) -> Result<OutputSet, ReportError> {
-    one_movement(results, None)
+/// `sitstand analyze`, one recording (its folder's files, docs/measured.md): `recording.json`,
+/// `kinematics.csv`, `body.json`, `muscles.json`, and per rise `rise_K/movement.json`,
+/// `rise_K/frames_{right,left}.csv`, `rise_K/residual_*.csv` (with a force file) and, with
+/// `figures`, the rise's Figs 4 and 6.
+pub fn analyze(results: &RecordingResults, figures: bool) -> Result<OutputSet, ReportError> {
+    crate::recording_files::recording_output(results, figures)
 }
 
-/// `sitstand analyze`: what [`movement`] writes, `movement.json` also saying where the motion came
-/// from and how it was filtered.
-pub fn analyze(results: &MotionAnalysis) -> Result<OutputSet, ReportError> {
-    let source = serde_json::to_value(&results.source).expect("the motion source serialises");
-    one_movement(&results.movement, Some(source))
+/// `sitstand analyze FILES_OR_FOLDERS…`: what lies beside the recordings' folders —
+/// `recordings.csv` (one row per rise and leg, the rows of [`recording_rows`]), `recordings.html`
+/// and its figures; `warnings` as (recording, warning).
+pub fn recordings_page(
+    rows: &[RiseRow],
+    warnings: &[(String, String)],
+) -> Result<OutputSet, ReportError> {
+    crate::recordings_page::page(rows, warnings)
+}
+
+/// The rows of `recordings.csv` of one recording.
+pub fn recording_rows(results: &RecordingResults) -> Vec<RiseRow> {
+    crate::recording_files::rows(results)
 }
 
 /// `sitstand sensitivity`: `sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`.
@@ -120,6 +130,14 @@ pub fn advise(results: &AdviceResults) -> Result<OutputSet, ReportError> {
         results.typical.as_ref(),
     );
     add_all(&mut files, figure_files(&figures)?);
+    Ok(files)
+}
+
+/// `sitstand advise --from-motion`: what [`advise`] writes for the recording's person and seat,
+/// and `from_motion.json` (each rise beside the advice).
+pub fn advise_from_motion(results: &MotionAdviceResults) -> Result<OutputSet, ReportError> {
+    let mut files = advise(&results.advice)?;
+    files.add_json("from_motion.json", &results.from_motion);
     Ok(files)
 }
 

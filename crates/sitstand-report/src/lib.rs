@@ -22,6 +22,8 @@ pub mod files;
 mod html;
 pub mod plot;
 pub mod png;
+pub mod recording_files;
+pub mod recordings_page;
 pub mod stick;
 pub mod style;
 pub mod svg;

@@ -159,8 +159,15 @@ fn bad_input_is_an_input_error_naming_what_is_wrong() {
         name: "x.mot".into(),
         text: "nothing".into(),
     };
-    let e = api::analyze_motion(&s, &bad, Objective::ActivationSquared).unwrap_err();
-    assert!(e.to_string().starts_with("motion file 'x.mot', "), "{e}");
+    let subject = api::subject(&s, &api::PersonRequest::default()).unwrap();
+    let e = api::analyze_motion(
+        &subject,
+        &api::RecordingRequest::of(bad),
+        &api::RecordingOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e.kind(), api::ErrorKind::Input);
+    assert!(e.to_string().starts_with("motion file 'x.mot'"), "{e}");
 }
 
 #[test]

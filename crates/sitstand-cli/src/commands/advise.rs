@@ -1,10 +1,8 @@
 //! `sitstand advise`: the movement of least hip contact force for one person, in plain language.
 
-use sitstand::api::{self, AdviceRequest, Control, HipOffsetRule, StrengthGroup};
-use sitstand::body::BodyModel;
-use sitstand::recording::advice::{advise_from_recording, MotionAdvice};
-use sitstand::recording::Person;
-use sitstand::study::detail::movement_detail;
+use sitstand::api::{
+    self, AdviceRequest, Control, HipOffsetRule, MotionInput, RecordingRequest, StrengthGroup,
+};
 
 use crate::args::AdviseArgs;
 use crate::common::{
@@ -58,12 +56,10 @@ pub fn run(a: AdviseArgs) -> Result<()> {
         },
     };
     set_threads(a.threads.threads)?;
+    let cancel = interrupt_flag();
+    let control = Control::default().with_cancel(&cancel);
     if let Some(path) = &a.from_motion {
-        let (person, table, analysis) =
-            super::analyze::recording_for_advice(&base, path, a.model.as_deref(), &request)?;
-        let advised = advise_from_recording(&person, &table, &analysis, &request)
-            .map_err(|e| Failure::Input(format!("--from-motion '{}': {e}", path.display())))?;
-        return write_from_motion(&a, &person, &table, advised);
+        return from_motion(&a, path, &request, &control);
     }
     let cancel = interrupt_flag();
     let results = api::advise(&base, &request, &Control::default().with_cancel(&cancel))?;
@@ -78,42 +74,26 @@ pub fn run(a: AdviseArgs) -> Result<()> {
 
 /// `advise --from-motion`: advice.json and its figures for the person and seat of the recording,
 /// and from_motion.json (each rise beside the advice).
-fn write_from_motion(
+fn from_motion(
     a: &AdviseArgs,
-    person: &Person,
-    table: &sitstand::muscle::table::MuscleTable,
-    m: MotionAdvice,
+    path: &std::path::Path,
+    request: &AdviceRequest,
+    control: &Control,
 ) -> Result<()> {
-    let scenario =
-        sitstand::recording::paper_map::seat_scenario(&person.scenario, m.seat_off_hip_height_m)
-            .unwrap_or_else(|_| person.scenario.clone());
-    let body = BodyModel::from_scenario(&scenario);
-    let detail = |x: Option<&sitstand::whatif::advise::AdvisedMovement>| {
-        x.and_then(|x| {
-            movement_detail(
-                &scenario,
-                table,
-                x.hip_x_cm,
-                x.trunk_deg,
-                m.advice.objective,
-            )
-        })
-    };
-    let advised = detail(m.advice.movement.as_ref());
-    let typical = detail(m.advice.typical_normal.as_ref());
-    let mut files = api::OutputSet::new();
-    files.add_json("advice.json", &m.advice);
-    files.add_json("from_motion.json", &m);
-    let figures = sitstand_report::figures::advice::advice_figures(
-        &body,
-        &m.advice,
-        advised.as_ref(),
-        typical.as_ref(),
-    );
-    for f in sitstand_report::figure_files(&figures)? {
-        files.add(f.path, f.bytes);
+    let subject = super::analyze::the_subject(
+        a.config.config.as_deref(),
+        request.height_m,
+        request.mass_kg,
+        a.model.as_deref(),
+    )?;
+    let recording = RecordingRequest::of(MotionInput::read(path)?);
+    let results = api::advise_from_motion(&subject, &recording, request, control)?;
+    for w in &results.warnings {
+        eprintln!("sitstand: warning: {}: {w}", recording.name);
     }
+    let files = sitstand_report::files::advise_from_motion(&results)?;
     commit(&files, &a.out.out)?;
+    let m = &results.from_motion;
     println!(
         "The recording's seat: seat-off hip {:.3} m above the floor, so a seat {:.3} m high.",
         m.seat_off_hip_height_m, m.seat_height_m

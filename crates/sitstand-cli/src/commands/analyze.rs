@@ -11,18 +11,12 @@ use std::sync::atomic::Ordering;
 
 use rayon::prelude::*;
 
-use sitstand::interop::osim_read::read_osim;
-use sitstand::interop::sto::{Layout, StoTable};
-use sitstand::muscle::table::MuscleTable;
-use sitstand::output::OutputSet;
-use sitstand::recording::analysis::{
-    analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
+use sitstand::api::{
+    self, MotionInput, OutputSet, PersonRequest, RecordingOptions, RecordingRequest,
+    RecordingResults, SeatOffRule, Subject,
 };
-use sitstand::recording::phases::SeatOffRule;
-use sitstand::recording::{person, Person};
+use sitstand_report::files::{self, RiseRow};
 
-use super::recording_files::{recording_output, rows, RiseRow, Source};
-use super::recordings_page::page;
 use crate::args::AnalyzeArgs;
 use crate::common::{
     commit, interrupt_flag, load_scenario, progress_bar, set_threads, Failure, Result,
@@ -36,77 +30,27 @@ struct Job {
     grf: Option<PathBuf>,
 }
 
-fn read_table(path: &Path, what: &str) -> Result<(StoTable, Layout)> {
-    let shown = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::Input(format!("cannot read {what} file '{shown}': {e}")))?;
-    StoTable::parse_with_layout(&text)
-        .map_err(|e| Failure::Input(format!("{what} file '{shown}', {e}")))
+impl Job {
+    fn request(&self) -> Result<RecordingRequest> {
+        Ok(RecordingRequest {
+            name: self.name.clone(),
+            motion: MotionInput::read(&self.motion)?,
+            grf: self
+                .grf
+                .as_deref()
+                .map(|g| MotionInput::read_as(g, "force"))
+                .transpose()?,
+        })
+    }
 }
 
-/// The message of an analysis error, naming the file it is about.
-fn describe(e: &RecordingError, job: &Job) -> String {
-    let (what, path) = if e.in_force_file() {
-        ("force", job.grf.as_deref().unwrap_or(&job.motion))
-    } else {
-        ("motion", job.motion.as_path())
-    };
-    let text = e.to_string();
-    let sep = if text.starts_with("line ") {
-        ", "
-    } else {
-        ": "
-    };
-    format!("{what} file '{}'{sep}{text}", path.display())
-}
-
-/// What one recording gives: its files, its rows, its warnings and a line to print.
-struct Done {
-    files: OutputSet,
-    rows: Vec<RiseRow>,
-    warnings: Vec<String>,
-    line: String,
-}
-
-fn analyse(
-    job: &Job,
-    person: &Person,
-    table: &MuscleTable,
-    options: &AnalysisOptions,
-    figures: bool,
-) -> Result<Done> {
-    let motion = read_table(&job.motion, "motion")?;
-    let grf = job
-        .grf
-        .as_deref()
-        .map(|g| read_table(g, "force"))
-        .transpose()?;
-    let a: RecordingAnalysis = analyze_recording(
-        person,
-        table,
-        &RecordingInput {
-            motion: &motion.0,
-            motion_layout: &motion.1,
-            grf: grf.as_ref().map(|(t, l)| (t, l)),
-        },
-        options,
-    )
-    .map_err(|e| Failure::Input(describe(&e, job)))?;
-    let motion_file = job.motion.display().to_string();
-    let grf_file = job.grf.as_ref().map(|g| g.display().to_string());
-    let source = Source {
-        name: &job.name,
-        motion_file: &motion_file,
-        grf_file: grf_file.as_deref(),
-        table_name: &motion.0.name,
-        in_degrees: motion.0.in_degrees,
-    };
-    let files = recording_output(&source, person, table, &a, figures)?;
-    let r = rows(&source, &a);
+/// The line printed for a recording.
+fn describe(r: &RecordingResults) -> String {
+    let a = &r.analysis;
     let mass = a.body.mass_kg;
     let mut line = format!(
         "{}: {} ({}), {} frames at {:.1} Hz, {} rise(s)",
-        job.name,
+        r.source.name,
         a.mapping.set.key(),
         a.mapping.chosen_by,
         a.kinematics.time_s.len(),
@@ -147,17 +91,29 @@ fn analyse(
             ));
         }
     }
-    let warnings = a
-        .warnings
-        .iter()
-        .chain(a.rises.iter().flat_map(|r| r.warnings.iter()))
-        .cloned()
-        .collect();
+    line
+}
+
+/// What one recording gives: its files, its rows, its warnings and a line to print.
+struct Done {
+    files: OutputSet,
+    rows: Vec<RiseRow>,
+    warnings: Vec<String>,
+    line: String,
+}
+
+fn analyse(
+    job: &Job,
+    subject: &Subject,
+    options: &RecordingOptions,
+    figures: bool,
+) -> Result<Done> {
+    let r = api::analyze_motion(subject, &job.request()?, options)?;
     Ok(Done {
-        files,
-        rows: r,
-        warnings,
-        line,
+        files: files::analyze(&r, figures)?,
+        rows: files::recording_rows(&r),
+        warnings: r.warnings().cloned().collect(),
+        line: describe(&r),
     })
 }
 
@@ -254,57 +210,38 @@ fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
     Ok(jobs)
 }
 
-/// The person of `--height-m`, `--mass-kg` and `--model`.
-fn the_person(a: &AnalyzeArgs) -> Result<Person> {
-    let base = load_scenario(a.config.config.as_deref())?;
-    let model = match &a.model {
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                Failure::Input(format!("cannot read model file '{}': {e}", path.display()))
-            })?;
-            Some((
-                path.display().to_string(),
-                read_osim(&text)
-                    .map_err(|e| Failure::Input(format!("model file '{}': {e}", path.display())))?,
-            ))
-        }
-        None => None,
-    };
-    person(
+/// The person of `--height-m`, `--mass-kg` and `--model` (shared with `advise --from-motion`).
+pub fn the_subject(
+    config: Option<&Path>,
+    height_m: Option<f64>,
+    mass_kg: Option<f64>,
+    model: Option<&Path>,
+) -> Result<Subject> {
+    let base = load_scenario(config)?;
+    let model = model
+        .map(|m| MotionInput::read_as(m, "model"))
+        .transpose()?;
+    Ok(api::subject(
         &base,
-        a.height_m,
-        a.mass_kg,
-        model.as_ref().map(|(p, m)| (p.as_str(), m)),
-    )
-    .map_err(|e| {
-        Failure::Input(format!(
-            "the person (--height-m, --mass-kg{}): {e}",
-            if a.model.is_some() { ", --model" } else { "" }
-        ))
-    })
+        &PersonRequest {
+            height_m,
+            mass_kg,
+            model,
+        },
+    )?)
 }
 
 pub fn run(a: AnalyzeArgs) -> Result<()> {
-    let person = the_person(&a)?;
-    let table =
-        sitstand::study::load_table(&person.scenario).map_err(|e| Failure::Input(e.to_string()))?;
+    let subject = the_subject(
+        a.config.config.as_deref(),
+        a.height_m,
+        a.mass_kg,
+        a.model.as_deref(),
+    )?;
     set_threads(a.threads.threads)?;
-    let trials = a.trials.unwrap_or(person.scenario.sensitivity.trials);
-    if trials > 10_000 {
-        return Err(Failure::Input(format!(
-            "--trials {trials} is out of range; allowed: 0..=10000"
-        )));
-    }
-    for (name, v) in [("--from-s", a.from_s), ("--to-s", a.to_s)] {
-        if v.is_some_and(|v| !v.is_finite()) {
-            return Err(Failure::Input(format!(
-                "{name} must be a finite time in seconds"
-            )));
-        }
-    }
-    let options = AnalysisOptions {
+    let options = RecordingOptions {
         objective: a.objective.objective.into(),
-        trials,
+        trials: a.trials,
         from_s: a.from_s,
         to_s: a.to_s,
         paper_map: true,
@@ -317,7 +254,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
                 motion: m.clone(),
                 grf: a.grf.clone(),
             };
-            let done = analyse(&job, &person, &table, &options, figures)?;
+            let done = analyse(&job, &subject, &options, figures)?;
             commit(&done.files, &a.out.out)?;
             for w in &done.warnings {
                 eprintln!("sitstand: warning: {}: {w}", job.name);
@@ -325,7 +262,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
             println!("{}", done.line);
             Ok(())
         }
-        (None, false) => batch(&a, &person, &table, &options, figures),
+        (None, false) => batch(&a, &subject, &options, figures),
         _ => Err(Failure::Input(
             "give the recordings as FILES_OR_FOLDERS, or one with --motion FILE".into(),
         )),
@@ -355,9 +292,8 @@ fn stage(files: &OutputSet, dir: &Path) -> std::io::Result<()> {
 
 fn batch(
     a: &AnalyzeArgs,
-    person: &Person,
-    table: &MuscleTable,
-    options: &AnalysisOptions,
+    subject: &Subject,
+    options: &RecordingOptions,
     figures: bool,
 ) -> Result<()> {
     let mut jobs = collect(&a.inputs)?;
@@ -391,7 +327,7 @@ fn batch(
             if stop.load(Ordering::SeqCst) {
                 return Err(Failure::Interrupted);
             }
-            let done = analyse(job, person, table, options, figures)?;
+            let done = analyse(job, subject, options, figures)?;
             stage(&done.files, &staging.join(&job.name)).map_err(|e| {
                 Failure::Runtime(format!("cannot write '{}': {e}", staging.display()))
             })?;
@@ -459,7 +395,7 @@ fn batch(
         })?;
     }
     let _ = std::fs::remove_dir_all(&staging);
-    let files = page(&all_rows, &warnings)?;
+    let files = files::recordings_page(&all_rows, &warnings)?;
     commit(&files, &a.out.out)?;
     eprintln!(
         "wrote {} recording folder(s) under {}",
@@ -467,68 +403,4 @@ fn batch(
         a.out.out.display()
     );
     Ok(())
-}
-
-/// `advise --from-motion`: the person (height, mass, model) and the analysed recording.
-pub fn recording_for_advice(
-    base: &sitstand::config::Scenario,
-    motion: &Path,
-    model: Option<&Path>,
-    request: &sitstand::whatif::AdviceRequest,
-) -> Result<(Person, MuscleTable, RecordingAnalysis)> {
-    let model = model
-        .map(
-            |path| -> Result<(String, sitstand::interop::osim_read::OsimBody)> {
-                let text = std::fs::read_to_string(path).map_err(|e| {
-                    Failure::Input(format!("cannot read model file '{}': {e}", path.display()))
-                })?;
-                Ok((
-                    path.display().to_string(),
-                    read_osim(&text).map_err(|e| {
-                        Failure::Input(format!("model file '{}': {e}", path.display()))
-                    })?,
-                ))
-            },
-        )
-        .transpose()?;
-    let person = person(
-        base,
-        request.height_m,
-        request.mass_kg,
-        model.as_ref().map(|(p, m)| (p.as_str(), m)),
-    )
-    .map_err(|e| Failure::Input(format!("the person (--height-m, --mass-kg, --model): {e}")))?;
-    let table =
-        sitstand::study::load_table(&person.scenario).map_err(|e| Failure::Input(e.to_string()))?;
-    let job = Job {
-        name: stem(motion),
-        motion: motion.to_path_buf(),
-        grf: None,
-    };
-    let m = read_table(motion, "motion")?;
-    let a = analyze_recording(
-        &person,
-        &table,
-        &RecordingInput {
-            motion: &m.0,
-            motion_layout: &m.1,
-            grf: None,
-        },
-        &AnalysisOptions {
-            objective: request.objective,
-            trials: 0,
-            from_s: None,
-            to_s: None,
-            paper_map: false,
-        },
-    )
-    .map_err(|e| Failure::Input(describe(&e, &job)))?;
-    for w in a
-        .warnings
-        .iter()
-        .chain(a.rises.iter().flat_map(|r| r.warnings.iter()))
-    {
-        eprintln!("sitstand: warning: {}: {w}", job.name);
-    }
-    Ok((person, table, a))
 }

@@ -8,8 +8,6 @@ mod export_opensim;
 mod movement;
 mod muscles;
 mod print;
-mod recording_files;
-mod recordings_page;
 mod reproduce;
 mod sensitivity;
 mod sweep;

@@ -6,6 +6,7 @@ use super::{inputs, with_trials, Error};
 use crate::body::BodyModel;
 use crate::config::{Scenario, MAX_POSTURES};
 use crate::control::Control;
+use crate::muscle::table::MuscleTable;
 use crate::study::detail::{movement_detail, MovementDetail};
 use crate::whatif::advise::{advise_controlled, Advice, AdviceRequest};
 use crate::whatif::search::Lattice;
@@ -111,19 +112,7 @@ pub fn advise(
     }
     let table = inputs(&scenario)?;
     let advice = advise_controlled(&scenario, &table, request, control)?;
-    let detail = |m: Option<&crate::whatif::advise::AdvisedMovement>| {
-        m.and_then(|m| {
-            movement_detail(
-                &scenario,
-                &table,
-                m.hip_x_cm,
-                m.trunk_deg,
-                request.objective,
-            )
-        })
-    };
-    let advised = detail(advice.movement.as_ref());
-    let typical = detail(advice.typical_normal.as_ref());
+    let (advised, typical) = advised_details(&scenario, &table, &advice);
     control.check()?;
     Ok(AdviceResults {
         body: BodyModel::from_scenario(&scenario),
@@ -132,4 +121,20 @@ pub fn advise(
         advised,
         typical,
     })
+}
+
+/// The advised movement and the typical normal one in full (for the figures), in the scenario
+/// the advice was computed in.
+pub(super) fn advised_details(
+    scenario: &Scenario,
+    table: &MuscleTable,
+    advice: &Advice,
+) -> (Option<MovementDetail>, Option<MovementDetail>) {
+    let detail = |m: Option<&crate::whatif::advise::AdvisedMovement>| {
+        m.and_then(|m| movement_detail(scenario, table, m.hip_x_cm, m.trunk_deg, advice.objective))
+    };
+    (
+        detail(advice.movement.as_ref()),
+        detail(advice.typical_normal.as_ref()),
+    )
 }

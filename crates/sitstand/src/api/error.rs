@@ -70,9 +70,14 @@ pub enum Error {
         "the leg cannot reach a hip {hip_x_cm} cm behind the ankle at {hip_height_m:.3} m height"
     )]
     Unreachable { hip_x_cm: f64, hip_height_m: f64 },
-    /// A motion file cannot be read or analysed (`file` as the caller named it).
-    #[error("motion file '{file}', {message}")]
-    Motion { file: String, message: String },
+    /// A file (`what`: motion, force, model) cannot be read or analysed (`file` as the caller
+    /// named it); `message` names the line where it applies.
+    #[error("{what} file '{file}'{}{message}", if message.starts_with("line ") { ", " } else { ": " })]
+    File {
+        what: &'static str,
+        file: String,
+        message: String,
+    },
     /// A failure while running.
     #[error("{0}")]
     Runtime(String),

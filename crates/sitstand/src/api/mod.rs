@@ -13,7 +13,9 @@
 //! | [`run_sensitivity`] | random parameter sets through the study | [`SensitivityResults`] |
 //! | [`run_sweep`] | the study over a range of configuration values | [`SweepResult`] |
 //! | [`advise`] | the movement of least hip contact force for one person | [`AdviceResults`] |
-//! | [`analyze_motion`] | a measured motion (OpenSim `.mot`/`.sto` text) | [`MotionAnalysis`] |
+//! | [`subject`] | the person of recordings: body from height, mass or a scaled model | [`Subject`] |
+//! | [`analyze_motion`] | a recording (OpenSim `.mot`/`.sto` text): every rise, both legs | [`RecordingResults`] |
+//! | [`advise_from_motion`] | the advice for a recording's person, beside each rise | [`MotionAdviceResults`] |
 //!
 //! Every call takes a validated-or-not [`Scenario`] (it is validated again, so a scenario edited
 //! field by field cannot slip through) and loads the muscle table the scenario names. Long calls
@@ -51,8 +53,9 @@ mod sweep;
 pub use advice::{advise, AdviceResults};
 pub use error::{Error, ErrorKind};
 pub use motion::{
-    analyze_motion, FirstFrameAngles, Lowpass, MotionAnalysis, MotionColumn, MotionInput,
-    MotionSource,
+    advise_from_motion, analyze_motion, subject, MotionAdviceResults, MotionInput, PersonRequest,
+    RecordingOptions, RecordingRequest, RecordingResults, RecordingSource, Subject,
+    MAX_RECORDING_TRIALS,
 };
 pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,
@@ -526,6 +529,35 @@ pub use crate::whatif::sweep::SweepResult;
 /// # Ok::<(), sitstand::api::ConfigError>(())
 /// ```
 pub use crate::whatif::HipOffsetRule;
+
+/// The padding of a recording's low-pass filter at its ends.
+///
+/// ```
+/// assert_ne!(sitstand::api::Padding::Even, sitstand::api::Padding::Odd);
+/// ```
+pub use crate::interop::filter::Padding;
+pub use crate::recording::advice::{MotionAdvice, RiseBesideAdvice};
+/// What a recording's analysis holds (docs/measured.md): its coordinate mapping, kinematics,
+/// body, force plates and warnings ([`RecordingAnalysis`]); per rise its phase (with the rule
+/// that found seat-off, [`SeatOffRule`]), legs ([`LegRise`]: the movement frame by frame, the
+/// measured seat-off posture, foot pitch, interval, residual, the paper's map) and asymmetry
+/// ([`RiseAnalysis`]); the person ([`Person`]: scenario and where the body came from,
+/// [`BodySource`]); the advice beside a recording's rises ([`MotionAdvice`]).
+///
+/// ```
+/// use sitstand::api::{BodySource, PersonRequest, Scenario};
+///
+/// let s = sitstand::api::subject(&Scenario::paper_default(), &PersonRequest::default())?;
+/// assert_eq!(s.person.source, BodySource::Scenario);
+/// # Ok::<(), sitstand::api::Error>(())
+/// ```
+pub use crate::recording::analysis::{
+    Asymmetry, FootPitch, LegRise, MeasuredPosture, OutOfPlane, PeakInterval, RecordingAnalysis,
+    RiseAnalysis,
+};
+pub use crate::recording::person::BodySource;
+pub use crate::recording::phases::{Rise, SeatOffRule};
+pub use crate::recording::Person;
 
 use crate::muscle::table::MuscleTable;
 

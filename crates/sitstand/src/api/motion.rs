@@ -1,20 +1,33 @@
-//! `analyze_motion`: measured joint angles (an OpenSim motion or storage file) through inverse
-//! dynamics, static optimisation and contact force.
+//! `analyze_motion` and `advise_from_motion`: measured recordings (OpenSim motion or storage
+//! files of full-body models, OpenCap, sitstand's own exports) through the recording analysis of
+//! [`crate::recording`] — every rise, both legs, the checks, the paper's map (docs/measured.md).
+//!
+//! The person is prepared once ([`subject`]: their body from a height, a mass or a scaled OpenSim
+//! model, and the muscle table), then any number of recordings are analysed for them. No file is
+//! read here: a shell reads files (or receives uploads) into [`MotionInput`]s.
 
 use serde::Serialize;
 
-use super::movement::MovementResults;
+use super::advice::{advised_details, AdviceResults};
 use super::{inputs, Error};
 use crate::body::BodyModel;
 use crate::config::{Objective, Scenario};
-use crate::interop::filter::Padding;
-use crate::interop::measured::{measured_motion, AnalyzeSettings};
+use crate::contact::HipContactModel;
+use crate::control::Control;
+use crate::interop::osim_read::read_osim;
 use crate::interop::sto::StoTable;
-use crate::joint::Joint;
-use crate::study::detail::detail_from_states;
+use crate::muscle::table::MuscleTable;
+use crate::muscle::MuscleParameters;
+use crate::recording::advice::{advise_from_recording, MotionAdvice};
+use crate::recording::analysis::{
+    analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
+};
+use crate::recording::paper_map::seat_scenario;
+use crate::recording::{person, Person};
+use crate::whatif::advise::AdviceRequest;
 
-/// A motion file's text and the name it is shown by in messages and in `movement.json` (a path
-/// as the user gave it, an upload's name). No file is read: a shell reads it (or receives it).
+/// A file's text and the name it is shown by in messages and in the outputs (a path as the user
+/// gave it, an upload's name).
 ///
 /// ```
 /// use sitstand::api::{ErrorKind, MotionInput};
@@ -32,248 +45,372 @@ pub struct MotionInput {
 impl MotionInput {
     /// Reads `path` (shown as given); an unreadable file is an input error naming it.
     pub fn read(path: &std::path::Path) -> Result<MotionInput, Error> {
+        Self::read_as(path, "motion")
+    }
+
+    /// [`MotionInput::read`] for a file of another kind (`what`: "force", "model"), named so in
+    /// the error.
+    pub fn read_as(path: &std::path::Path, what: &'static str) -> Result<MotionInput, Error> {
         let name = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| Error::Argument {
-            argument: "motion",
-            message: format!("cannot read motion file '{name}': {e}"),
+            argument: what,
+            message: format!("cannot read {what} file '{name}': {e}"),
         })?;
         Ok(MotionInput { name, text })
     }
 }
 
-/// Which column of the file gave a joint angle, and its sign.
+/// Who was recorded: height and mass (each optional: the scenario's otherwise), or a scaled
+/// OpenSim model (its total mass, thigh and shank from its joint centres; height estimated from
+/// them unless given).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct PersonRequest {
+    pub height_m: Option<f64>,
+    pub mass_kg: Option<f64>,
+    /// The text of a scaled `.osim` model.
+    pub model: Option<MotionInput>,
+}
+
+/// A person prepared for analysis: their scenario (body, seat, muscles) and the muscle table it
+/// names. Made once by [`subject`], used for any number of recordings.
+#[derive(Debug, Clone)]
+pub struct Subject {
+    pub person: Person,
+    table: MuscleTable,
+}
+
+/// The person of `scenario` with the body `request` gives.
 ///
 /// ```
-/// # fn bend() -> sitstand::api::MotionInput {
-/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
-/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
-/// #     for i in 0..=200 {
-/// #         let t = i as f64 * 0.01;
-/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
-/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
-/// #     }
-/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
-/// # }
-/// use sitstand::api::{self, Objective, Scenario};
+/// use sitstand::api::{self, PersonRequest, Scenario};
 ///
-/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
-/// let knee = &r.source.columns["knee_flexion"];
-/// assert_eq!((knee.column.as_str(), knee.sign), ("knee_angle_r", -1.0));
+/// let s = api::subject(
+///     &Scenario::paper_default(),
+///     &PersonRequest { height_m: Some(1.60), mass_kg: Some(56.0), model: None },
+/// )?;
+/// assert_eq!((s.person.height_m(), s.person.mass_kg()), (1.60, 56.0));
 /// # Ok::<(), api::Error>(())
 /// ```
+pub fn subject(scenario: &Scenario, request: &PersonRequest) -> Result<Subject, Error> {
+    inputs(scenario)?;
+    let model = match &request.model {
+        Some(m) => Some((
+            m.name.clone(),
+            read_osim(&m.text).map_err(|e| Error::File {
+                what: "model",
+                file: m.name.clone(),
+                message: e.to_string(),
+            })?,
+        )),
+        None => None,
+    };
+    let person = person(
+        scenario,
+        request.height_m,
+        request.mass_kg,
+        model.as_ref().map(|(p, m)| (p.as_str(), m)),
+    )
+    .map_err(|e| Error::Argument {
+        argument: "person",
+        message: format!(
+            "the person (height_m, mass_kg{}): {e}",
+            if model.is_some() { ", model" } else { "" }
+        ),
+    })?;
+    let table = inputs(&person.scenario)?;
+    Ok(Subject { person, table })
+}
+
+/// One recording: a name (its output folder), the motion and, optionally, its ground reactions
+/// (an OpenSim external-loads file, one or two plates).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MotionColumn {
-    pub column: String,
-    pub sign: f64,
+pub struct RecordingRequest {
+    pub name: String,
+    pub motion: MotionInput,
+    pub grf: Option<MotionInput>,
 }
 
-/// The low-pass filter applied before differentiation.
-///
-/// ```
-/// # fn bend() -> sitstand::api::MotionInput {
-/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
-/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
-/// #     for i in 0..=200 {
-/// #         let t = i as f64 * 0.01;
-/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
-/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
-/// #     }
-/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
-/// # }
-/// use sitstand::api::{self, Objective, Scenario};
-///
-/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
-/// let f = r.source.lowpass.as_ref().unwrap();
-/// assert_eq!((f.cutoff_hz, f.order, f.padding), (6.0, 4, "even"));
-/// # Ok::<(), api::Error>(())
-/// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Lowpass {
-    pub kind: &'static str,
-    pub cutoff_hz: f64,
-    pub order: u32,
-    pub padding: &'static str,
-    pub padding_samples: usize,
-}
-
-/// Where an analysed movement came from and how it was made (`movement.json`'s `source`).
-///
-/// ```
-/// # fn bend() -> sitstand::api::MotionInput {
-/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
-/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
-/// #     for i in 0..=200 {
-/// #         let t = i as f64 * 0.01;
-/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
-/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
-/// #     }
-/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
-/// # }
-/// use sitstand::api::{self, Objective, Scenario};
-///
-/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
-/// let s = &r.source;
-/// assert_eq!((s.motion_file.as_str(), s.table_name.as_str(), s.in_degrees), ("bend.mot", "bend", Some(true)));
-/// assert_eq!((s.first_time_s, s.last_time_s), (0.0, 2.0));
-/// # Ok::<(), api::Error>(())
-/// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MotionSource {
-    pub motion_file: String,
-    pub table_name: String,
-    pub in_degrees: Option<bool>,
-    /// Keyed by the joint angle's name (`hip_flexion`, …).
-    pub columns: std::collections::BTreeMap<String, MotionColumn>,
-    pub frames: usize,
-    pub first_time_s: f64,
-    pub last_time_s: f64,
-    pub sample_rate_hz: f64,
-    pub lowpass: Option<Lowpass>,
-    pub derivatives: &'static str,
-    pub first_frame_angles_deg: FirstFrameAngles,
-    /// Things worth telling the user (e.g. a knee sign that looks wrong).
-    pub warnings: Vec<String>,
-}
-
-/// Joint angles of the first frame, degrees.
-///
-/// ```
-/// # fn bend() -> sitstand::api::MotionInput {
-/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
-/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
-/// #     for i in 0..=200 {
-/// #         let t = i as f64 * 0.01;
-/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
-/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
-/// #     }
-/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
-/// # }
-/// use sitstand::api::{self, Objective, Scenario};
-///
-/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
-/// let a = r.source.first_frame_angles_deg;
-/// assert!(a.hip.abs() < 1.0 && a.knee.abs() < 1.0);
-/// # Ok::<(), api::Error>(())
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct FirstFrameAngles {
-    pub hip: f64,
-    pub knee: f64,
-    pub ankle: f64,
-}
-
-/// A measured movement analysed.
-///
-/// ```
-/// # fn bend() -> sitstand::api::MotionInput {
-/// #     let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
-/// #     text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
-/// #     for i in 0..=200 {
-/// #         let t = i as f64 * 0.01;
-/// #         let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
-/// #         text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
-/// #     }
-/// #     sitstand::api::MotionInput { name: "bend.mot".into(), text }
-/// # }
-/// use sitstand::api::{self, Objective, Scenario};
-///
-/// let r = api::analyze_motion(&Scenario::paper_default(), &bend(), Objective::ActivationSquared)?;
-/// assert_eq!(r.movement.first().frames.len(), r.source.frames);
-/// assert!(r.movement.first().posture.is_none()); // a measured movement has no grid posture
-/// # Ok::<(), api::Error>(())
-/// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct MotionAnalysis {
-    pub movement: MovementResults,
-    pub source: MotionSource,
-}
-
-fn padding_name(p: Padding) -> &'static str {
-    match p {
-        Padding::Even => "even",
-        Padding::Odd => "odd",
+impl RecordingRequest {
+    /// A recording of `motion` alone, named by the file's stem.
+    pub fn of(motion: MotionInput) -> RecordingRequest {
+        let name = std::path::Path::new(&motion.name)
+            .file_stem()
+            .map_or_else(|| motion.name.clone(), |s| s.to_string_lossy().into_owned());
+        RecordingRequest {
+            name,
+            motion,
+            grf: None,
+        }
     }
 }
 
-/// Analyses a measured motion: columns and filter from the scenario's `[analyze]` table, angles
-/// filtered (zero-lag Butterworth) and differentiated, then inverse dynamics, static optimisation
-/// under `objective` and hip contact force at every sample. Errors name the file's line and
-/// column.
+/// How to analyse recordings.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RecordingOptions {
+    pub objective: Objective,
+    /// Random parameter sets for the interval of each rise's peak contact force (`None`: the
+    /// scenario's `sensitivity.trials`; 0: no interval).
+    pub trials: Option<u32>,
+    /// One rise between these times instead of detection.
+    pub from_s: Option<f64>,
+    pub to_s: Option<f64>,
+    /// Put each rise on the paper's map (synthetic movements of the same body and seat).
+    pub paper_map: bool,
+}
+
+impl Default for RecordingOptions {
+    fn default() -> Self {
+        RecordingOptions {
+            objective: Objective::ActivationSquared,
+            trials: None,
+            from_s: None,
+            to_s: None,
+            paper_map: true,
+        }
+    }
+}
+
+/// Where a recording came from.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RecordingSource {
+    pub name: String,
+    pub motion_file: String,
+    pub grf_file: Option<String>,
+    /// The motion table's own name (its header's first line).
+    pub table_name: String,
+    pub in_degrees: Option<bool>,
+}
+
+/// A recording analysed, with every parameter as used.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordingResults {
+    pub source: RecordingSource,
+    pub person: Person,
+    pub analysis: RecordingAnalysis,
+    pub params: MuscleParameters,
+    pub contact: HipContactModel,
+    pub muscle_table: String,
+    pub muscle_table_digest: String,
+}
+
+impl RecordingResults {
+    /// Every warning: the recording's, then each rise's.
+    pub fn warnings(&self) -> impl Iterator<Item = &String> {
+        self.analysis
+            .warnings
+            .iter()
+            .chain(self.analysis.rises.iter().flat_map(|r| r.warnings.iter()))
+    }
+}
+
+/// Most random parameter sets per rise for a peak's interval.
+pub const MAX_RECORDING_TRIALS: u32 = 10_000;
+
+/// The error of an analysis, naming the file it is about.
+fn recording_error(e: RecordingError, r: &RecordingRequest) -> Error {
+    let (what, file) = match (&r.grf, e.in_force_file()) {
+        (Some(g), true) => ("force", &g.name),
+        _ => ("motion", &r.motion.name),
+    };
+    Error::File {
+        what,
+        file: file.clone(),
+        message: e.to_string(),
+    }
+}
+
+fn parse(
+    input: &MotionInput,
+    what: &'static str,
+) -> Result<(StoTable, crate::interop::sto::Layout), Error> {
+    StoTable::parse_with_layout(&input.text).map_err(|e| Error::File {
+        what,
+        file: input.name.clone(),
+        message: e.to_string(),
+    })
+}
+
+fn analysis(
+    subject: &Subject,
+    recording: &RecordingRequest,
+    options: &AnalysisOptions,
+) -> Result<RecordingAnalysis, Error> {
+    let motion = parse(&recording.motion, "motion")?;
+    let grf = recording
+        .grf
+        .as_ref()
+        .map(|g| parse(g, "force"))
+        .transpose()?;
+    analyze_recording(
+        &subject.person,
+        &subject.table,
+        &RecordingInput {
+            motion: &motion.0,
+            motion_layout: &motion.1,
+            grf: grf.as_ref().map(|(t, l)| (t, l)),
+        },
+        options,
+    )
+    .map_err(|e| recording_error(e, recording))
+}
+
+/// Analyses one recording for `subject`: the coordinate set recognised by its columns, segments
+/// oriented, rises found (or the one between `from_s` and `to_s`), and each rise solved per leg
+/// (inverse dynamics, static optimisation under `objective`, contact force and its interval),
+/// checked, compared with the measured ground reaction when there is one, and put on the
+/// paper's map. Errors name the file (motion or force) and, where it applies, its line.
 ///
 /// ```
-/// use sitstand::api::{self, MotionInput, Objective, Scenario};
+/// use sitstand::api::{self, MotionInput, PersonRequest, RecordingOptions, RecordingRequest, Scenario};
 ///
-/// // Two seconds of a slow knee bend, 100 Hz, in degrees.
-/// let mut text = String::from("bend\nversion=1\nnRows=201\nnColumns=4\ninDegrees=yes\nendheader\n");
-/// text.push_str("time\thip_flexion_r\tknee_angle_r\tankle_angle_r\n");
-/// for i in 0..=200 {
-///     let t = i as f64 * 0.01;
-///     let a = 30.0 * (1.0 - (std::f64::consts::PI * t / 2.0).cos());
-///     text.push_str(&format!("{t}\t{}\t{}\t{}\n", a, -a, 0.4 * a));
-/// }
-/// let input = MotionInput { name: "bend.mot".into(), text };
-/// let r = api::analyze_motion(&Scenario::paper_default(), &input, Objective::ActivationSquared)?;
-/// assert_eq!(r.source.frames, 201);
-/// assert!((r.source.sample_rate_hz - 100.0).abs() < 1e-9);
-/// assert_eq!(r.movement.first().frames.len(), 201);
+/// // Sitstand's own export of one movement (legs only), analysed back without an interval.
+/// let request = api::ExportRequest {
+///     movement: api::MovementRequest::new(16.0, 17.0),
+///     time_step_s: Some(0.01),
+/// };
+/// let export = api::export_opensim(&Scenario::paper_default(), &request)?;
+/// let motion = sitstand::interop::export::motion_table(export.movement.first(), "example")
+///     .to_sto_string()
+///     .expect("a motion file");
+/// let subject = api::subject(&Scenario::paper_default(), &PersonRequest::default())?;
+/// let r = api::analyze_motion(
+///     &subject,
+///     &RecordingRequest::of(MotionInput { name: "export.mot".into(), text: motion }),
+///     &RecordingOptions { trials: Some(0), paper_map: false, ..RecordingOptions::default() },
+/// )?;
+/// assert_eq!(r.analysis.rises.len(), 1);
+/// assert_eq!(r.source.name, "export");
 /// # Ok::<(), api::Error>(())
 /// ```
 pub fn analyze_motion(
-    scenario: &Scenario,
-    motion: &MotionInput,
-    objective: Objective,
-) -> Result<MotionAnalysis, Error> {
-    let table = inputs(scenario)?;
-    let shown = &motion.name;
-    let motion_error = |e: &dyn std::fmt::Display| Error::Motion {
-        file: shown.clone(),
-        message: e.to_string(),
-    };
-    let (sto, layout) = StoTable::parse_with_layout(&motion.text).map_err(|e| motion_error(&e))?;
-    let settings = AnalyzeSettings::from_config(&scenario.analyze);
-    let measured = measured_motion(&sto, &layout, &settings).map_err(|e| motion_error(&e))?;
-    let body = BodyModel::from_scenario(scenario);
-    let detail = detail_from_states(scenario, &body, &table, &measured.states, objective);
-    let first = measured.states[0].angles;
-    let columns = Joint::ALL
-        .iter()
-        .map(|&j| {
-            let s = settings.mapping.get(j);
-            (
-                j.angle_name().to_string(),
-                MotionColumn {
-                    column: s.column.clone(),
-                    sign: s.sign,
-                },
-            )
-        })
-        .collect();
-    let source = MotionSource {
-        motion_file: shown.clone(),
-        table_name: sto.name.clone(),
-        in_degrees: sto.in_degrees,
-        columns,
-        frames: measured.states.len(),
-        first_time_s: measured.states[0].time_s,
-        last_time_s: measured.states[measured.states.len() - 1].time_s,
-        sample_rate_hz: measured.sample_rate_hz,
-        lowpass: settings.filter.map(|f| Lowpass {
-            kind: "zero-lag Butterworth (forward + backward), gain 1/(1 + (f/cutoff)^order)",
-            cutoff_hz: f.cutoff_hz,
-            order: f.order,
-            padding: padding_name(f.padding),
-            padding_samples: measured.padding_samples,
-        }),
-        derivatives: "fourth-order finite differences (docs/opensim.md)",
-        first_frame_angles_deg: FirstFrameAngles {
-            hip: first.hip().to_degrees(),
-            knee: first.knee().to_degrees(),
-            ankle: first.ankle().to_degrees(),
+    subject: &Subject,
+    recording: &RecordingRequest,
+    options: &RecordingOptions,
+) -> Result<RecordingResults, Error> {
+    let scenario = &subject.person.scenario;
+    let trials = options.trials.unwrap_or(scenario.sensitivity.trials);
+    if trials > MAX_RECORDING_TRIALS {
+        return Err(Error::OutOfRange {
+            argument: "trials",
+            value: trials.to_string(),
+            allowed: format!("[0, {MAX_RECORDING_TRIALS}]"),
+        });
+    }
+    for (argument, v) in [("from_s", options.from_s), ("to_s", options.to_s)] {
+        if let Some(v) = v.filter(|v| !v.is_finite()) {
+            return Err(Error::Argument {
+                argument,
+                message: format!("{v} must be a finite time in seconds"),
+            });
+        }
+    }
+    let motion_table_name;
+    let in_degrees;
+    {
+        let (t, _) = parse(&recording.motion, "motion")?;
+        motion_table_name = t.name.clone();
+        in_degrees = t.in_degrees;
+    }
+    let analysis = analysis(
+        subject,
+        recording,
+        &AnalysisOptions {
+            objective: options.objective,
+            trials,
+            from_s: options.from_s,
+            to_s: options.to_s,
+            paper_map: options.paper_map,
         },
-        warnings: measured.warnings,
+    )?;
+    Ok(RecordingResults {
+        source: RecordingSource {
+            name: recording.name.clone(),
+            motion_file: recording.motion.name.clone(),
+            grf_file: recording.grf.as_ref().map(|g| g.name.clone()),
+            table_name: motion_table_name,
+            in_degrees,
+        },
+        person: subject.person.clone(),
+        analysis,
+        params: MuscleParameters::from_scenario(scenario),
+        contact: HipContactModel::from_scenario(scenario),
+        muscle_table: subject.table.source_name.clone(),
+        muscle_table_digest: subject.table.digest().to_string(),
+    })
+}
+
+/// The advice for the person of a recording, beside each of its rises.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionAdviceResults {
+    /// Each measured rise beside the advice, and the seat the recording implies.
+    pub from_motion: MotionAdvice,
+    /// The advice itself, with its movements in full (for the figures).
+    pub advice: AdviceResults,
+    /// Warnings of the recording's analysis.
+    pub warnings: Vec<String>,
+}
+
+/// What `advise` would change for the person of a recording: the recording is analysed (no
+/// intervals, no map), the seat taken from its seat-off hip heights unless `request` names one,
+/// and the advice for that body and seat is set beside each rise.
+pub fn advise_from_motion(
+    subject: &Subject,
+    recording: &RecordingRequest,
+    request: &AdviceRequest,
+    control: &Control,
+) -> Result<MotionAdviceResults, Error> {
+    let a = analysis(
+        subject,
+        recording,
+        &AnalysisOptions {
+            objective: request.objective,
+            trials: 0,
+            from_s: None,
+            to_s: None,
+            paper_map: false,
+        },
+    )?;
+    control.check()?;
+    let from_motion =
+        advise_from_recording(&subject.person, &subject.table, &a, request).map_err(|message| {
+            Error::Argument {
+                argument: "from_motion",
+                message: format!("'{}': {message}", recording.motion.name),
+            }
+        })?;
+    // The scenario the advice was computed in: the recording's seat (unless the request names
+    // one) and the request's changes, the person's body already in it.
+    let seat = match request.seat_height_m {
+        Some(_) => subject.person.scenario.clone(),
+        None => seat_scenario(&subject.person.scenario, from_motion.seat_off_hip_height_m)
+            .map_err(|message| Error::Argument {
+                argument: "from_motion",
+                message,
+            })?,
     };
-    Ok(MotionAnalysis {
-        movement: MovementResults::new(scenario, &table, vec![detail]),
-        source,
+    let scenario = AdviceRequest {
+        height_m: None,
+        mass_kg: None,
+        ..request.clone()
+    }
+    .scenario(&seat)?;
+    let (advised, typical) = advised_details(&scenario, &subject.table, &from_motion.advice);
+    control.check()?;
+    let warnings = a
+        .warnings
+        .iter()
+        .chain(a.rises.iter().flat_map(|r| r.warnings.iter()))
+        .cloned()
+        .collect();
+    Ok(MotionAdviceResults {
+        advice: AdviceResults {
+            advice: from_motion.advice.clone(),
+            body: BodyModel::from_scenario(&scenario),
+            scenario,
+            advised,
+            typical,
+        },
+        from_motion,
+        warnings,
     })
 }

@@ -16,25 +16,13 @@
 
 use serde::Serialize;
 
-use sitstand::contact::HipContactModel;
-use sitstand::muscle::table::MuscleTable;
-use sitstand::muscle::MuscleParameters;
-use sitstand::output::{body_json, csv_bytes, frames_csv, muscles_json, num, OutputSet};
-use sitstand::recording::analysis::{LegRise, RecordingAnalysis, RiseAnalysis};
-use sitstand::recording::Person;
+use sitstand::api::{
+    LegRise, OutputSet, Padding, Person, RecordingAnalysis, RecordingResults, RecordingSource,
+    RiseAnalysis,
+};
+use sitstand::output::{body_json, csv_bytes, frames_csv, movement_json, muscles_json, num};
 
-use crate::common::{Failure, Result};
-use sitstand::output::movement_json;
-
-/// Where a recording came from.
-#[derive(Debug, Clone)]
-pub struct Source<'a> {
-    pub name: &'a str,
-    pub motion_file: &'a str,
-    pub grf_file: Option<&'a str>,
-    pub table_name: &'a str,
-    pub in_degrees: Option<bool>,
-}
+use crate::ReportError;
 
 /// One row of `recordings.csv`: a rise of one leg.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
@@ -349,7 +337,8 @@ fn leg_json(leg: &LegRise, mass: f64) -> serde_json::Value {
 }
 
 /// The rows of `recordings.csv` of one recording.
-pub fn rows(source: &Source, a: &RecordingAnalysis) -> Vec<RiseRow> {
+pub fn rows(results: &RecordingResults) -> Vec<RiseRow> {
+    let (source, a) = (&results.source, &results.analysis);
     let mass = a.body.mass_kg;
     let weight = mass * a.body.gravity_m_per_s2;
     let mut out = Vec::new();
@@ -361,8 +350,8 @@ pub fn rows(source: &Source, a: &RecordingAnalysis) -> Vec<RiseRow> {
             let res = leg.residual.as_ref().map(|x| x.summary);
             let spread = leg.interval.and_then(|i| i.peak_hjcf_n);
             out.push(RiseRow {
-                recording: source.name.to_string(),
-                motion_file: source.motion_file.to_string(),
+                recording: source.name.clone(),
+                motion_file: source.motion_file.clone(),
                 coordinate_set: a.mapping.set.key().to_string(),
                 repetition: r.index,
                 leg: leg.side.key().to_string(),
@@ -419,7 +408,7 @@ pub fn rows(source: &Source, a: &RecordingAnalysis) -> Vec<RiseRow> {
 }
 
 fn rise_json(
-    source: &Source,
+    source: &RecordingSource,
     person: &Person,
     a: &RecordingAnalysis,
     r: &RiseAnalysis,
@@ -448,7 +437,11 @@ fn rise_json(
     })
 }
 
-fn recording_json(source: &Source, person: &Person, a: &RecordingAnalysis) -> serde_json::Value {
+fn recording_json(
+    source: &RecordingSource,
+    person: &Person,
+    a: &RecordingAnalysis,
+) -> serde_json::Value {
     let k = &a.kinematics;
     let mass = a.body.mass_kg;
     serde_json::json!({
@@ -476,7 +469,7 @@ fn recording_json(source: &Source, person: &Person, a: &RecordingAnalysis) -> se
             "kind": "zero-lag Butterworth (forward + backward), gain 1/(1 + (f/cutoff)^order)",
             "cutoff_hz": f.cutoff_hz,
             "order": f.order,
-            "padding": match f.padding { sitstand::interop::filter::Padding::Even => "even", sitstand::interop::filter::Padding::Odd => "odd" },
+            "padding": match f.padding { Padding::Even => "even", Padding::Odd => "odd" },
             "padding_samples": k.padding_samples,
         })),
         "derivatives": "fourth-order finite differences (docs/opensim.md)",
@@ -502,24 +495,22 @@ fn recording_json(source: &Source, person: &Person, a: &RecordingAnalysis) -> se
     })
 }
 
-/// Every file of one recording, relative to its folder.
+/// Every file of one recording, relative to its folder (the per-rise figures with `figures`).
 pub fn recording_output(
-    source: &Source,
-    person: &Person,
-    table: &MuscleTable,
-    a: &RecordingAnalysis,
+    results: &RecordingResults,
     figures: bool,
-) -> Result<OutputSet> {
+) -> Result<OutputSet, ReportError> {
+    let (source, person, a) = (&results.source, &results.person, &results.analysis);
     let scenario = &person.scenario;
     let mut files = OutputSet::new();
     files.add_json("recording.json", &recording_json(source, person, a));
     files.add("kinematics.csv", kinematics_csv(a));
     let body = body_json(scenario, &a.body);
     let muscles = muscles_json(
-        &MuscleParameters::from_scenario(scenario),
-        &HipContactModel::from_scenario(scenario),
-        &table.source_name,
-        table.digest(),
+        &results.params,
+        &results.contact,
+        &results.muscle_table,
+        &results.muscle_table_digest,
     );
     files.add_json("body.json", &body);
     files.add_json("muscles.json", &muscles);
@@ -537,10 +528,7 @@ pub fn recording_output(
             }
         }
         if figures {
-            for f in
-                sitstand_report::movement_files(&a.body, std::slice::from_ref(&r.legs[0].detail))
-                    .map_err(|e| Failure::Runtime(e.to_string()))?
-            {
+            for f in crate::movement_files(&a.body, std::slice::from_ref(&r.legs[0].detail))? {
                 files.add(format!("{dir}/{}", f.path), f.bytes);
             }
         }

@@ -11,15 +11,14 @@
 //!   parameter sets.
 
 use sitstand::output::{csv_bytes, OutputSet};
-use sitstand_report::plot::{
+
+use crate::plot::{
     begin_panel, end_panel, legend, Corner, Labels, LegendEntry, Panel, Scale, Swatch,
 };
-use sitstand_report::style::{Marker, INK, MUTED, NAVY, VERMILLION};
-use sitstand_report::svg::{escape, Anchor, Attrs, Stroke, Svg};
-use sitstand_report::Figure;
-
-use super::recording_files::RiseRow;
-use crate::common::{Failure, Result};
+use crate::recording_files::RiseRow;
+use crate::style::{Marker, INK, MUTED, NAVY, VERMILLION};
+use crate::svg::{escape, Anchor, Attrs, Stroke, Svg};
+use crate::{Figure, ReportError};
 
 const W: f64 = 640.0;
 const H: f64 = 460.0;
@@ -330,12 +329,12 @@ pub fn html(rows: &[RiseRow], figs: &[Figure], warnings: &[(String, String)]) ->
 }
 
 /// The page's files: `recordings.csv`, `recordings.html`, `figures/recordings_*.{svg,png}`.
-pub fn page(rows: &[RiseRow], warnings: &[(String, String)]) -> Result<OutputSet> {
+pub fn page(rows: &[RiseRow], warnings: &[(String, String)]) -> Result<OutputSet, ReportError> {
     let figs = figures(rows);
     let mut files = OutputSet::new();
     files.add("recordings.csv", recordings_csv(rows));
     files.add("recordings.html", html(rows, &figs, warnings).into_bytes());
-    for f in sitstand_report::figure_files(&figs).map_err(|e| Failure::Runtime(e.to_string()))? {
+    for f in crate::figure_files(&figs)? {
         files.add(f.path, f.bytes);
     }
     Ok(files)
