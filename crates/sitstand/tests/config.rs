@@ -160,3 +160,25 @@ fn with_number_sets_a_dotted_key_and_validates() {
     );
     assert!(s.with_number("sensitivity.trials", 2.5).is_err());
 }
+
+#[test]
+fn the_analyze_table_is_validated_key_by_key() {
+    for (text, key) in [
+        ("knee_flexion_sign = 0.5", "analyze.knee_flexion_sign"),
+        ("filter_order = 3", "analyze.filter_order"),
+        (
+            "hip_flexion_column = \"hip flexion\"",
+            "analyze.hip_flexion_column",
+        ),
+        ("lowpass_cutoff_hz = -1", "analyze.lowpass_cutoff_hz"),
+    ] {
+        let e = err(&format!("[analyze]\n{text}\n"));
+        let k = match &e {
+            ConfigError::Invalid { key, .. } | ConfigError::OutOfRange { key, .. } => key,
+            other => panic!("{other}"),
+        };
+        assert_eq!(k, key, "{e}");
+    }
+    let off = Scenario::from_overrides_str("[analyze]\nlowpass_cutoff_hz = 0\n", "t").unwrap();
+    assert_eq!(off.analyze.lowpass_cutoff_hz, 0.0);
+}

@@ -1,68 +1,14 @@
-//! Which column of a motion file holds which sitstand joint angle, and with which sign.
+//! The coordinates of the model `sitstand export-opensim` writes, and how sitstand's joint
+//! angles and moments map onto them.
 //!
 //! sitstand's angles are hip flexion, knee flexion and ankle dorsiflexion, positive, zero in
-//! upright standing ([`crate::joint`]). OpenSim's models agree on the hip and ankle but not on the
-//! knee: in gait10dof18musc (and gait2392, from which it derives) `knee_angle_r` is **negative** in
-//! flexion; in Rajagopal 2016 `knee_angle_r` is **positive** in flexion. The column name alone
-//! cannot tell them apart, so the sign is part of the mapping (configuration `[analyze]`).
-//!
-//! The model that `sitstand export-opensim` writes uses gait10dof18musc's names and signs
-//! ([`EXPORT_COORDINATES`]), so its motions read back with the default mapping.
+//! upright standing ([`crate::joint`]). The exported model uses gait10dof18musc's names and signs
+//! ([`EXPORT_COORDINATES`]: `knee_angle_r` **negative** in flexion, as in gait2392; Rajagopal's
+//! models have it positive), so its motions read back as the `legs` or `gait10dof18musc`
+//! coordinate sets of a recording ([`crate::recording::coordinates`], which also holds the
+//! signs of every supported model).
 
-use crate::config::AnalyzeConfig;
 use crate::joint::{Joint, JointAngles};
-
-/// One joint's column: sitstand angle = `sign` × column value (`sign` is ±1, its own inverse).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ColumnSpec {
-    pub column: String,
-    pub sign: f64,
-}
-
-/// The three joints' columns, indexed by [`Joint::index`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct ColumnMapping(pub [ColumnSpec; 3]);
-
-fn spec(column: &str, sign: f64) -> ColumnSpec {
-    ColumnSpec {
-        column: column.to_string(),
-        sign,
-    }
-}
-
-impl ColumnMapping {
-    /// OpenSim's planar gait10dof18musc model (right leg): `hip_flexion_r`, `knee_angle_r`
-    /// (negative = flexion), `ankle_angle_r` (positive = dorsiflexion). Also sitstand's exports.
-    pub fn gait10dof18musc() -> Self {
-        ColumnMapping([
-            spec("hip_flexion_r", 1.0),
-            spec("knee_angle_r", -1.0),
-            spec("ankle_angle_r", 1.0),
-        ])
-    }
-
-    /// OpenSim's Rajagopal 2016 full-body model (right leg): `hip_flexion_r`, `knee_angle_r`
-    /// (positive = flexion), `ankle_angle_r` (positive = dorsiflexion).
-    pub fn rajagopal() -> Self {
-        ColumnMapping([
-            spec("hip_flexion_r", 1.0),
-            spec("knee_angle_r", 1.0),
-            spec("ankle_angle_r", 1.0),
-        ])
-    }
-
-    /// The mapping of a scenario's `[analyze]` table.
-    pub fn from_config(c: &AnalyzeConfig) -> Self {
-        ColumnMapping(Joint::ALL.map(|j| {
-            let (column, sign) = c.column(j);
-            spec(column, sign)
-        }))
-    }
-
-    pub fn get(&self, joint: Joint) -> &ColumnSpec {
-        &self.0[joint.index()]
-    }
-}
 
 /// A coordinate of the exported model: its name without the side suffix and its sign
 /// (coordinate value = sign × sitstand angle).
@@ -121,26 +67,6 @@ impl ExportCoordinate {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn presets_differ_only_in_the_knee_sign() {
-        let (g, r) = (ColumnMapping::gait10dof18musc(), ColumnMapping::rajagopal());
-        assert_eq!(g.get(Joint::Hip), r.get(Joint::Hip));
-        assert_eq!(g.get(Joint::Knee).column, r.get(Joint::Knee).column);
-        assert_eq!(g.get(Joint::Knee).sign, -r.get(Joint::Knee).sign);
-        assert_eq!(g.get(Joint::Ankle), r.get(Joint::Ankle));
-    }
-
-    #[test]
-    fn export_coordinates_read_back_with_the_default_mapping() {
-        let q = JointAngles::new(2.0, 1.9, 0.6);
-        let g = ColumnMapping::gait10dof18musc();
-        for c in EXPORT_COORDINATES {
-            let s = g.get(c.joint);
-            assert_eq!(s.column, c.name("r"));
-            assert_eq!(s.sign * c.value(&q), q.get(c.joint));
-        }
-    }
 
     #[test]
     fn generalized_forces_carry_the_same_power() {

@@ -456,4 +456,26 @@ mod tests {
         );
         assert_eq!(m.legs[0].joints[1].sign, 1.0);
     }
+
+    #[test]
+    fn export_coordinates_read_back_as_the_legs_set() {
+        use crate::interop::mapping::{EXPORT_COORDINATES, SIDES};
+        use crate::joint::JointAngles;
+        let q = JointAngles::new(2.0, 1.9, 0.6);
+        let names: Vec<String> = SIDES
+            .iter()
+            .flat_map(|s| EXPORT_COORDINATES.iter().map(move |c| c.name(s)))
+            .collect();
+        let m = mapping(&names, &Scenario::paper_default().analyze).unwrap();
+        assert_eq!(m.set, CoordinateSet::Legs);
+        for leg in &m.legs {
+            for (c, col) in EXPORT_COORDINATES.iter().zip(&leg.joints) {
+                assert_eq!(
+                    col.column,
+                    c.name(leg.side.suffix().trim_start_matches('_'))
+                );
+                assert_eq!(col.sign * c.value(&q), q.get(c.joint));
+            }
+        }
+    }
 }

@@ -29,8 +29,8 @@ use super::coordinates::{Column, CoordinateSet, HatFamily, Mapping, Side};
 use crate::body::kinematics::pose;
 use crate::body::BodyModel;
 use crate::config::HatReference;
-use crate::interop::filter::{smooth_and_differentiate, Differentiated, LowPass, MIN_SAMPLES};
-use crate::interop::measured::{MotionError, STEP_TOLERANCE};
+use crate::interop::filter::{smooth_and_differentiate, Differentiated, LowPass};
+use crate::interop::measured::{in_degrees, uniform_time_step, MotionError};
 use crate::interop::sto::{Layout, StoTable};
 use crate::joint::JointAngles;
 use crate::trajectory::JointState;
@@ -134,28 +134,10 @@ pub fn kinematics(
     settings: &ReadSettings,
     body: &BodyModel,
 ) -> Result<Kinematics, MotionError> {
-    let in_degrees = table.in_degrees.ok_or(MotionError::UnknownUnits {
-        line: layout.endheader_line,
-    })?;
+    let in_degrees = in_degrees(table, layout)?;
     let n = table.rows();
-    if n < MIN_SAMPLES {
-        return Err(MotionError::TooShort {
-            line: layout.labels_line,
-            rows: n,
-        });
-    }
+    let dt = uniform_time_step(table, layout)?;
     let t = &table.time;
-    let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-    for i in 1..n {
-        let step = t[i] - t[i - 1];
-        if (step - dt).abs() > STEP_TOLERANCE * dt {
-            return Err(MotionError::NonUniform {
-                line: layout.row_line(i),
-                step,
-                mean: dt,
-            });
-        }
-    }
     let smooth = |x: &[f64]| -> Result<Differentiated, MotionError> {
         smooth_and_differentiate(x, dt, settings.filter.as_ref()).map_err(|source| {
             MotionError::Filter {
@@ -297,4 +279,123 @@ pub fn kinematics(
         out_of_plane,
         warnings,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Scenario;
+    use crate::interop::filter::Padding;
+    use crate::recording::coordinates::mapping;
+
+    /// A right leg in degrees: hip 0 → 90°, knee 0 → 100° flexion (gait10dof18musc's negative
+    /// knee_angle), ankle 0 → 30°, linear over 20 rows at 100 Hz.
+    fn table(in_degrees: Option<bool>) -> StoTable {
+        let mut t = StoTable::new(
+            "m",
+            in_degrees,
+            vec![
+                "hip_flexion_r".into(),
+                "knee_angle_r".into(),
+                "ankle_angle_r".into(),
+            ],
+        );
+        for i in 0..20 {
+            let s = i as f64 / 19.0;
+            t.push_row(0.01 * i as f64, &[90.0 * s, -100.0 * s, 30.0 * s]);
+        }
+        t
+    }
+
+    fn layout() -> Layout {
+        Layout {
+            endheader_line: 6,
+            labels_line: 7,
+            first_row_line: 8,
+        }
+    }
+
+    fn read(
+        t: &StoTable,
+        knee_sign: f64,
+        filter: Option<LowPass>,
+    ) -> Result<Kinematics, MotionError> {
+        let mut analyze = Scenario::paper_default().analyze;
+        analyze.knee_flexion_sign = knee_sign;
+        let map = mapping(&t.labels, &analyze).unwrap();
+        let settings = ReadSettings {
+            hat_reference: HatReference::HatCom,
+            filter,
+        };
+        kinematics(
+            t,
+            &layout(),
+            &map,
+            &settings,
+            &BodyModel::from_scenario(&Scenario::paper_default()),
+        )
+    }
+
+    #[test]
+    fn columns_are_read_with_units_and_signs() {
+        let k = read(&table(Some(true)), -1.0, None).unwrap();
+        let last = k.legs[0].states.last().unwrap();
+        assert!((last.angles.knee() - 100f64.to_radians()).abs() < 1e-12);
+        assert!((last.angles.hip() - 90f64.to_radians()).abs() < 1e-12);
+        // A linear ramp: constant velocity, zero acceleration.
+        let v = 100f64.to_radians() / 0.19;
+        for s in &k.legs[0].states {
+            assert!((s.velocities.knee() - v).abs() < 1e-9);
+            assert!(s.accelerations.knee().abs() < 1e-6);
+        }
+        assert!(k.warnings.is_empty(), "{:?}", k.warnings);
+        // Read with Rajagopal's knee sign, the knee flexes backwards: a warning names the key.
+        let k = read(&table(Some(true)), 1.0, None).unwrap();
+        assert_eq!(k.warnings.len(), 1, "{:?}", k.warnings);
+        assert!(k.warnings[0].contains("analyze.knee_flexion_sign"));
+    }
+
+    #[test]
+    fn degrees_read_as_radians_are_refused_with_line_and_column() {
+        // The data are in degrees but the header says radians.
+        let e = read(&table(Some(false)), -1.0, None).unwrap_err();
+        match &e {
+            MotionError::ImplausibleAngle {
+                line,
+                column,
+                label,
+                ..
+            } => {
+                assert_eq!((*column, label.as_str()), (2, "hip_flexion_r"));
+                assert!(*line > layout().first_row_line);
+            }
+            other => panic!("unexpected {other}"),
+        }
+        assert!(e.to_string().contains("inDegrees=no"), "{e}");
+    }
+
+    #[test]
+    fn bad_motions_name_their_line() {
+        let e = read(&table(None), -1.0, None).unwrap_err();
+        assert_eq!(e, MotionError::UnknownUnits { line: 6 });
+        let mut t = table(Some(true));
+        t.time[5] += 0.005;
+        let e = read(&t, -1.0, None).unwrap_err();
+        assert!(matches!(e, MotionError::NonUniform { line: 13, .. }), "{e}");
+        let mut t = table(Some(true));
+        t.time.truncate(4);
+        for c in &mut t.columns {
+            c.truncate(4);
+        }
+        let e = read(&t, -1.0, None).unwrap_err();
+        assert!(matches!(e, MotionError::TooShort { rows: 4, .. }));
+        // A cutoff above the Nyquist frequency (50 Hz here).
+        let high = LowPass {
+            cutoff_hz: 60.0,
+            order: 4,
+            padding: Padding::Even,
+        };
+        let e = read(&table(Some(true)), -1.0, Some(high)).unwrap_err();
+        assert!(matches!(e, MotionError::Filter { line: 8, .. }), "{e}");
+    }
 }
