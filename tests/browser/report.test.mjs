@@ -41,9 +41,14 @@ test('report.html renders, shows every figure and plays a clicked movement', asy
   const run = spawnSync(bin, ['reproduce', '--out', out], { encoding: 'utf8' });
   assert.equal(run.status, 0, `sitstand reproduce failed:\n${run.stderr}`);
   const summary = JSON.parse(fs.readFileSync(path.join(out, 'summary.json'), 'utf8'));
-  const bandRows = fs.readFileSync(fixture, 'utf8').trim().split('\n').slice(1)
-    .map((l) => l.split(','))
-    .filter((c) => c[7] !== '' && c[8] !== '');
+  // Columns by their header names: the CSV's schema is declared once, in the library.
+  const [header, ...lines] = fs.readFileSync(fixture, 'utf8').trim().split('\n');
+  const col = Object.fromEntries(header.split(',').map((name, i) => [name, i]));
+  for (const name of ['objective', 'peak_hjcf_p025_n_per_kg', 'peak_hjcf_p975_n_per_kg']) {
+    assert.ok(name in col, `${name} is a column of ${fixture}`);
+  }
+  const bandRows = lines.map((l) => l.split(','))
+    .filter((c) => c[col.peak_hjcf_p025_n_per_kg] !== '' && c[col.peak_hjcf_p975_n_per_kg] !== '');
 
   const context = await chromium.launchPersistentContext(path.join(tmp, 'profile'), {
     executablePath: browserPath,
@@ -89,7 +94,7 @@ test('report.html renders, shows every figure and plays a clicked movement', asy
     const n = await page.locator(`#fig5a_hjcf_vs_seat_off_hip .pt[data-objective="${key}"]`).count();
     assert.equal(n, o.movements_feasible, `Fig. 5a points of ${key}`);
     const band = page.locator(`#fig5a_hjcf_vs_seat_off_hip .band[data-objective="${key}"] line`);
-    assert.equal(await band.count(), bandRows.filter((c) => c[3] === key).length, `band of ${key}`);
+    assert.equal(await band.count(), bandRows.filter((c) => c[col.objective] === key).length, `band of ${key}`);
   }
 
   // Hover a point: its seat-off posture and values appear.
