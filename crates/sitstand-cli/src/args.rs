@@ -58,27 +58,37 @@ pub struct ConfigArg {
     pub config: Option<PathBuf>,
 }
 
-/// `--out DIR`, required.
+/// `--out DIR`, required, and `--overwrite`.
 #[derive(Debug, Args)]
 pub struct OutArg {
-    /// Output directory (created if missing; files are written completely or not at all).
+    /// Result folder (created if missing; written as a whole or not at all; checked before the
+    /// run). It holds one run: a folder of another run's results is replaced only with
+    /// --overwrite, and one holding other files never.
     #[arg(long)]
     pub out: PathBuf,
+    /// Replace the results of another run in --out (the whole folder).
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
-/// `--out DIR`, `results` by default.
+/// `--out DIR`, `results` by default, and `--overwrite`.
 #[derive(Debug, Args)]
 pub struct ResultsOutArg {
-    /// Output directory (created if missing; files are written completely or not at all).
+    /// Result folder (created if missing; written as a whole or not at all; checked before the
+    /// run). It holds one run: a folder of another run's results is replaced only with
+    /// --overwrite, and one holding other files never.
     #[arg(long, default_value = "results")]
     pub out: PathBuf,
+    /// Replace the results of another run in --out (the whole folder).
+    #[arg(long)]
+    pub overwrite: bool,
 }
 
 /// `--threads N`.
 #[derive(Debug, Args)]
 pub struct ThreadsArg {
     /// Worker threads (default: one per core). Results do not depend on it.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub threads: Option<usize>,
 }
 
@@ -156,10 +166,10 @@ pub struct SensitivityArgs {
     #[command(flatten)]
     pub config: ConfigArg,
     /// Number of random parameter sets (default: the scenario's, 10 as in the paper).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub trials: Option<u32>,
-    /// RNG seed (default: the scenario's).
-    #[arg(long)]
+    /// RNG seed, 0 to 2^63 − 1 (default: the scenario's).
+    #[arg(long, allow_hyphen_values = true)]
     pub seed: Option<u64>,
     #[command(flatten)]
     pub threads: ThreadsArg,
@@ -180,7 +190,7 @@ pub struct ExportArgs {
     pub objective: ObjectiveArgs,
     /// Frame spacing, s (default 0.001, replacing the scenario's: OpenSim's spline
     /// differentiation needs fine sampling at the ends; see docs/opensim.md).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub time_step_s: Option<f64>,
     #[command(flatten)]
     pub out: OutArg,
@@ -196,7 +206,7 @@ pub struct SweepArgs {
     #[arg(long = "param", value_name = "NAME=FROM:TO:STEP", required = true)]
     pub params: Vec<String>,
     /// Random parameter sets per value (as in `sitstand sensitivity`), for intervals.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub trials: Option<u32>,
     #[command(flatten)]
     pub config: ConfigArg,
@@ -223,32 +233,33 @@ pub struct AdviseArgs {
     #[arg(long, requires = "from_motion")]
     pub model: Option<PathBuf>,
     /// Body height, m (default: the scenario's, 1.74).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub height_m: Option<f64>,
     /// Body mass, kg (default: 73.8).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub mass_kg: Option<f64>,
     /// Seat height, m (default: 0.40).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub seat_height_m: Option<f64>,
     /// The most hip flexion the person can reach, degrees (default: no limit).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub max_hip_flexion_deg: Option<f64>,
     /// GROUP=SCALE: multiplies the maximum force of a muscle group (all, hip_extensors,
     /// knee_extensors, plantarflexors, or one muscle such as gluteus_maximus); repeatable.
     #[arg(long = "strength", value_name = "GROUP=SCALE")]
     pub strength: Vec<String>,
     /// Random parameter sets for the interval of the peak force.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub trials: Option<u32>,
     #[command(flatten)]
     pub objective: ObjectiveArgs,
-    /// Step of the fine search around the best grid movements: hip position, cm.
-    #[arg(long, default_value_t = 0.25)]
-    pub fine_step_cm: f64,
-    /// … and trunk lean, degrees.
-    #[arg(long, default_value_t = 0.25)]
-    pub fine_step_deg: f64,
+    /// Step of the fine search around the best grid movements: hip position, cm (default: 0.25,
+    /// or the grid's step when finer; allowed: 1/10 of the grid's step up to that step).
+    #[arg(long, allow_hyphen_values = true)]
+    pub fine_step_cm: Option<f64>,
+    /// … and trunk lean, degrees (default and range likewise).
+    #[arg(long, allow_hyphen_values = true)]
+    pub fine_step_deg: Option<f64>,
     /// Search the whole fine lattice instead of refining around the best grid movements.
     #[arg(long)]
     pub exhaustive: bool,
@@ -282,10 +293,10 @@ pub struct AnalyzeArgs {
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Body height, m (default: the scenario's, or estimated from --model).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub height_m: Option<f64>,
     /// Body mass, kg (default: the scenario's, or --model's).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub mass_kg: Option<f64>,
     /// Analyse one rise from this time (s) instead of finding the rises.
     #[arg(long, allow_hyphen_values = true)]
@@ -295,7 +306,7 @@ pub struct AnalyzeArgs {
     pub to_s: Option<f64>,
     /// Random parameter sets for the interval of each peak contact force (default: the
     /// scenario's sensitivity.trials; 0 = none).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub trials: Option<u32>,
     /// No per-rise figures (the recordings page keeps its own).
     #[arg(long)]

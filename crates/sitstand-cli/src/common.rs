@@ -1,15 +1,17 @@
-//! What every command shares: loading the scenario, thread setup, committing files, Ctrl-C and
-//! progress, and failures with their exit codes (2 = bad input, 1 = run-time failure,
-//! 130 = interrupted).
+//! What every command shares: loading the scenario, thread setup, the result folder (checked
+//! before the run, committed whole), signals and progress, and failures with their exit codes
+//! (2 = bad input, 1 = run-time failure, 130 = interrupted).
 
 use std::io::IsTerminal;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use sitstand::api::{self, ErrorKind, OutputSet, Scenario};
+use sitstand::api::{
+    self, Control, Destination, ErrorKind, OutputError, OutputSet, RunId, Scenario,
+};
 use sitstand_report::ReportError;
 
 /// Why a command failed.
@@ -47,8 +49,33 @@ fn flag(argument: &str) -> String {
     }
 }
 
+/// The message of a destination that cannot be used, naming `--out` (and `--overwrite` when it
+/// would help).
+fn output_message(e: &OutputError) -> String {
+    if e.needs_overwrite() {
+        format!("--out {e}; name another folder, or give --overwrite to replace them")
+    } else if e.is_input() {
+        format!("--out {e}")
+    } else {
+        e.to_string()
+    }
+}
+
+impl From<OutputError> for Failure {
+    fn from(e: OutputError) -> Failure {
+        match e {
+            OutputError::Cancelled => Failure::Interrupted,
+            e if e.is_input() => Failure::Input(output_message(&e)),
+            e => Failure::Runtime(output_message(&e)),
+        }
+    }
+}
+
 impl From<api::Error> for Failure {
     fn from(e: api::Error) -> Failure {
+        if let api::Error::Output(o) = e {
+            return o.into();
+        }
         let message = match &e {
             api::Error::OutOfRange {
                 argument,
@@ -83,9 +110,19 @@ impl From<ReportError> for Failure {
 
 pub type Result<T> = std::result::Result<T, Failure>;
 
-/// The scenario: the embedded default, overridden by `--config FILE` when given.
+/// The scenario: the embedded default, overridden by `--config FILE` when given; what is
+/// implausible in it is printed as warnings.
 pub fn load_scenario(config: Option<&Path>) -> Result<Scenario> {
-    Ok(api::load_scenario(config)?)
+    let s = api::load_scenario(config)?;
+    warn_implausible(&s);
+    Ok(s)
+}
+
+/// Prints the warnings of a scenario ([`api::warnings`]).
+pub fn warn_implausible(s: &Scenario) {
+    for w in api::warnings(s) {
+        eprintln!("sitstand: warning: {w}");
+    }
 }
 
 /// Sets the worker-thread count (absent = rayon's default: one per core).
@@ -104,28 +141,46 @@ pub fn set_threads(threads: Option<usize>) -> Result<()> {
     Ok(())
 }
 
-/// Writes an output set under `dir`: each file complete or not at all (see `OutputSet::commit`).
-pub fn commit(files: &OutputSet, dir: &Path) -> Result<()> {
-    files.commit(dir).map_err(|e| {
-        Failure::Runtime(format!("cannot write output to '{}': {e}", dir.display()))
-    })?;
-    for p in files.paths() {
-        eprintln!("wrote {}", dir.join(p).display());
-    }
+/// Checks `--out` for `run` before anything is computed (see `sitstand::output`).
+pub fn destination(out: &Path, overwrite: bool, run: RunId) -> Result<Destination> {
+    Ok(Destination::check(out, &run, overwrite)?)
+}
+
+/// Writes a command's file set as the result folder `dest`: the whole folder with its manifest,
+/// or — after an error or Ctrl-C — the folder as it was.
+pub fn commit(files: &OutputSet, dest: &Destination) -> Result<()> {
+    let flag = interrupt_flag();
+    let manifest = files.commit(dest, &Control::default().with_cancel(&flag))?;
+    eprintln!(
+        "wrote {} ({} files and {})",
+        dest.shown.display(),
+        manifest.files.len(),
+        api::MANIFEST
+    );
     Ok(())
 }
 
-/// A flag set by Ctrl-C: long commands stop at their next check and write nothing.
+/// Set by Ctrl-C, SIGTERM or SIGHUP (see [`install_signal_handler`]).
 pub fn interrupt_flag() -> Arc<AtomicBool> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let f = flag.clone();
-    // A second handler cannot be installed in the same process; ignore that case.
-    let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
-    flag
+    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+    FLAG.get_or_init(|| Arc::new(AtomicBool::new(false)))
+        .clone()
 }
 
-/// Fails with [`Failure::Interrupted`] once Ctrl-C was pressed (checked again before committing,
-/// so an interrupt during the last step still writes nothing).
+/// On Ctrl-C, SIGTERM or SIGHUP: the flag is set, and the process ends at once (exit 130) unless
+/// a result folder is being committed — then the commit either finishes or, before its last step,
+/// removes what it wrote, and the command ends at its next check of the flag. Either way the
+/// destination holds the old complete folder or the new one, and no temporary file.
+pub fn install_signal_handler() {
+    let flag = interrupt_flag();
+    // A second handler cannot be installed in the same process; ignore that case.
+    let _ = ctrlc::set_handler(move || {
+        flag.store(true, Ordering::SeqCst);
+        api::exit_if_idle(130, "sitstand: interrupted; no output was written");
+    });
+}
+
+/// Fails with [`Failure::Interrupted`] once interrupted.
 pub fn check_interrupt(flag: &AtomicBool) -> Result<()> {
     if flag.load(Ordering::SeqCst) {
         Err(Failure::Interrupted)

@@ -10,7 +10,12 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let cli = args::Cli::parse();
+    common::install_signal_handler();
     match commands::run(cli) {
+        Ok(()) if common::check_interrupt(&common::interrupt_flag()).is_err() => {
+            eprintln!("sitstand: interrupted; the results had been written completely");
+            ExitCode::from(130)
+        }
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             eprintln!("sitstand: error: {}", f.message());

@@ -391,15 +391,36 @@ fn sensitivity_bands_are_used_only_for_their_own_study() {
     let o = sitstand(&["reproduce", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(!stderr(&o).contains("another study"), "{}", stderr(&o));
+    // The folder now holds the study and its sensitivity run, listed by its manifest.
+    let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+    assert!(
+        manifest.contains("\"path\": \"sensitivity.json\""),
+        "{manifest}"
+    );
+    // Another study is refused, before it runs, unless --overwrite replaces the whole folder.
     let cfg = dir.path().join("heavier.toml");
     std::fs::write(&cfg, "[body]\nmass_kg = 90\n").unwrap();
-    let o = sitstand(&[
-        "reproduce",
-        "--config",
-        cfg.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let heavier = |extra: &[&str]| {
+        let mut args = vec![
+            "reproduce",
+            "--config",
+            cfg.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        sitstand(&args)
+    };
+    let o = heavier(&[]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--overwrite"), "{}", stderr(&o));
+    assert!(out.join("sensitivity.json").exists());
+    let o = heavier(&["--overwrite"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("another study"), "{}", stderr(&o));
+    assert!(
+        !out.join("sensitivity.json").exists(),
+        "the stale run is gone"
+    );
+    assert!(!out.join("movements_uncertainty.csv").exists());
 }

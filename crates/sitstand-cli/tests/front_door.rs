@@ -8,7 +8,7 @@ use std::process::Command;
 
 use sitstand::api::{
     self, AdviceRequest, Control, ExportRequest, MotionInput, MovementRequest, Objective,
-    OutputSet, Scenario, SensitivityRequest, SweepRequest,
+    OutputSet, RunId, Scenario, SensitivityRequest, SweepRequest,
 };
 use sitstand_report::files;
 
@@ -39,7 +39,9 @@ fn read_tree(dir: &Path, prefix: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
     }
 }
 
-fn assert_same(dir: &Path, name: &str, set: &OutputSet) {
+/// `set` as committed for `run` (with its manifest) is exactly what the CLI wrote in `dir/name`.
+fn assert_same(dir: &Path, name: &str, set: &OutputSet, run: RunId) {
+    let set = &set.with_manifest(&run);
     let mut written = BTreeMap::new();
     read_tree(&dir.join(name), Path::new(""), &mut written);
     let built: BTreeMap<String, Vec<u8>> = set
@@ -65,7 +67,12 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
 
     cli(d, &["reproduce", "--out", "reproduce"]);
     let study = api::run_study(&s, &none).unwrap();
-    assert_same(d, "reproduce", &files::reproduce(&study, None).unwrap());
+    assert_same(
+        d,
+        "reproduce",
+        &files::reproduce(&study, None).unwrap(),
+        RunId::new("reproduce", &s, &()),
+    );
 
     cli(
         d,
@@ -81,12 +88,14 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
             "movement",
         ],
     );
-    let m = api::run_movement(
-        &s,
-        &MovementRequest::new(14.0, 11.0).with_objective(Objective::StressSquared),
-    )
-    .unwrap();
-    assert_same(d, "movement", &files::movement(&m).unwrap());
+    let request = MovementRequest::new(14.0, 11.0).with_objective(Objective::StressSquared);
+    let m = api::run_movement(&s, &request).unwrap();
+    assert_same(
+        d,
+        "movement",
+        &files::movement(&m).unwrap(),
+        RunId::new("movement", &s, &request),
+    );
 
     cli(
         d,
@@ -101,16 +110,17 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
             "sensitivity",
         ],
     );
-    let r = api::run_sensitivity(
-        &s,
-        &SensitivityRequest {
-            trials: Some(2),
-            seed: Some(3),
-        },
-        &none,
-    )
-    .unwrap();
-    assert_same(d, "sensitivity", &files::sensitivity(&r));
+    let request = SensitivityRequest {
+        trials: Some(2),
+        seed: Some(3),
+    };
+    let r = api::run_sensitivity(&s, &request, &none).unwrap();
+    assert_same(
+        d,
+        "sensitivity",
+        &files::sensitivity(&r),
+        RunId::new("sensitivity", &s, &request),
+    );
 
     cli(
         d,
@@ -123,13 +133,14 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
             "sweep",
         ],
     );
-    let w = api::run_sweep(
-        &s,
-        &SweepRequest::new(&["movement.duration_s=1:2:1"]),
-        &none,
-    )
-    .unwrap();
-    assert_same(d, "sweep", &files::sweep(&w).unwrap());
+    let request = SweepRequest::new(&["movement.duration_s=1:2:1"]);
+    let w = api::run_sweep(&s, &request, &none).unwrap();
+    assert_same(
+        d,
+        "sweep",
+        &files::sweep(&w).unwrap(),
+        RunId::new("sweep", &s, &request),
+    );
 
     cli(
         d,
@@ -147,12 +158,17 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
     );
     let request = AdviceRequest {
         seat_height_m: Some(0.45),
-        fine_step_cm: 0.5,
-        fine_step_deg: 0.5,
+        fine_step_cm: Some(0.5),
+        fine_step_deg: Some(0.5),
         ..AdviceRequest::default()
     };
     let a = api::advise(&s, &request, &none).unwrap();
-    assert_same(d, "advise", &files::advise(&a).unwrap());
+    assert_same(
+        d,
+        "advise",
+        &files::advise(&a).unwrap(),
+        RunId::new("advise", &s, &request),
+    );
 
     cli(
         d,
@@ -168,15 +184,17 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
             "export",
         ],
     );
-    let e = api::export_opensim(
-        &s,
-        &ExportRequest {
-            movement: MovementRequest::new(14.0, 11.0),
-            time_step_s: Some(0.01),
-        },
-    )
-    .unwrap();
-    assert_same(d, "export", &files::export_opensim(&e).unwrap());
+    let request = ExportRequest {
+        movement: MovementRequest::new(14.0, 11.0),
+        time_step_s: Some(0.01),
+    };
+    let e = api::export_opensim(&s, &request).unwrap();
+    assert_same(
+        d,
+        "export",
+        &files::export_opensim(&e).unwrap(),
+        RunId::new("export-opensim", &s, &request),
+    );
 
     // A measured motion: the exported one, read back.
     cli(
@@ -194,5 +212,10 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         text: std::fs::read_to_string(d.join("export/motion_gait10dof18musc.mot")).unwrap(),
     };
     let x = api::analyze_motion(&s, &motion, Objective::ActivationSquared).unwrap();
-    assert_same(d, "analyze", &files::analyze(&x).unwrap());
+    assert_same(
+        d,
+        "analyze",
+        &files::analyze(&x).unwrap(),
+        RunId::new("analyze", &s, &motion.name),
+    );
 }

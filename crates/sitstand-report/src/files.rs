@@ -8,7 +8,6 @@ use sitstand::api::{
     SensitivityResults, StudyResults, SweepResult,
 };
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
-use sitstand::sensitivity::results::{SENSITIVITY_JSON, TRIALS_CSV, UNCERTAINTY_CSV};
 
 use crate::{figure_files, movement_files, study_files, OutputFile, ReportError};
 
@@ -20,7 +19,8 @@ fn add_all(files: &mut OutputSet, more: Vec<OutputFile>) {
 
 /// `sitstand reproduce`: `summary.json`, `movements.csv`, `comparison.json`, `body.json`,
 /// `muscles.json`, `scenario.toml`, the figures (SVG and PNG) and `report.html`; `sensitivity`,
-/// a sensitivity run of the same study, adds its intervals to Figs 5a–b and the report.
+/// a sensitivity run of the same study, adds its intervals to Figs 5a–b and the report, and its
+/// files (`sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`) to the set.
 pub fn reproduce(
     results: &StudyResults,
     sensitivity: Option<&SavedSensitivity>,
@@ -44,6 +44,10 @@ pub fn reproduce(
         results.scenario.to_toml_string().into_bytes(),
     );
     add_all(&mut files, study_files(results, sensitivity)?);
+    // The sensitivity run whose intervals the figures show belongs to the folder too.
+    for (name, bytes) in sensitivity.map_or(&[][..], |s| s.files.as_slice()) {
+        files.add(name, bytes.clone());
+    }
     Ok(files)
 }
 
@@ -91,9 +95,9 @@ pub fn analyze(results: &MotionAnalysis) -> Result<OutputSet, ReportError> {
 /// `sitstand sensitivity`: `sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`.
 pub fn sensitivity(results: &SensitivityResults) -> OutputSet {
     let mut files = OutputSet::new();
-    files.add_json(SENSITIVITY_JSON, &results.summary);
-    files.add(TRIALS_CSV, results.trials_csv());
-    files.add(UNCERTAINTY_CSV, results.movements_csv());
+    for (name, bytes) in results.files() {
+        files.add(name, bytes);
+    }
     files
 }
 

@@ -16,9 +16,16 @@ pub struct Scale {
     step: f64,
 }
 
-/// A round step (1, 2, 2.5 or 5 × 10ⁿ) giving about `target` intervals over `span`.
+/// Most ticks an axis carries; a step giving more is replaced by a nice step for the range.
+pub const MAX_TICKS: usize = 1_000;
+
+/// A round step (1, 2, 2.5 or 5 × 10ⁿ) giving about `target` intervals over `span`. A span that
+/// is not positive and finite (one value, no data) gets a step of 1, so that tick loops end.
 pub fn nice_step(span: f64, target: f64) -> f64 {
-    let raw = (span / target).max(f64::MIN_POSITIVE);
+    let raw = span / target;
+    if !(raw.is_finite() && raw > f64::MIN_POSITIVE * 1e10) {
+        return 1.0;
+    }
     let mag = 10f64.powf(raw.log10().floor());
     let f = raw / mag;
     let nice = if f <= 1.0 {
@@ -78,15 +85,20 @@ impl Scale {
         let target = ((px_hi - px_lo).abs() / 70.0).clamp(3.0, 8.0);
         let step = nice_step(hi - lo, target);
         let mut s = Scale::fixed(lo, hi, step, px_lo, px_hi);
-        s.ticks = ((lo / step - 1e-9).ceil() as i64..=(hi / step + 1e-9).floor() as i64)
-            .map(|i| i as f64 * step)
-            .collect();
+        s.ticks = ticks_between(lo, hi, s.step);
         s
     }
 
-    /// A scale over exactly `[lo, hi]` with ticks every `step`.
+    /// A scale over exactly `[lo, hi]` with ticks every `step` (a step giving more than
+    /// [`MAX_TICKS`] ticks, or none that is finite, is replaced by a nice one for the range).
     pub fn fixed(lo: f64, hi: f64, step: f64, px_lo: f64, px_hi: f64) -> Scale {
-        let n = ((hi - lo) / step).round() as i64;
+        let count = (hi - lo) / step;
+        let step = if count.is_finite() && (0.0..=MAX_TICKS as f64).contains(&count) {
+            step
+        } else {
+            nice_step(hi - lo, 5.0)
+        };
+        let n = ((hi - lo) / step).round().clamp(0.0, MAX_TICKS as f64) as i64;
         let ticks = (0..=n)
             .map(|i| {
                 let t = lo + i as f64 * step;
@@ -133,6 +145,18 @@ impl Scale {
             s.replace('-', "−")
         }
     }
+}
+
+/// The multiples of `step` in `[lo, hi]` (with a slack of 1e-9 step), at most [`MAX_TICKS`]
+/// of them.
+pub fn ticks_between(lo: f64, hi: f64, step: f64) -> Vec<f64> {
+    let (first, last) = ((lo / step - 1e-9).ceil(), (hi / step + 1e-9).floor());
+    if !(first.is_finite() && last.is_finite()) || last - first > MAX_TICKS as f64 {
+        return Vec::new();
+    }
+    (first as i64..=last as i64)
+        .map(|i| i as f64 * step)
+        .collect()
 }
 
 /// A framed plot area with its two scales.
@@ -437,6 +461,15 @@ mod tests {
         assert_eq!(s.label(0.0), "0.0");
         let s = Scale::fixed(0.0, 100.0, 20.0, 0.0, 100.0);
         assert_eq!(s.label(40.0), "40");
+    }
+
+    #[test]
+    fn a_zero_span_gets_a_step_and_a_bounded_number_of_ticks() {
+        assert_eq!(nice_step(0.0, 5.0), 1.0);
+        assert_eq!(nice_step(f64::NAN, 5.0), 1.0);
+        let s = Scale::fixed(9.5, 10.5, 2.5e-308, 0.0, 100.0);
+        assert!(s.ticks.len() <= MAX_TICKS, "{}", s.ticks.len());
+        assert!(ticks_between(0.0, 1.0, 1e-300).is_empty());
     }
 
     #[test]

@@ -28,7 +28,13 @@ fn main() {
     let table = MuscleTable::embedded_default();
     let params = MuscleParameters::from_scenario(&scenario);
     let evaluator = Evaluator::new(&scenario, &table, Objective::ActivationSquared);
-    let lattice = Lattice::spanning(&scenario.postures, hip_step_cm, trunk_step_deg);
+    let lattice = Lattice::spanning(
+        &scenario.postures,
+        hip_step_cm,
+        trunk_step_deg,
+        sitstand::config::MAX_POSTURES,
+    )
+    .expect("steps giving at most 20 million postures");
     println!(
         "fine grid: {} × {} = {} seat-off postures ({hip_step_cm} cm × {trunk_step_deg}°), {} threads",
         lattice.hip_x_count,

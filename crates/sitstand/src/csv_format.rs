@@ -44,6 +44,26 @@ pub fn num(v: f64) -> String {
     }
 }
 
+/// A float for messages: the shortest round-trip text, in exponent form beyond 10¹⁵ or below
+/// 10⁻⁶ in magnitude (`1e-30`, not `0.000…01`); `NaN`, `inf`, `-inf` as Rust writes them.
+///
+/// ```
+/// use sitstand::csv_format::readable;
+///
+/// assert_eq!(readable(1e-30), "1e-30");
+/// assert_eq!(readable(-1e308), "-1e308");
+/// assert_eq!(readable(0.25), "0.25");
+/// assert_eq!(readable(73.8), "73.8");
+/// ```
+pub fn readable(v: f64) -> String {
+    let a = v.abs();
+    if v.is_finite() && v != 0.0 && !(1e-6..1e15).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// serde adaptors for numeric cells written with [`num`]: use as
 /// `#[serde(with = "crate::csv_format::cell")]` on `f64` fields and
 /// `#[serde(with = "crate::csv_format::cell::optional", default)]` on `Option<f64>` fields.

@@ -17,9 +17,10 @@
 //! No module uses a module later in the chain, and no modules import each other (a test checks
 //! both on the source, `tests/module_order.rs`). The identifiers [`joint::Joint`] and
 //! [`muscle_id::Muscle`] live in leaf modules ([`joint`], [`muscle_id`]) that every stage may use,
-//! from the configuration on ([`muscle`] re-exports `Muscle`); so do run control ([`control`])
-//! and the way tables are written ([`csv_format`]); [`paper`] holds the paper's numbers for
-//! comparison only.
+//! from the configuration on ([`muscle`] re-exports `Muscle`); so do run control ([`control`]),
+//! the way tables are written ([`csv_format`]) and the bounded reader of input files
+//! ([`input`]: regular files only, each kind with a size limit); [`paper`] holds the paper's
+//! numbers for comparison only.
 //!
 //! Units are SI inside (m, kg, s, N, rad); degrees appear only at the edges (configuration,
 //! CSV headers, printed tables), and every such name says so (`hip_flexion_deg`).
@@ -31,6 +32,7 @@ pub mod contact;
 pub mod control;
 pub mod csv_format;
 pub mod dynamics;
+pub mod input;
 pub mod interop;
 pub mod joint;
 pub mod muscle;

@@ -145,7 +145,7 @@ fn bad_input_is_an_input_error_naming_what_is_wrong() {
     let e = api::advise(
         &s,
         &AdviceRequest {
-            fine_step_cm: 2.0,
+            fine_step_cm: Some(2.0),
             ..AdviceRequest::default()
         },
         &Control::default(),
@@ -153,7 +153,7 @@ fn bad_input_is_an_input_error_naming_what_is_wrong() {
     .unwrap_err();
     assert_eq!(
         e.to_string(),
-        "fine_step_cm 2 is out of range; allowed: (0, 1] (the scenario grid's step)"
+        "fine_step_cm 2 is out of range; allowed: [0.1, 1] (1/10 of the scenario grid's step postures.hip_x_step_cm = 1, up to that step)"
     );
     let bad = api::MotionInput {
         name: "x.mot".into(),

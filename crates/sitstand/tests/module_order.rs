@@ -9,8 +9,16 @@ use std::path::{Path, PathBuf};
 /// The pipeline, earliest first; modules of one rank may use each other (without a cycle).
 /// Keep in step with the crate documentation in lib.rs.
 const ORDER: &[&[&str]] = &[
-    // Shared leaves: identifiers, the paper's numbers, run control, how tables are written.
-    &["joint", "muscle_id", "paper", "control", "csv_format"],
+    // Shared leaves: identifiers, the paper's numbers, run control, how tables are written, how
+    // input files are read.
+    &[
+        "joint",
+        "muscle_id",
+        "paper",
+        "control",
+        "csv_format",
+        "input",
+    ],
     &["config"],
     &["body"],
     &["posture"],

@@ -1,6 +1,8 @@
 //! `sitstand advise`: the movement of least hip contact force for one person, in plain language.
 
-use sitstand::api::{self, AdviceRequest, Control, HipOffsetRule, StrengthGroup};
+use sitstand::api::{
+    self, AdviceRequest, Control, Destination, HipOffsetRule, RunId, StrengthGroup,
+};
 use sitstand::body::BodyModel;
 use sitstand::recording::advice::{advise_from_recording, MotionAdvice};
 use sitstand::recording::Person;
@@ -8,7 +10,8 @@ use sitstand::study::detail::movement_detail;
 
 use crate::args::AdviseArgs;
 use crate::common::{
-    check_interrupt, commit, interrupt_flag, load_scenario, set_threads, Failure, Result,
+    check_interrupt, commit, destination, interrupt_flag, load_scenario, set_threads,
+    warn_implausible, Failure, Result,
 };
 
 /// Parses `GROUP=SCALE`.
@@ -57,19 +60,37 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             HipOffsetRule::ScaleWithHeight
         },
     };
+    let run = match &a.from_motion {
+        None => RunId::new("advise", &base, &request),
+        Some(path) => RunId::new(
+            "advise",
+            &base,
+            &serde_json::json!({
+                "advice": &request,
+                "from_motion": path.display().to_string(),
+                "model": a.model.as_ref().map(|m| m.display().to_string()),
+            }),
+        ),
+    };
+    let dest = destination(&a.out.out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
     if let Some(path) = &a.from_motion {
         let (person, table, analysis) =
             super::analyze::recording_for_advice(&base, path, a.model.as_deref(), &request)?;
         let advised = advise_from_recording(&person, &table, &analysis, &request)
             .map_err(|e| Failure::Input(format!("--from-motion '{}': {e}", path.display())))?;
-        return write_from_motion(&a, &person, &table, advised);
+        return write_from_motion(&dest, &person, &table, advised);
+    }
+    if let Ok(person) = request.scenario(&base) {
+        if person.body != base.body || person.chair != base.chair {
+            warn_implausible(&person);
+        }
     }
     let cancel = interrupt_flag();
     let results = api::advise(&base, &request, &Control::default().with_cancel(&cancel))?;
     let files = sitstand_report::files::advise(&results)?;
     check_interrupt(&cancel)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
     for line in &results.advice.summary {
         println!("{line}");
     }
@@ -79,7 +100,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
 /// `advise --from-motion`: advice.json and its figures for the person and seat of the recording,
 /// and from_motion.json (each rise beside the advice).
 fn write_from_motion(
-    a: &AdviseArgs,
+    dest: &Destination,
     person: &Person,
     table: &sitstand::muscle::table::MuscleTable,
     m: MotionAdvice,
@@ -113,7 +134,7 @@ fn write_from_motion(
     for f in sitstand_report::figure_files(&figures)? {
         files.add(f.path, f.bytes);
     }
-    commit(&files, &a.out.out)?;
+    commit(&files, dest)?;
     println!(
         "The recording's seat: seat-off hip {:.3} m above the floor, so a seat {:.3} m high.",
         m.seat_off_hip_height_m, m.seat_height_m

@@ -11,8 +11,9 @@ use std::sync::atomic::Ordering;
 
 use rayon::prelude::*;
 
+use sitstand::api::{Control, RunId, Staging};
 use sitstand::interop::osim_read::read_osim;
-use sitstand::interop::sto::{Layout, StoTable};
+use sitstand::interop::sto::{Layout, StoLimits, StoTable};
 use sitstand::muscle::table::MuscleTable;
 use sitstand::output::OutputSet;
 use sitstand::recording::analysis::{
@@ -25,7 +26,7 @@ use super::recording_files::{recording_output, rows, RiseRow, Source};
 use super::recordings_page::page;
 use crate::args::AnalyzeArgs;
 use crate::common::{
-    commit, interrupt_flag, load_scenario, progress_bar, set_threads, Failure, Result,
+    commit, destination, interrupt_flag, load_scenario, progress_bar, set_threads, Failure, Result,
 };
 
 /// One recording to analyse.
@@ -38,10 +39,23 @@ struct Job {
 
 fn read_table(path: &Path, what: &str) -> Result<(StoTable, Layout)> {
     let shown = path.display();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::Input(format!("cannot read {what} file '{shown}': {e}")))?;
-    StoTable::parse_with_layout(&text)
+    // Bounded, regular files only (sitstand::input); a force file may hold more rows.
+    let (limit, rows) = if what == "force" {
+        (&sitstand::input::FORCE, &StoLimits::FORCE)
+    } else {
+        (&sitstand::input::MOTION, &StoLimits::MOTION)
+    };
+    let text =
+        sitstand::input::read_text(path, limit).map_err(|e| Failure::Input(e.to_string()))?;
+    StoTable::parse_limited(&text, rows)
         .map_err(|e| Failure::Input(format!("{what} file '{shown}', {e}")))
+}
+
+/// An OpenSim model file, bounded (sitstand::input).
+fn read_model(path: &Path) -> Result<sitstand::interop::osim_read::OsimBody> {
+    let text = sitstand::input::read_text(path, &sitstand::input::MODEL)
+        .map_err(|e| Failure::Input(e.to_string()))?;
+    read_osim(&text).map_err(|e| Failure::Input(format!("model file '{}': {e}", path.display())))
 }
 
 /// The message of an analysis error, naming the file it is about.
@@ -258,16 +272,7 @@ fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
 fn the_person(a: &AnalyzeArgs) -> Result<Person> {
     let base = load_scenario(a.config.config.as_deref())?;
     let model = match &a.model {
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                Failure::Input(format!("cannot read model file '{}': {e}", path.display()))
-            })?;
-            Some((
-                path.display().to_string(),
-                read_osim(&text)
-                    .map_err(|e| Failure::Input(format!("model file '{}': {e}", path.display())))?,
-            ))
-        }
+        Some(path) => Some((path.display().to_string(), read_model(path)?)),
         None => None,
     };
     person(
@@ -310,6 +315,25 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
         paper_map: true,
     };
     let figures = !a.no_figures;
+    let shown = |p: &Path| p.display().to_string();
+    let request = serde_json::json!({
+        "inputs": a.inputs.iter().map(|p| shown(p)).collect::<Vec<_>>(),
+        "motion": a.motion.as_deref().map(shown),
+        "grf": a.grf.as_deref().map(shown),
+        "model": a.model.as_deref().map(shown),
+        "height_m": a.height_m,
+        "mass_kg": a.mass_kg,
+        "from_s": a.from_s,
+        "to_s": a.to_s,
+        "trials": trials,
+        "objective": options.objective,
+        "figures": figures,
+    });
+    let dest = destination(
+        &a.out.out,
+        a.out.overwrite,
+        RunId::new("analyze", &person.scenario, &request),
+    )?;
     match (&a.motion, a.inputs.is_empty()) {
         (Some(m), true) => {
             let job = Job {
@@ -318,14 +342,14 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
                 grf: a.grf.clone(),
             };
             let done = analyse(&job, &person, &table, &options, figures)?;
-            commit(&done.files, &a.out.out)?;
+            commit(&done.files, &dest)?;
             for w in &done.warnings {
                 eprintln!("sitstand: warning: {}: {w}", job.name);
             }
             println!("{}", done.line);
             Ok(())
         }
-        (None, false) => batch(&a, &person, &table, &options, figures),
+        (None, false) => batch(&a, &dest, &person, &table, &options, figures),
         _ => Err(Failure::Input(
             "give the recordings as FILES_OR_FOLDERS, or one with --motion FILE".into(),
         )),
@@ -339,22 +363,9 @@ struct Staged {
     line: String,
 }
 
-/// Writes a recording's files under the staging folder. They need no rename each (the whole
-/// folder is moved into place once every recording has succeeded) nor an fsync each: with
-/// thousands of small files that cost more than the analysis.
-fn stage(files: &OutputSet, dir: &Path) -> std::io::Result<()> {
-    for rel in files.paths() {
-        let dest = dir.join(rel);
-        if let Some(parent) = dest.parent() {
-            std::fs::create_dir_all(parent)?;
-        }
-        std::fs::write(&dest, files.get(rel).expect("a listed file"))?;
-    }
-    Ok(())
-}
-
 fn batch(
     a: &AnalyzeArgs,
+    dest: &sitstand::api::Destination,
     person: &Person,
     table: &MuscleTable,
     options: &AnalysisOptions,
@@ -371,18 +382,10 @@ fn batch(
         jobs[0].grf = Some(g.clone());
     }
     let stop = interrupt_flag();
-    // Each recording is written under a staging folder beside --out first; nothing lands in
-    // --out (nor is it created) unless every recording succeeds.
-    let out_name = a
-        .out
-        .out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    let staging = a.out.out.with_file_name(format!(
-        ".{out_name}.sitstand-staging-{}",
-        std::process::id()
-    ));
+    // Every recording's files go to the result folder's staging area as they are made; the
+    // folder replaces --out as a whole, with its manifest, once every recording has succeeded
+    // (sitstand::output::Staging).
+    let staging = Staging::begin(dest)?;
     let bar = progress_bar("recordings", false);
     bar.set_length(jobs.len() as u64);
     let results: Vec<Result<Staged>> = jobs
@@ -392,9 +395,10 @@ fn batch(
                 return Err(Failure::Interrupted);
             }
             let done = analyse(job, person, table, options, figures)?;
-            stage(&done.files, &staging.join(&job.name)).map_err(|e| {
-                Failure::Runtime(format!("cannot write '{}': {e}", staging.display()))
-            })?;
+            for rel in done.files.paths() {
+                let bytes = done.files.get(rel).expect("a listed file");
+                staging.add(&Path::new(&job.name).join(rel), bytes)?;
+            }
             bar.inc(1);
             Ok(Staged {
                 rows: done.rows,
@@ -406,7 +410,7 @@ fn batch(
     bar.finish_and_clear();
     let failures: Vec<&Failure> = results.iter().filter_map(|r| r.as_ref().err()).collect();
     if !failures.is_empty() {
-        let _ = std::fs::remove_dir_all(&staging);
+        drop(staging);
         if stop.load(Ordering::SeqCst) {
             return Err(Failure::Interrupted);
         }
@@ -442,25 +446,11 @@ fn batch(
         }
         println!("{line}");
     }
-    std::fs::create_dir_all(&a.out.out)
-        .map_err(|e| Failure::Runtime(format!("cannot create '{}': {e}", a.out.out.display())))?;
-    for job in &jobs {
-        let dest = a.out.out.join(&job.name);
-        if dest.exists() {
-            std::fs::remove_dir_all(&dest).map_err(|e| {
-                Failure::Runtime(format!("cannot replace '{}': {e}", dest.display()))
-            })?;
-        }
-        std::fs::rename(staging.join(&job.name), &dest).map_err(|e| {
-            Failure::Runtime(format!(
-                "cannot move the results into '{}': {e}",
-                dest.display()
-            ))
-        })?;
-    }
-    let _ = std::fs::remove_dir_all(&staging);
     let files = page(&all_rows, &warnings)?;
-    commit(&files, &a.out.out)?;
+    for rel in files.paths() {
+        staging.add(rel, files.get(rel).expect("a listed file"))?;
+    }
+    staging.commit(&Control::default().with_cancel(&stop))?;
     eprintln!(
         "wrote {} recording folder(s) under {}",
         jobs.len(),
@@ -479,15 +469,7 @@ pub fn recording_for_advice(
     let model = model
         .map(
             |path| -> Result<(String, sitstand::interop::osim_read::OsimBody)> {
-                let text = std::fs::read_to_string(path).map_err(|e| {
-                    Failure::Input(format!("cannot read model file '{}': {e}", path.display()))
-                })?;
-                Ok((
-                    path.display().to_string(),
-                    read_osim(&text).map_err(|e| {
-                        Failure::Input(format!("model file '{}': {e}", path.display()))
-                    })?,
-                ))
+                Ok((path.display().to_string(), read_model(path)?))
             },
         )
         .transpose()?;

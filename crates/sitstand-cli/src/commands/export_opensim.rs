@@ -1,11 +1,11 @@
 //! `sitstand export-opensim`: one movement as OpenSim files (model, motion, inverse dynamics,
 //! muscle forces, hip contact force, and the motion on gait10dof18musc). See docs/opensim.md.
 
-use sitstand::api::{self, ExportRequest, MovementRequest};
+use sitstand::api::{self, ExportRequest, MovementRequest, RunId};
 
 use super::print;
 use crate::args::ExportArgs;
-use crate::common::{commit, load_scenario, Result};
+use crate::common::{commit, destination, load_scenario, Result};
 
 pub fn run(a: ExportArgs) -> Result<()> {
     let scenario = load_scenario(a.config.config.as_deref())?;
@@ -14,9 +14,14 @@ pub fn run(a: ExportArgs) -> Result<()> {
             .with_objective(a.objective.objective.into()),
         time_step_s: a.time_step_s,
     };
+    let dest = destination(
+        &a.out.out,
+        a.out.overwrite,
+        RunId::new("export-opensim", &scenario, &request),
+    )?;
     let export = api::export_opensim(&scenario, &request)?;
     let files = sitstand_report::files::export_opensim(&export)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
     let d = export.movement.first();
     let q = d
         .posture

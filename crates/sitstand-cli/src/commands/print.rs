@@ -37,12 +37,11 @@ pub fn outcome(m: &MovementResults) {
         );
     } else if let Some(w) = o.worst_shortfall {
         println!(
-            "{}: not solvable: {} frames infeasible; worst at t = {:.2} s, the {} moment falls short by {:.1} N·m",
+            "{}: not solvable: {} frames infeasible; worst at t = {:.2} s, {}",
             objective.symbol(),
             o.infeasible_frames,
             w.time_s,
-            w.joint.key(),
-            w.shortfall_nm
+            w.describe()
         );
     }
 }

@@ -2,14 +2,20 @@
 
 use std::time::Instant;
 
-use sitstand::api::{self, format_table, Control};
+use sitstand::api::{self, format_table, Control, RunId};
 
 use crate::args::ReproduceArgs;
-use crate::common::{check_interrupt, commit, interrupt_flag, load_scenario, set_threads, Result};
+use crate::common::{
+    check_interrupt, commit, destination, interrupt_flag, load_scenario, set_threads, Result,
+};
 
 pub fn run(a: ReproduceArgs) -> Result<()> {
     let out = &a.out.out;
     let scenario = load_scenario(a.config.config.as_deref())?;
+    // A study may be written over a sensitivity run of itself: it shows its intervals and keeps
+    // its files.
+    let run = RunId::new("reproduce", &scenario, &()).joining("sensitivity");
+    let dest = destination(out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let started = Instant::now();
@@ -22,7 +28,7 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
     }
     let files = sitstand_report::files::reproduce(&study, found.sensitivity.as_ref())?;
     check_interrupt(&cancel)?;
-    commit(&files, out)?;
+    commit(&files, &dest)?;
 
     let summary = &study.summary;
     let rows = &study.comparison;

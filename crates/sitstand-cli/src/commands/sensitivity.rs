@@ -2,12 +2,12 @@
 
 use std::time::Instant;
 
-use sitstand::api::{self, Control, SensitivityRequest, Spread};
+use sitstand::api::{self, Control, RunId, SensitivityRequest, Spread};
 
 use crate::args::SensitivityArgs;
 use crate::common::{
-    bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
-    set_threads, Result,
+    bar_progress, check_interrupt, commit, destination, interrupt_flag, load_scenario,
+    progress_bar, set_threads, Result,
 };
 
 pub fn run(a: SensitivityArgs) -> Result<()> {
@@ -16,6 +16,11 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
         trials: a.trials,
         seed: a.seed,
     };
+    let dest = destination(
+        &a.out.out,
+        a.out.overwrite,
+        RunId::new("sensitivity", &scenario, &request),
+    )?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let started = Instant::now();
@@ -33,7 +38,7 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
     let elapsed = started.elapsed();
     let files = sitstand_report::files::sensitivity(&results);
     check_interrupt(&cancel)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
 
     let summary = &results.summary;
     let trials = summary.trials;

@@ -2,12 +2,12 @@
 
 use std::time::Instant;
 
-use sitstand::api::{self, Control, HipOffsetRule, Spread, SweepRequest, SweepResult};
+use sitstand::api::{self, Control, HipOffsetRule, RunId, Spread, SweepRequest, SweepResult};
 
 use crate::args::SweepArgs;
 use crate::common::{
-    bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
-    set_threads, Result,
+    bar_progress, check_interrupt, commit, destination, interrupt_flag, load_scenario,
+    progress_bar, set_threads, Result,
 };
 
 pub fn run(a: SweepArgs) -> Result<()> {
@@ -21,6 +21,11 @@ pub fn run(a: SweepArgs) -> Result<()> {
             HipOffsetRule::ScaleWithHeight
         },
     };
+    let dest = destination(
+        &a.out.out,
+        a.out.overwrite,
+        RunId::new("sweep", &base, &request),
+    )?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let bar = progress_bar("points", a.quiet.quiet);
@@ -38,7 +43,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let elapsed = started.elapsed();
     let files = sitstand_report::files::sweep(&result)?;
     check_interrupt(&cancel)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
     print!("{}", table_text(&result));
     eprintln!(
         "{} points{} in {:.2} s",

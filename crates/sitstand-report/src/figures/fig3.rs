@@ -45,8 +45,9 @@ pub fn grid(p: &StudyResults) -> Figure {
     let frame = (70.0, 36.0, 470.0, 416.0);
     let half_x = 0.5 * g.hip_x_step_cm;
     let half_y = 0.5 * g.trunk_step_deg;
-    let x_step = crate::plot::nice_step(g.hip_x_max_cm - g.hip_x_min_cm, 5.0);
-    let y_step = crate::plot::nice_step(g.trunk_max_deg - g.trunk_min_deg, 6.0);
+    // Ticks over the cells' extent: one grid value still spans one cell.
+    let x_step = crate::plot::nice_step(g.hip_x_max_cm - g.hip_x_min_cm + g.hip_x_step_cm, 5.0);
+    let y_step = crate::plot::nice_step(g.trunk_max_deg - g.trunk_min_deg + g.trunk_step_deg, 6.0);
     let sx = Scale::fixed(
         g.hip_x_min_cm - half_x,
         g.hip_x_max_cm + half_x,
@@ -63,8 +64,8 @@ pub fn grid(p: &StudyResults) -> Figure {
     );
     let mut sx = sx;
     let mut sy = sy;
-    sx.ticks = ticks_between(sx.lo, sx.hi, x_step);
-    sy.ticks = ticks_between(sy.lo, sy.hi, y_step);
+    sx.ticks = crate::plot::ticks_between(sx.lo, sx.hi, x_step);
+    sy.ticks = crate::plot::ticks_between(sy.lo, sy.hi, y_step);
     let panel = Panel::with_scales(frame, sx, sy);
     let mut svg = Svg::new(w, h);
     begin_panel(
@@ -109,12 +110,6 @@ pub fn grid(p: &StudyResults) -> Figure {
          balance filter, and the normal ones (seat-off hip flexion 93 ± 8°).",
         svg.finish(&root_attrs(name, "Fig. 3a")),
     )
-}
-
-fn ticks_between(lo: f64, hi: f64, step: f64) -> Vec<f64> {
-    ((lo / step).ceil() as i64..=(hi / step).floor() as i64)
-        .map(|i| i as f64 * step)
-        .collect()
 }
 
 /// Fig. 3b: the same three sets as overlaid stick figures, side by side.

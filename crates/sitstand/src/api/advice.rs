@@ -7,6 +7,7 @@ use crate::body::BodyModel;
 use crate::config::{Scenario, MAX_POSTURES};
 use crate::control::Control;
 use crate::study::detail::{movement_detail, MovementDetail};
+use crate::whatif::advice::FINEST_STEP_FRACTION;
 use crate::whatif::advise::{advise_controlled, Advice, AdviceRequest};
 use crate::whatif::search::Lattice;
 
@@ -16,7 +17,7 @@ use crate::whatif::search::Lattice;
 /// use sitstand::api::{self, AdviceRequest, Control, Scenario};
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
-/// let request = AdviceRequest { mass_kg: Some(90.0), fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let request = AdviceRequest { mass_kg: Some(90.0), fine_step_cm: Some(1.0), fine_step_deg: Some(1.0), ..AdviceRequest::default() };
 /// let r = api::advise(&small, &request, &Control::default())?;
 /// assert_eq!((r.scenario.body.mass_kg, r.body.mass_kg), (90.0, 90.0));
 /// let (advised, typical) = (r.advised.unwrap(), r.typical.unwrap());
@@ -36,14 +37,17 @@ pub struct AdviceResults {
     pub typical: Option<MovementDetail>,
 }
 
-fn fine_step(argument: &'static str, v: f64, coarse: f64) -> Result<f64, Error> {
-    if v.is_finite() && v > 0.0 && v <= coarse {
+/// A fine step given by the request: from [`FINEST_STEP_FRACTION`] of the grid's step
+/// (`grid_key`) up to that step.
+fn fine_step(argument: &'static str, v: f64, coarse: f64, grid_key: &str) -> Result<f64, Error> {
+    let lo = coarse * FINEST_STEP_FRACTION;
+    if v.is_finite() && v >= lo && v <= coarse {
         Ok(v)
     } else {
         Err(Error::OutOfRange {
             argument,
-            value: v.to_string(),
-            allowed: format!("(0, {coarse}] (the scenario grid's step)"),
+            value: crate::csv_format::readable(v),
+            allowed: format!("[{lo}, {coarse}] (1/10 of the scenario grid's step {grid_key} = {coarse}, up to that step)"),
         })
     }
 }
@@ -65,8 +69,8 @@ fn fine_step(argument: &'static str, v: f64, coarse: f64) -> Result<f64, Error> 
 /// let request = AdviceRequest {
 ///     seat_height_m: Some(0.45),
 ///     strength: vec![(StrengthGroup::HipExtensors, 0.8)],
-///     fine_step_cm: 1.0,
-///     fine_step_deg: 1.0,
+///     fine_step_cm: Some(1.0),
+///     fine_step_deg: Some(1.0),
 ///     ..AdviceRequest::default()
 /// };
 /// let r = api::advise(&base, &request, &Control::default())?;
@@ -84,28 +88,39 @@ pub fn advise(
     if let Some(n) = request.trials {
         with_trials(base, n)?;
     }
-    fine_step(
-        "fine_step_cm",
-        request.fine_step_cm,
-        base.postures.hip_x_step_cm,
-    )?;
-    fine_step(
-        "fine_step_deg",
-        request.fine_step_deg,
-        base.postures.trunk_step_deg,
-    )?;
+    crate::config::validate(base)?;
+    if let Some(v) = request.fine_step_cm {
+        fine_step(
+            "fine_step_cm",
+            v,
+            base.postures.hip_x_step_cm,
+            "postures.hip_x_step_cm",
+        )?;
+    }
+    if let Some(v) = request.fine_step_deg {
+        fine_step(
+            "fine_step_deg",
+            v,
+            base.postures.trunk_step_deg,
+            "postures.trunk_step_deg",
+        )?;
+    }
     let scenario = request.scenario(base)?;
-    let fine = Lattice::spanning(
-        &scenario.postures,
-        request.fine_step_cm,
-        request.fine_step_deg,
-    );
-    if fine.len() > MAX_POSTURES {
+    let (step_cm, step_deg) = request.fine_steps(&scenario.postures);
+    if request.exhaustive
+        && Lattice::spanning(&scenario.postures, step_cm, step_deg, MAX_POSTURES).is_none()
+    {
+        // Only the steps given can make it too large (each default is at least the grid's step
+        // or 0.25, and the grid holds at most MAX_POSTURES postures).
+        let argument = if request.fine_step_cm.is_some() {
+            "fine_step_cm"
+        } else {
+            "fine_step_deg"
+        };
         return Err(Error::Argument {
-            argument: "fine_step_cm",
+            argument,
             message: format!(
-                "with the fine trunk step it gives {} postures; allowed: at most {MAX_POSTURES}",
-                fine.len()
+                "an exhaustive search on the fine lattice of {step_cm} cm × {step_deg}° holds more than {MAX_POSTURES} postures; allowed: at most {MAX_POSTURES} (larger fine steps, or no --exhaustive)"
             ),
         });
     }

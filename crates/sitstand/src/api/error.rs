@@ -3,6 +3,7 @@
 use crate::config::ConfigError;
 use crate::control::Cancelled;
 use crate::muscle::table::MuscleTableError;
+use crate::output::OutputError;
 use crate::whatif::sweep::SweepError;
 
 /// What kind of failure an [`Error`] is: what the CLI's exit code (2, 1, 130), the Python
@@ -73,6 +74,10 @@ pub enum Error {
     /// A motion file cannot be read or analysed (`file` as the caller named it).
     #[error("motion file '{file}', {message}")]
     Motion { file: String, message: String },
+    /// The result folder cannot be written where asked (an input error: a file, a read-only
+    /// folder, another run's results…), or writing it failed (a runtime error).
+    #[error(transparent)]
+    Output(#[from] OutputError),
     /// A failure while running.
     #[error("{0}")]
     Runtime(String),
@@ -91,7 +96,8 @@ impl Error {
     pub fn kind(&self) -> ErrorKind {
         match self {
             Error::Runtime(_) => ErrorKind::Runtime,
-            Error::Cancelled => ErrorKind::Cancelled,
+            Error::Cancelled | Error::Output(OutputError::Cancelled) => ErrorKind::Cancelled,
+            Error::Output(e) if !e.is_input() => ErrorKind::Runtime,
             _ => ErrorKind::Input,
         }
     }

@@ -60,8 +60,11 @@ pub use movement::{
 };
 pub use sensitivity::{run_sensitivity, SensitivityRequest};
 pub use study::{
-    load_scenario, muscle_report, run_study, saved_sensitivity_for, SensitivityLookup,
+    load_scenario, muscle_report, run_study, saved_sensitivity_for, warnings, SensitivityLookup,
 };
+
+/// A scenario value possible but implausible ([`warnings`]), with its plausible range.
+pub use crate::config::Warning;
 pub use sweep::{run_sweep, SweepRequest};
 
 // The scenario and the objectives.
@@ -143,7 +146,17 @@ pub use crate::control::Progress;
 /// # Ok::<(), sitstand::api::Error>(())
 /// ```
 pub use crate::muscle::table::MuscleReport;
-pub use crate::output::OutputSet;
+
+// Result folders (docs/reliability.md): checked before a run, written whole or not at all.
+
+pub use crate::output::{
+    exit_if_idle, Destination, Existing, Manifest, ManifestFile, OutputError, OutputSet, RunId,
+    Staging, MANIFEST,
+};
+
+// Input files: regular files only, each kind with a size limit.
+
+pub use crate::input::{read_text, InputError, Limit};
 
 // Sensitivity results.
 
@@ -426,7 +439,7 @@ pub use crate::study::summary::Summary;
 /// use sitstand::api::{self, AdviceRequest, Control, Scenario};
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
-/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let request = AdviceRequest { fine_step_cm: Some(1.0), fine_step_deg: Some(1.0), ..AdviceRequest::default() };
 /// let a = api::advise(&small, &request, &Control::default())?.advice;
 /// assert!(a.movement.is_some() && a.explanation.is_none());
 /// assert!(a.search.fine_postures_evaluated > 0);
@@ -457,7 +470,7 @@ pub use crate::whatif::advise::AdviceRequest;
 /// use sitstand::api::{self, AdviceRequest, Control, Scenario};
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
-/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let request = AdviceRequest { fine_step_cm: Some(1.0), fine_step_deg: Some(1.0), ..AdviceRequest::default() };
 /// let m = api::advise(&small, &request, &Control::default())?.advice.movement.unwrap();
 /// assert_eq!(m.ankle_in_front_of_hip_cm, m.hip_x_cm);
 /// assert!(m.heel_in_front_of_hip_cm < m.ankle_in_front_of_hip_cm);
@@ -542,7 +555,7 @@ fn within(argument: &'static str, v: f64, lo: f64, hi: f64) -> Result<f64, Error
     } else {
         Err(Error::OutOfRange {
             argument,
-            value: v.to_string(),
+            value: crate::csv_format::readable(v),
             allowed: format!("[{lo}, {hi}]"),
         })
     }

@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use super::{inputs, with_trials, Error};
-use crate::config::Scenario;
+use crate::config::{Scenario, MAX_SEED};
 use crate::control::Control;
 use crate::muscle::MuscleParameters;
 use crate::sensitivity::results::SensitivityResults;
@@ -60,6 +60,13 @@ pub fn run_sensitivity(
         None => scenario.clone(),
     };
     if let Some(seed) = request.seed {
+        if seed > MAX_SEED {
+            return Err(Error::OutOfRange {
+                argument: "seed",
+                value: seed.to_string(),
+                allowed: format!("[0, {MAX_SEED}]"),
+            });
+        }
         scenario.sensitivity.seed = seed;
     }
     let table = inputs(&scenario)?;

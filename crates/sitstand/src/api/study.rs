@@ -28,6 +28,23 @@ pub fn load_scenario(path: Option<&Path>) -> Result<Scenario, Error> {
     }
 }
 
+/// What is possible but implausible in a scenario (a body-mass index of 60, a specific tension
+/// of 5 N/cm², a thigh a third longer than any table's…): warnings to show, not errors. The
+/// impossible is refused by every call.
+///
+/// ```
+/// use sitstand::api::{self, Scenario};
+///
+/// assert!(api::warnings(&Scenario::paper_default()).is_empty());
+/// let s = Scenario::paper_default().with_number("body.mass_kg", 200.0)?;
+/// let w = api::warnings(&s);
+/// assert!(w.iter().all(|w| w.key == "body.mass_kg"), "{w:?}");
+/// # Ok::<(), api::ConfigError>(())
+/// ```
+pub fn warnings(scenario: &Scenario) -> Vec<crate::config::Warning> {
+    crate::config::warnings(scenario)
+}
+
 /// The paper's whole study for `scenario`: the seat-off grid and its filters, every adopted
 /// movement solved under every configured objective, the paper's quantities and the comparison
 /// with its numbers, the featured movements frame by frame. Progress counts movements (prepared,

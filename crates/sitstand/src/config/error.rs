@@ -2,10 +2,14 @@
 
 use thiserror::Error;
 
+use crate::csv_format::readable;
+
 /// A scenario that cannot be used. The CLI exits with code 2 on any of these.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ConfigError {
-    #[error("cannot read configuration file '{path}': {message}")]
+    /// The file cannot be read: missing, not a regular file, too large, not text
+    /// ([`crate::input::read_text`]); `message` says which, naming the file.
+    #[error("{message}")]
     Io { path: String, message: String },
 
     #[error(
@@ -26,17 +30,21 @@ pub enum ConfigError {
         found: String,
     },
 
-    #[error("configuration key '{key}' = {value} is not a finite number")]
-    NonFinite { key: String, value: f64 },
+    #[error("configuration key '{key}' = {} is not a finite number; allowed: {allowed}", readable(*value))]
+    NonFinite {
+        key: String,
+        value: f64,
+        allowed: String,
+    },
 
-    #[error("configuration key '{key}' = {value} is out of range; allowed: {allowed}")]
+    #[error("configuration key '{key}' = {} is out of range; allowed: {allowed}", readable(*value))]
     OutOfRange {
         key: String,
         value: f64,
         allowed: String,
     },
 
-    #[error("configuration keys '{min_key}' = {min} and '{max_key}' = {max}: the minimum exceeds the maximum")]
+    #[error("configuration keys '{min_key}' = {} and '{max_key}' = {}: the minimum exceeds the maximum", readable(*min), readable(*max))]
     MinAboveMax {
         min_key: String,
         min: f64,
@@ -46,4 +54,28 @@ pub enum ConfigError {
 
     #[error("configuration key '{key}': {message}")]
     Invalid { key: String, message: String },
+
+    /// Values that are each within range but impossible together; `key` is the one that differs
+    /// from the embedded default (the likely culprit), `with` the others involved.
+    #[error("configuration key '{key}' = {}{}: {message}", readable(*value), with_text(with))]
+    Relation {
+        key: String,
+        value: f64,
+        with: Vec<(String, f64)>,
+        message: String,
+    },
+}
+
+fn with_text(with: &[(String, f64)]) -> String {
+    if with.is_empty() {
+        String::new()
+    } else {
+        format!(
+            " (with {})",
+            with.iter()
+                .map(|(k, v)| format!("'{k}' = {}", readable(*v)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    }
 }

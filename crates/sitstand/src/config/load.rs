@@ -12,8 +12,8 @@ use super::error::ConfigError;
 use super::scenario::Scenario;
 use super::validate::validate;
 
-/// The embedded default scenario (the paper's study), verbatim, with its comments.
-pub const DEFAULT_TOML: &str = include_str!("default.toml");
+use super::defaults::default_table;
+pub use super::defaults::DEFAULT_TOML;
 
 impl Scenario {
     /// The paper's study, from the embedded default.
@@ -24,10 +24,11 @@ impl Scenario {
 
     /// Reads a TOML file overriding any subset of the default's keys.
     pub fn from_file(path: &Path) -> Result<Scenario, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text =
+            crate::input::read_text(path, &crate::input::CONFIG).map_err(|e| ConfigError::Io {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?;
         let mut scenario = Scenario::from_overrides_str(&text, &path.display().to_string())?;
         // A relative muscle-table path is relative to the configuration file.
         let table = Path::new(&scenario.muscles.table);
@@ -153,12 +154,6 @@ impl Scenario {
         validate(&scenario)?;
         Ok(scenario)
     }
-}
-
-fn default_table() -> Table {
-    DEFAULT_TOML
-        .parse()
-        .expect("the embedded default scenario is valid TOML")
 }
 
 fn unknown_key(key: &str) -> ConfigError {

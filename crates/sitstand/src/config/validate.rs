@@ -1,5 +1,9 @@
-//! Range checks for every numeric key of a scenario; the first failure is returned.
+//! Range checks for every numeric key of a scenario, and the hard limits of what a body, its
+//! muscles and a posture grid can be; the first failure is returned. What is possible but
+//! implausible gives a warning instead ([`super::plausible::warnings`]). Every limit is stated in
+//! the embedded default's comments (`sitstand config`) and in docs/reliability.md.
 
+use super::defaults::default_number;
 use super::error::ConfigError;
 use super::scenario::*;
 use crate::joint::Joint;
@@ -9,6 +13,17 @@ use crate::muscle_id::Muscle;
 pub const MAX_POSTURES: usize = 20_000_000;
 /// Largest number of frames per movement.
 pub const MAX_FRAMES: usize = 100_000;
+/// Body-mass index (kg/m²) a body may have: beyond it, no human body (the extremes recorded lie
+/// near 7.5 and 190; a sit-to-stand model is meaningless well before).
+pub const BMI_RANGE: (f64, f64) = (7.0, 150.0);
+/// Smallest segment length, as a fraction of body height (a segment of zero length is no body).
+pub const MIN_LENGTH_FRACTION: f64 = 0.02;
+/// Smallest segment mass, as a fraction of body mass.
+pub const MIN_MASS_FRACTION: f64 = 0.001;
+/// Specific tension (N/cm²) a muscle may have: reported values lie between 15 and 100.
+pub const SPECIFIC_TENSION_RANGE: (f64, f64) = (1.0, 200.0);
+/// PCSA (cm²) a muscle group may have.
+pub const PCSA_RANGE: (f64, f64) = (0.1, 1000.0);
 
 /// Checks every value of a scenario against its allowed range.
 pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
@@ -16,32 +31,57 @@ pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
     range("body.height_m", b.height_m, 0.5, 2.5)?;
     range("body.mass_kg", b.mass_kg, 10.0, 300.0)?;
     range("body.gravity_m_per_s2", b.gravity_m_per_s2, 0.1, 30.0)?;
+    let bmi = b.mass_kg / (b.height_m * b.height_m);
+    if !(BMI_RANGE.0..=BMI_RANGE.1).contains(&bmi) {
+        return Err(relation(
+            &["body.mass_kg", "body.height_m"],
+            &[b.mass_kg, b.height_m],
+            format!(
+                "a body-mass index of {bmi:.1} kg/m² is not a human body's; allowed: [{}, {}] kg/m²",
+                BMI_RANGE.0, BMI_RANGE.1
+            ),
+        ));
+    }
 
     let a = &s.anthropometry;
-    for (name, seg) in [("hat", &a.hat), ("thigh", &a.thigh), ("shank", &a.shank)] {
+    for (name, seg, max_length) in [
+        ("hat", &a.hat, 0.6),
+        ("thigh", &a.thigh, 0.5),
+        ("shank", &a.shank, 0.5),
+    ] {
         let k = |f: &str| format!("anthropometry.{name}.{f}");
-        range_open_low(&k("mass_fraction"), seg.mass_fraction, 0.0, 1.0)?;
-        range_open_low(&k("length_fraction"), seg.length_fraction, 0.0, 1.0)?;
+        range(
+            &k("mass_fraction"),
+            seg.mass_fraction,
+            MIN_MASS_FRACTION,
+            1.0,
+        )?;
+        range(
+            &k("length_fraction"),
+            seg.length_fraction,
+            MIN_LENGTH_FRACTION,
+            max_length,
+        )?;
         range(&k("com_fraction"), seg.com_fraction, 0.0, 1.0)?;
         range_open_low(&k("gyration_fraction"), seg.gyration_fraction, 0.0, 1.0)?;
     }
     let f = &a.foot;
-    range_open_low(
+    range(
         "anthropometry.foot.mass_fraction",
         f.mass_fraction,
-        0.0,
+        MIN_MASS_FRACTION,
         1.0,
     )?;
-    range_open_low(
+    range(
         "anthropometry.foot.length_fraction",
         f.length_fraction,
-        0.0,
+        MIN_LENGTH_FRACTION,
         0.5,
     )?;
-    range_open_low(
+    range(
         "anthropometry.foot.ankle_height_fraction",
         f.ankle_height_fraction,
-        0.0,
+        0.005,
         0.2,
     )?;
     range(
@@ -54,12 +94,47 @@ pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
     let mass_sum = a.hat.mass_fraction
         + 2.0 * (a.thigh.mass_fraction + a.shank.mass_fraction + f.mass_fraction);
     if !(0.95..=1.05).contains(&mass_sum) {
-        return Err(ConfigError::Invalid {
-            key: "anthropometry".into(),
-            message: format!(
-                "mass fractions (hat + 2 × (thigh + shank + foot)) sum to {mass_sum:.4}; allowed: [0.95, 1.05]"
+        return Err(relation(
+            &[
+                "anthropometry.hat.mass_fraction",
+                "anthropometry.thigh.mass_fraction",
+                "anthropometry.shank.mass_fraction",
+                "anthropometry.foot.mass_fraction",
+            ],
+            &[
+                a.hat.mass_fraction,
+                a.thigh.mass_fraction,
+                a.shank.mass_fraction,
+                f.mass_fraction,
+            ],
+            format!(
+                "the mass fractions (hat + 2 × (thigh + shank + foot)) sum to {mass_sum:.4}; allowed: [0.95, 1.05]"
             ),
-        });
+        ));
+    }
+    // The parts stacked (ankle, shank, thigh, HAT) cannot be taller than the body.
+    let stacked = f.ankle_height_fraction
+        + a.shank.length_fraction
+        + a.thigh.length_fraction
+        + a.hat.length_fraction;
+    if stacked > 1.0 {
+        return Err(relation(
+            &[
+                "anthropometry.thigh.length_fraction",
+                "anthropometry.shank.length_fraction",
+                "anthropometry.hat.length_fraction",
+                "anthropometry.foot.ankle_height_fraction",
+            ],
+            &[
+                a.thigh.length_fraction,
+                a.shank.length_fraction,
+                a.hat.length_fraction,
+                f.ankle_height_fraction,
+            ],
+            format!(
+                "ankle height + shank + thigh + HAT = {stacked:.4} of the body height; allowed: at most 1 (the head sits on top)"
+            ),
+        ));
     }
 
     range("chair.seat_height_m", s.chair.seat_height_m, 0.1, 1.2)?;
@@ -74,14 +149,7 @@ pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
     range("postures.trunk_max_deg", p.trunk_max_deg, -30.0, 90.0)?;
     range_open_low("postures.trunk_step_deg", p.trunk_step_deg, 0.0, 90.0)?;
     ordered("postures.trunk", p.trunk_min_deg, p.trunk_max_deg)?;
-    let count = grid_count(p.hip_x_min_cm, p.hip_x_max_cm, p.hip_x_step_cm)
-        * grid_count(p.trunk_min_deg, p.trunk_max_deg, p.trunk_step_deg);
-    if count > MAX_POSTURES {
-        return Err(ConfigError::Invalid {
-            key: "postures".into(),
-            message: format!("the grid holds {count} postures; allowed: at most {MAX_POSTURES}"),
-        });
-    }
+    posture_count(p)?;
     for j in Joint::ALL {
         let (lo, hi) = p.window_deg(j);
         let stem = format!("postures.{}", j.angle_name());
@@ -122,11 +190,11 @@ pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
     }
 
     let mu = &s.muscles;
-    range_open_low(
+    range(
         "muscles.specific_tension_n_per_cm2",
         mu.specific_tension_n_per_cm2,
-        0.0,
-        200.0,
+        SPECIFIC_TENSION_RANGE.0,
+        SPECIFIC_TENSION_RANGE.1,
     )?;
     range(
         "muscles.force_length.width",
@@ -163,17 +231,18 @@ pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
     for muscle in Muscle::ALL {
         let mp = mu.muscle(muscle);
         let k = |f: &str| format!("muscles.{}.{f}", muscle.key());
-        range_open_low(&k("pcsa_cm2"), mp.pcsa_cm2, 0.0, 1000.0)?;
+        range(&k("pcsa_cm2"), mp.pcsa_cm2, PCSA_RANGE.0, PCSA_RANGE.1)?;
         range(&k("pcsa_sd_cm2"), mp.pcsa_sd_cm2, 0.0, 1000.0)?;
         if sens.pcsa_range_sd * mp.pcsa_sd_cm2 >= mp.pcsa_cm2 {
-            return Err(ConfigError::Invalid {
-                key: k("pcsa_sd_cm2"),
-                message: format!(
+            return Err(relation(
+                &[&k("pcsa_cm2"), &k("pcsa_sd_cm2"), "sensitivity.pcsa_range_sd"],
+                &[mp.pcsa_cm2, mp.pcsa_sd_cm2, sens.pcsa_range_sd],
+                format!(
                     "sensitivity.pcsa_range_sd × pcsa_sd_cm2 = {:.3} must stay below pcsa_cm2 = {} so that a perturbed PCSA stays positive",
                     sens.pcsa_range_sd * mp.pcsa_sd_cm2,
                     mp.pcsa_cm2
                 ),
-            });
+            ));
         }
         for j in Joint::ALL {
             let key = k(&format!("moment_arm_{}_m", j.key()));
@@ -248,6 +317,13 @@ pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
     }
 
     range("sensitivity.trials", sens.trials as f64, 1.0, 100_000.0)?;
+    if sens.seed > MAX_SEED {
+        return Err(ConfigError::OutOfRange {
+            key: "sensitivity.seed".into(),
+            value: sens.seed as f64,
+            allowed: format!("[0, {MAX_SEED}] (a TOML integer)"),
+        });
+    }
     range(
         "sensitivity.finding2_tolerance_deg",
         sens.finding2_tolerance_deg,
@@ -306,46 +382,140 @@ pub fn validate(s: &Scenario) -> Result<(), ConfigError> {
     Ok(())
 }
 
-/// Number of grid values min, min + step, … ≤ max (with a relative slack for rounding).
-pub fn grid_count(min: f64, max: f64, step: f64) -> usize {
-    ((max - min) / step + 1e-9).floor() as usize + 1
+/// Largest seed: the scenario is TOML, whose integers are 64-bit signed.
+pub const MAX_SEED: u64 = i64::MAX as u64;
+
+/// Number of grid values min, min + step, … ≤ max (with a relative slack of 1e-9 step for
+/// rounding), or `None` when there is no such finite count: a step that is not positive and
+/// finite, a minimum above the maximum, a span that overflows, or more than 2⁵³ values.
+///
+/// ```
+/// use sitstand::config::grid_count;
+///
+/// assert_eq!(grid_count(0.0, 40.0, 1.0), Some(41));
+/// assert_eq!(grid_count(10.0, 10.0, 1.0), Some(1));
+/// assert_eq!(grid_count(0.0, 40.0, 1e-30), None); // not a wrapped 0
+/// assert_eq!(grid_count(-1e308, 1e308, 1e308), None); // the span overflows
+/// ```
+pub fn grid_count(min: f64, max: f64, step: f64) -> Option<usize> {
+    if !(min.is_finite() && max.is_finite() && step.is_finite() && step > 0.0 && min <= max) {
+        return None;
+    }
+    let intervals = ((max - min) / step + 1e-9).floor();
+    // 2^53: beyond it consecutive grid values are no longer distinct doubles.
+    if !(intervals.is_finite() && (0.0..9.007_199_254_740_992e15).contains(&intervals)) {
+        return None;
+    }
+    usize::try_from(intervals as u64).ok()?.checked_add(1)
 }
 
-fn finite(key: &str, v: f64) -> Result<(), ConfigError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(ConfigError::NonFinite {
+/// The number of postures of a grid (hip positions × trunk leans), or the error naming the key
+/// that makes it too large.
+pub fn posture_count(p: &PostureConfig) -> Result<usize, ConfigError> {
+    let too_many = |key: &str, value: f64, what: String| ConfigError::Invalid {
+        key: key.to_string(),
+        message: format!(
+            "{}: {what}; allowed: at most {MAX_POSTURES} postures",
+            crate::csv_format::readable(value)
+        ),
+    };
+    let hip = grid_count(p.hip_x_min_cm, p.hip_x_max_cm, p.hip_x_step_cm)
+        .filter(|&n| n <= MAX_POSTURES)
+        .ok_or_else(|| {
+            too_many(
+                "postures.hip_x_step_cm",
+                p.hip_x_step_cm,
+                format!(
+                    "[{}, {}] cm in these steps gives more than {MAX_POSTURES} hip positions",
+                    p.hip_x_min_cm, p.hip_x_max_cm
+                ),
+            )
+        })?;
+    let trunk = grid_count(p.trunk_min_deg, p.trunk_max_deg, p.trunk_step_deg)
+        .filter(|&n| n <= MAX_POSTURES)
+        .ok_or_else(|| {
+            too_many(
+                "postures.trunk_step_deg",
+                p.trunk_step_deg,
+                format!(
+                    "[{}, {}]° in these steps gives more than {MAX_POSTURES} trunk leans",
+                    p.trunk_min_deg, p.trunk_max_deg
+                ),
+            )
+        })?;
+    match hip.checked_mul(trunk).filter(|&n| n <= MAX_POSTURES) {
+        Some(n) => Ok(n),
+        None => {
+            // Blame the step that differs from the default (both, when both do).
+            let hip_changed = changed("postures.hip_x_step_cm", p.hip_x_step_cm);
+            let key = if hip_changed || !changed("postures.trunk_step_deg", p.trunk_step_deg) {
+                ("postures.hip_x_step_cm", p.hip_x_step_cm)
+            } else {
+                ("postures.trunk_step_deg", p.trunk_step_deg)
+            };
+            Err(too_many(
+                key.0,
+                key.1,
+                format!(
+                    "{hip} hip positions × {trunk} trunk leans (postures.hip_x_step_cm = {}, postures.trunk_step_deg = {})",
+                    p.hip_x_step_cm, p.trunk_step_deg
+                ),
+            ))
+        }
+    }
+}
+
+/// Whether the value at `key` differs from the embedded default's.
+fn changed(key: &str, value: f64) -> bool {
+    default_number(key) != Some(value)
+}
+
+/// An error about values impossible together, blamed on the first of `keys` whose value differs
+/// from the embedded default (the first key when none does), the others listed beside it.
+fn relation(keys: &[&str], values: &[f64], message: String) -> ConfigError {
+    let blamed = (0..keys.len())
+        .find(|&i| changed(keys[i], values[i]))
+        .unwrap_or(0);
+    ConfigError::Relation {
+        key: keys[blamed].to_string(),
+        value: values[blamed],
+        with: keys
+            .iter()
+            .zip(values)
+            .enumerate()
+            .filter(|&(i, _)| i != blamed)
+            .map(|(_, (k, v))| (k.to_string(), *v))
+            .collect(),
+        message,
+    }
+}
+
+fn check(key: &str, v: f64, inside: bool, allowed: String) -> Result<(), ConfigError> {
+    if !v.is_finite() {
+        return Err(ConfigError::NonFinite {
             key: key.to_string(),
             value: v,
-        })
+            allowed,
+        });
     }
+    if !inside {
+        return Err(ConfigError::OutOfRange {
+            key: key.to_string(),
+            value: v,
+            allowed,
+        });
+    }
+    Ok(())
 }
 
 /// `lo ≤ v ≤ hi`.
 fn range(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
-    finite(key, v)?;
-    if v < lo || v > hi {
-        return Err(ConfigError::OutOfRange {
-            key: key.to_string(),
-            value: v,
-            allowed: format!("[{lo}, {hi}]"),
-        });
-    }
-    Ok(())
+    check(key, v, v >= lo && v <= hi, format!("[{lo}, {hi}]"))
 }
 
 /// `lo < v ≤ hi`.
 fn range_open_low(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
-    finite(key, v)?;
-    if v <= lo || v > hi {
-        return Err(ConfigError::OutOfRange {
-            key: key.to_string(),
-            value: v,
-            allowed: format!("({lo}, {hi}]"),
-        });
-    }
-    Ok(())
+    check(key, v, v > lo && v <= hi, format!("({lo}, {hi}]"))
 }
 
 /// `<stem>_min… ≤ <stem>_max…`.

@@ -82,6 +82,79 @@ pub enum MotionError {
     },
     #[error("line {line}: {source} (configuration keys analyze.lowpass_cutoff_hz, analyze.filter_order)")]
     Filter { line: usize, source: FilterError },
+    #[error("line {line}, column {column} ({label}): {angle} {value_deg:.1}° is beyond any human joint's range; allowed: [{}, {}]° (are the column, its sign — analyze.{angle}_sign — and the header's inDegrees={in_degrees} right?)", allowed_deg.0, allowed_deg.1)]
+    AngleBeyondRange {
+        line: usize,
+        column: usize,
+        label: String,
+        angle: &'static str,
+        value_deg: f64,
+        allowed_deg: (f64, f64),
+        in_degrees: String,
+    },
+}
+
+/// Joint angles (deg: hip flexion, knee flexion, ankle dorsiflexion) no human joint reaches:
+/// a recording beyond them has a wrong column, sign or unit, and is refused.
+pub const ANGLE_LIMITS_DEG: [(f64, f64); 3] = [(-60.0, 170.0), (-30.0, 170.0), (-80.0, 80.0)];
+/// Typical ranges of motion (deg); a recording beyond them gets a warning.
+pub const TYPICAL_ANGLES_DEG: [(f64, f64); 3] = [(-30.0, 145.0), (-10.0, 160.0), (-50.0, 50.0)];
+
+/// Checks one joint's angles (rad) of a recording against [`ANGLE_LIMITS_DEG`] (an error naming
+/// the row's line and the column) and [`TYPICAL_ANGLES_DEG`] (a warning).
+pub fn check_joint_angles(
+    joint: Joint,
+    angles_rad: &[f64],
+    layout: &Layout,
+    column: usize,
+    label: &str,
+    in_degrees: bool,
+) -> Result<Option<String>, MotionError> {
+    let (lo, hi) = ANGLE_LIMITS_DEG[joint.index()];
+    if let Some(i) = angles_rad.iter().position(|a| {
+        let d = a.to_degrees();
+        !(lo..=hi).contains(&d)
+    }) {
+        return Err(MotionError::AngleBeyondRange {
+            line: layout.row_line(i),
+            column,
+            label: label.to_string(),
+            angle: joint.angle_name(),
+            value_deg: angles_rad[i].to_degrees(),
+            allowed_deg: (lo, hi),
+            in_degrees: if in_degrees { "yes" } else { "no" }.into(),
+        });
+    }
+    let (tlo, thi) = TYPICAL_ANGLES_DEG[joint.index()];
+    let (min, max) = angles_rad
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x.to_degrees()), b.max(x.to_degrees()))
+        });
+    Ok((min < tlo || max > thi).then(|| {
+        format!(
+            "{} ({label}) spans {min:.1}° to {max:.1}°, beyond the typical range of motion [{tlo}, {thi}]°: are the column and its sign right?",
+            joint.angle_name().replace('_', " ")
+        )
+    }))
+}
+
+/// A warning when every angle of a recording that says `inDegrees=yes` stays within ±π, as
+/// radians would (a rise moves the hip through 60° or more).
+pub fn radians_under_degrees(in_degrees: bool, columns: &[(&str, &[f64])]) -> Option<String> {
+    if !in_degrees || columns.is_empty() {
+        return None;
+    }
+    let largest = columns
+        .iter()
+        .map(|(l, v)| (*l, v.iter().fold(0.0f64, |m, x| m.max(x.abs()))))
+        .fold(("", 0.0f64), |a, b| if b.1 > a.1 { b } else { a });
+    (largest.1 <= std::f64::consts::PI).then(|| {
+        format!(
+            "every joint angle stays within ±3.14 (largest: {} = {:.3}) although the header says inDegrees=yes: if the values are radians, the header should say inDegrees=no",
+            largest.0, largest.1
+        )
+    })
 }
 
 /// The joint states of `table` (read from a file with `layout`) under `settings`.
@@ -94,6 +167,7 @@ pub fn measured_motion(
         line: layout.endheader_line,
     })?;
     let mut angles: Vec<Vec<f64>> = Vec::with_capacity(3);
+    let mut early_warnings = Vec::new();
     for j in Joint::ALL {
         let spec = settings.mapping.get(j);
         let col = table
@@ -113,26 +187,26 @@ pub fn measured_motion(
             spec.sign
         };
         let converted: Vec<f64> = col.iter().map(|v| v * scale).collect();
-        if let Some(i) = converted
+        let index = table
+            .labels
             .iter()
-            .position(|a| a.abs() > std::f64::consts::TAU)
+            .position(|l| *l == spec.column)
+            .unwrap_or_default();
+        if let Some(w) =
+            check_joint_angles(j, &converted, layout, index + 2, &spec.column, in_degrees)?
         {
-            let index = table
-                .labels
-                .iter()
-                .position(|l| *l == spec.column)
-                .unwrap_or_default();
-            return Err(MotionError::ImplausibleAngle {
-                line: layout.row_line(i),
-                column: index + 2,
-                label: spec.column.clone(),
-                value: col[i],
-                radians: converted[i],
-                in_degrees: if in_degrees { "yes" } else { "no" }.into(),
-            });
+            early_warnings.push(w);
         }
         angles.push(converted);
     }
+    let raw: Vec<(&str, &[f64])> = Joint::ALL
+        .iter()
+        .filter_map(|&j| {
+            let c = &settings.mapping.get(j).column;
+            table.column(c).map(|v| (c.as_str(), v))
+        })
+        .collect();
+    early_warnings.extend(radians_under_degrees(in_degrees, &raw));
     let n = table.rows();
     if n < MIN_SAMPLES {
         return Err(MotionError::TooShort {
@@ -171,7 +245,7 @@ pub fn measured_motion(
             accelerations: JointAngles([d[0].second[i], d[1].second[i], d[2].second[i]]),
         })
         .collect::<Vec<_>>();
-    let mut warnings = Vec::new();
+    let mut warnings = early_warnings;
     let mut knee: Vec<f64> = states.iter().map(|s| s.angles.knee()).collect();
     knee.sort_by(f64::total_cmp);
     if knee[n / 2] < 0.0 {
@@ -246,8 +320,25 @@ mod tests {
             mapping: ColumnMapping::rajagopal(),
             filter: None,
         };
-        let m = measured_motion(&table(Some(true)), &layout(), &r).unwrap();
-        assert_eq!(m.warnings.len(), 1, "{:?}", m.warnings);
+        // Rajagopal's knee sign on gait10dof18musc data: a knee flexed by −100°, which no knee
+        // reaches; the error points at the sign.
+        let e = measured_motion(&table(Some(true)), &layout(), &r).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                MotionError::AngleBeyondRange {
+                    angle: "knee_flexion",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("analyze.knee_flexion_sign"), "{e}");
+        // Hyperextended by 20° only: a warning that the sign looks wrong.
+        let mut t = table(Some(true));
+        t.columns[1].iter_mut().for_each(|k| *k *= 0.2);
+        let m = measured_motion(&t, &layout(), &r).unwrap();
+        assert_eq!(m.warnings.len(), 2, "{:?}", m.warnings);
     }
 
     #[test]
@@ -255,7 +346,7 @@ mod tests {
         // The data are in degrees but the header says radians.
         let e = measured_motion(&table(Some(false)), &layout(), &unfiltered()).unwrap_err();
         match &e {
-            MotionError::ImplausibleAngle {
+            MotionError::AngleBeyondRange {
                 line,
                 column,
                 label,

@@ -31,6 +31,36 @@
 
 use thiserror::Error;
 
+/// Most data rows a motion or storage file may hold: 33 minutes at 100 Hz, 5.5 minutes at
+/// 1 kHz (docs/reliability.md). A force file sampled faster may hold [`MAX_FORCE_ROWS`].
+pub const MAX_MOTION_ROWS: usize = 200_000;
+/// Most data rows a ground-reaction (force) file may hold: 8 minutes at 2 kHz.
+pub const MAX_FORCE_ROWS: usize = 1_000_000;
+/// Most columns (time included) a file may hold.
+pub const MAX_COLUMNS: usize = 2_000;
+/// Time steps a recording may have, s: sampled between 1 Hz and 1 MHz.
+pub const TIME_STEP_RANGE_S: (f64, f64) = (1e-6, 1.0);
+
+/// How much a file read may hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StoLimits {
+    pub max_rows: usize,
+    pub max_columns: usize,
+}
+
+impl StoLimits {
+    /// A motion (joint angles).
+    pub const MOTION: StoLimits = StoLimits {
+        max_rows: MAX_MOTION_ROWS,
+        max_columns: MAX_COLUMNS,
+    };
+    /// A force file (ground reactions).
+    pub const FORCE: StoLimits = StoLimits {
+        max_rows: MAX_FORCE_ROWS,
+        max_columns: MAX_COLUMNS,
+    };
+}
+
 /// A table of an OpenSim motion or storage file: a time column and named data columns.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct StoTable {
@@ -105,6 +135,12 @@ pub enum StoErrorKind {
     TimeNotIncreasing { previous: f64, value: f64 },
     #[error("blank line inside the data (OpenSim's reader would stop here)")]
     BlankLineInData,
+    #[error("more than {max} data rows; allowed: at most {max}")]
+    TooManyRows { max: usize },
+    #[error("{found} columns; allowed: at most {max}")]
+    TooManyColumns { found: usize, max: usize },
+    #[error("time step {step} s (from time {previous}); allowed: [{}, {}] s (a recording sampled at 1 Hz to 1 MHz)", TIME_STEP_RANGE_S.0, TIME_STEP_RANGE_S.1)]
+    TimeStep { previous: f64, step: f64 },
 }
 
 /// A reading error with its place in the file.
@@ -328,8 +364,15 @@ impl StoTable {
         Self::parse_with_layout(text).map(|(t, _)| t)
     }
 
-    /// Parses a motion or storage file's text, also returning where its parts are.
+    /// Parses a motion or storage file's text, also returning where its parts are, within the
+    /// limits of a motion ([`StoLimits::MOTION`]).
     pub fn parse_with_layout(text: &str) -> Result<(StoTable, Layout), StoError> {
+        Self::parse_limited(text, &StoLimits::MOTION)
+    }
+
+    /// Parses a file's text within `limits` (rows, columns); the time steps must lie in
+    /// [`TIME_STEP_RANGE_S`].
+    pub fn parse_limited(text: &str, limits: &StoLimits) -> Result<(StoTable, Layout), StoError> {
         let lines: Vec<&str> = text
             .split('\n')
             .map(|l| l.strip_suffix('\r').unwrap_or(l))
@@ -437,6 +480,15 @@ impl StoTable {
             .filter(|l| !l.trim().is_empty())
             .ok_or_else(|| err_at(labels_line, StoErrorKind::MissingLabels))?;
         let labels: Vec<&str> = label_text.split_whitespace().collect();
+        if labels.len() > limits.max_columns {
+            return Err(err_at(
+                labels_line,
+                StoErrorKind::TooManyColumns {
+                    found: labels.len(),
+                    max: limits.max_columns,
+                },
+            ));
+        }
         if !labels[0].eq_ignore_ascii_case("time") {
             return Err(err(
                 labels_line,
@@ -474,6 +526,14 @@ impl StoTable {
             last -= 1;
         }
         let label_of = |c: usize| labels[c].to_string();
+        if last + 1 > first_row_line && last + 1 - first_row_line > limits.max_rows {
+            return Err(err_at(
+                first_row_line + limits.max_rows,
+                StoErrorKind::TooManyRows {
+                    max: limits.max_rows,
+                },
+            ));
+        }
         for no in first_row_line..=last {
             let line = lines[no - 1];
             if line.trim().is_empty() {
@@ -511,6 +571,14 @@ impl StoTable {
                                 no,
                                 Some((1, label_of(0))),
                                 StoErrorKind::TimeNotIncreasing { previous, value: v },
+                            ));
+                        }
+                        let step = v - previous;
+                        if !(TIME_STEP_RANGE_S.0..=TIME_STEP_RANGE_S.1).contains(&step) {
+                            return Err(err(
+                                no,
+                                Some((1, label_of(0))),
+                                StoErrorKind::TimeStep { previous, step },
                             ));
                         }
                     }
@@ -626,11 +694,12 @@ mod tests {
     }
 
     proptest::proptest! {
-        /// Any finite values, any magnitudes, read back bit for bit.
+        /// Any finite values, any magnitudes, read back bit for bit (at any time step the reader
+        /// accepts: TIME_STEP_RANGE_S).
         #[test]
         fn any_finite_table_round_trips(
             rows in proptest::collection::vec(
-                (1e-9f64..10.0, proptest::collection::vec(proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO, 3)),
+                (2e-6f64..1.0, proptest::collection::vec(proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO, 3)),
                 0..20,
             ),
             degrees in proptest::option::of(proptest::bool::ANY),

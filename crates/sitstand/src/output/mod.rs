@@ -1,28 +1,51 @@
-//! Output files: assembled in memory, then written beside their destination and renamed into
-//! place. A file is never left half-written: if anything fails while writing, no destination has
-//! been touched; the renames that follow are atomic one by one (a failure among them — rare: the
-//! directory became unwritable — is reported with the files already replaced).
+//! Output files: a command's complete set, assembled in memory ([`OutputSet`]) or streamed
+//! ([`Staging`]), and written as one result folder under one policy (docs/reliability.md):
+//!
+//! - the destination is checked before anything is computed ([`Destination::check`]);
+//! - a folder holds one run, named by its `manifest.json` ([`Manifest`]: the command, the
+//!   scenario's digest, the request, every file with its SHA-256);
+//! - a folder holding another run is replaced only when asked (`overwrite`), as a whole; one
+//!   holding files sitstand did not write is never replaced;
+//! - at any moment — an error, a cancellation, Ctrl-C, a kill — the destination holds the old
+//!   complete set or the new complete set, and no temporary file is left
+//!   ([`Staging::commit`]).
 
+mod destination;
+mod live;
+mod run;
+mod staging;
 mod tables;
 
+pub use destination::{Destination, Existing, OutputError};
+pub use live::{exit_if_idle, Live};
+pub use run::{Manifest, ManifestFile, RunId, MANIFEST};
+pub use staging::Staging;
 pub use tables::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 
-use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-/// A set of files to write under one directory.
+use crate::control::Control;
+
+/// A set of files to write as one result folder.
 ///
 /// ```
-/// use sitstand::api::OutputSet;
+/// use sitstand::api::{OutputSet, RunId, Scenario};
 ///
 /// let mut files = OutputSet::new();
 /// files.add("notes/a.txt", b"hello\n".to_vec());
 /// files.add_json("b.json", &serde_json::json!({"x": 1}));
 /// let dir = std::env::temp_dir().join(format!("sitstand-doc-output-{}", std::process::id()));
-/// files.commit(&dir)?;
-/// assert_eq!(std::fs::read_to_string(dir.join("b.json"))?, "{\n  \"x\": 1\n}\n");
-/// # std::fs::remove_dir_all(&dir)?;
-/// # Ok::<(), std::io::Error>(())
+/// let run = RunId::new("example", &Scenario::paper_default(), &());
+/// files.write(&dir, &run, false)?;
+/// assert_eq!(std::fs::read_to_string(dir.join("b.json")).unwrap(), "{\n  \"x\": 1\n}\n");
+/// assert!(dir.join("manifest.json").exists());
+/// // The same run again replaces the folder; another run is refused unless overwriting.
+/// files.write(&dir, &run, false)?;
+/// let other = RunId::new("example", &Scenario::paper_default(), &"other");
+/// assert!(files.write(&dir, &other, false).unwrap_err().needs_overwrite());
+/// files.write(&dir, &other, true)?;
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// # Ok::<(), sitstand::api::OutputError>(())
 /// ```
 #[derive(Debug, Default, Clone)]
 pub struct OutputSet {
@@ -59,62 +82,51 @@ impl OutputSet {
             .map(|(_, b)| b.as_slice())
     }
 
-    /// Writes every file under `dir` (created if missing): first all to hidden temporary files,
-    /// then renamed into place. If writing fails, the temporaries are removed and no destination
-    /// file has been touched.
-    pub fn commit(&self, dir: &Path) -> io::Result<()> {
-        std::fs::create_dir_all(dir)?;
-        let tag = format!(".sitstand-partial-{}", std::process::id());
-        let mut staged: Vec<(PathBuf, PathBuf)> = Vec::with_capacity(self.files.len());
-        let result = (|| -> io::Result<()> {
-            for (rel, bytes) in &self.files {
-                let dest = dir.join(rel);
-                if let Some(parent) = dest.parent() {
-                    std::fs::create_dir_all(parent)?;
-                }
-                let name = dest
-                    .file_name()
-                    .map(|n| n.to_string_lossy().into_owned())
-                    .unwrap_or_default();
-                let tmp = dest.with_file_name(format!(".{name}{tag}"));
-                let mut f = std::fs::File::create(&tmp)?;
-                staged.push((tmp, dest));
-                f.write_all(bytes)?;
-                f.sync_all()?;
-            }
-            Ok(())
-        })();
-        if let Err(e) = result {
-            for (tmp, _) in &staged {
-                let _ = std::fs::remove_file(tmp);
-            }
-            return Err(e);
-        }
-        for (done, (tmp, dest)) in staged.iter().enumerate() {
-            if let Err(e) = std::fs::rename(tmp, dest) {
-                for (tmp, _) in &staged[done..] {
-                    let _ = std::fs::remove_file(tmp);
-                }
-                let replaced: Vec<String> = staged[..done]
-                    .iter()
-                    .map(|(_, d)| d.display().to_string())
-                    .collect();
-                return Err(io::Error::new(
-                    e.kind(),
-                    format!(
-                        "{e} while renaming into '{}' (already replaced: {})",
-                        dest.display(),
-                        if replaced.is_empty() {
-                            "none".into()
-                        } else {
-                            replaced.join(", ")
-                        }
-                    ),
-                ));
-            }
-        }
-        Ok(())
+    /// The manifest `run` gives these files.
+    pub fn manifest(&self, run: &RunId) -> Manifest {
+        Manifest::new(
+            run,
+            self.files
+                .iter()
+                .map(|(p, b)| ManifestFile::of(&slashed(p), b))
+                .collect(),
+        )
     }
+
+    /// The set as committed for `run`: these files and `manifest.json`.
+    pub fn with_manifest(&self, run: &RunId) -> OutputSet {
+        let mut all = self.clone();
+        all.add(MANIFEST, self.manifest(run).to_bytes());
+        all
+    }
+
+    /// Writes the set as `dest`'s result folder (see [`Staging::commit`]): the destination then
+    /// holds these files and their manifest, or — after an error or a cancellation through
+    /// `control` — what it held before.
+    pub fn commit(&self, dest: &Destination, control: &Control) -> Result<Manifest, OutputError> {
+        let staging = Staging::begin(dest)?;
+        for (rel, bytes) in &self.files {
+            if control.is_cancelled() {
+                return Err(OutputError::Cancelled);
+            }
+            staging.add(rel, bytes)?;
+        }
+        staging.commit(control)
+    }
+
+    /// [`Destination::check`] then [`OutputSet::commit`], for a caller that has computed the
+    /// set already (e.g. the Python package's `.write(dir)`).
+    pub fn write(&self, dir: &Path, run: &RunId, overwrite: bool) -> Result<Manifest, OutputError> {
+        let dest = Destination::check(dir, run, overwrite)?;
+        self.commit(&dest, &Control::default())
+    }
+}
+
+fn slashed(p: &Path) -> String {
+    p.components()
+        .map(|c| c.as_os_str().to_string_lossy())
+        .collect::<Vec<_>>()
+        .join("/")
 }
 
 pub use crate::csv_format::{csv_bytes, num};

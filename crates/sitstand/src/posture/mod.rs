@@ -72,9 +72,20 @@ pub fn seat_off_angles(
 /// (the balance filter needs the movement: [`crate::trajectory::apply_balance_filter`]).
 pub fn generate(scenario: &Scenario, body: &BodyModel) -> Vec<SeatOffPosture> {
     let p = &scenario.postures;
-    let n_hip = grid_count(p.hip_x_min_cm, p.hip_x_max_cm, p.hip_x_step_cm);
-    let n_trunk = grid_count(p.trunk_min_deg, p.trunk_max_deg, p.trunk_step_deg);
-    let mut out = Vec::with_capacity(n_hip * n_trunk);
+    // A validated grid has both counts (config::posture_count); an unvalidated one whose count
+    // does not exist generates nothing rather than a wrapped or gigantic count.
+    let n_hip = grid_count(p.hip_x_min_cm, p.hip_x_max_cm, p.hip_x_step_cm).unwrap_or(0);
+    let n_trunk = grid_count(p.trunk_min_deg, p.trunk_max_deg, p.trunk_step_deg).unwrap_or(0);
+    let capacity = n_hip
+        .checked_mul(n_trunk)
+        .filter(|&n| n <= crate::config::MAX_POSTURES)
+        .unwrap_or(0);
+    let (n_hip, n_trunk) = if capacity == 0 {
+        (0, 0)
+    } else {
+        (n_hip, n_trunk)
+    };
+    let mut out = Vec::with_capacity(capacity);
     for i in 0..n_hip {
         let hip_x_cm = p.hip_x_min_cm + i as f64 * p.hip_x_step_cm;
         for j in 0..n_trunk {

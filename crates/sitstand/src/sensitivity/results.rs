@@ -190,6 +190,19 @@ impl SensitivityResults {
     pub fn movements_csv(&self) -> Vec<u8> {
         movements_csv(&self.movements)
     }
+
+    /// The run's files, name → bytes: `sensitivity.json` (pretty JSON with a final newline),
+    /// `trials.csv`, `movements_uncertainty.csv`.
+    pub fn files(&self) -> Vec<(String, Vec<u8>)> {
+        let mut summary =
+            serde_json::to_vec_pretty(&self.summary).expect("the sensitivity summary serialises");
+        summary.push(b'\n');
+        vec![
+            (SENSITIVITY_JSON.to_string(), summary),
+            (TRIALS_CSV.to_string(), self.trials_csv()),
+            (UNCERTAINTY_CSV.to_string(), self.movements_csv()),
+        ]
+    }
 }
 
 /// `sensitivity.json`.
@@ -403,6 +416,7 @@ pub struct SensitivityFileError(pub String);
 /// let saved = SavedSensitivity {
 ///     summary: None,
 ///     movements: SavedSensitivity::parse_movements_csv(csv)?,
+///     files: Vec::new(),
 /// };
 /// let row = saved.row(Objective::ActivationSquared, 14.0, 11.0).unwrap();
 /// assert_eq!(row.interval(), Some((13.5, 18.4)));
@@ -412,6 +426,11 @@ pub struct SensitivityFileError(pub String);
 pub struct SavedSensitivity {
     pub summary: Option<SensitivitySummary>,
     pub movements: Vec<UncertaintyRow>,
+    /// The run's files as they were read (name → bytes: `sensitivity.json`, `trials.csv`,
+    /// `movements_uncertainty.csv`, those present), so that a study's result folder that shows
+    /// the run's intervals also holds the run itself (docs/reliability.md, "one run per folder").
+    #[serde(skip)]
+    pub files: Vec<(String, Vec<u8>)>,
 }
 
 impl From<&SensitivityResults> for SavedSensitivity {
@@ -419,6 +438,7 @@ impl From<&SensitivityResults> for SavedSensitivity {
         SavedSensitivity {
             summary: Some(r.summary.clone()),
             movements: r.movements.clone(),
+            files: r.files(),
         }
     }
 }
@@ -476,28 +496,38 @@ impl SavedSensitivity {
             .map_err(|e| SensitivityFileError(format!("{SENSITIVITY_JSON}: {e}")))
     }
 
-    /// Reads whatever of the two files exists in `dir`; neither present is not an error.
+    /// Reads whatever of the run's files exists in `dir` (through the bounded reader,
+    /// [`crate::input::read_text`]); none present is not an error.
     pub fn read(dir: &Path) -> Result<SavedSensitivity, SensitivityFileError> {
-        let read = |name: &str| -> Result<Option<String>, SensitivityFileError> {
+        let mut files = Vec::new();
+        let mut read = |name: &str| -> Result<Option<String>, SensitivityFileError> {
             let path = dir.join(name);
-            match std::fs::read_to_string(&path) {
-                Ok(s) => Ok(Some(s)),
-                Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-                Err(e) => Err(SensitivityFileError(format!(
-                    "cannot read '{}': {e}",
-                    path.display()
-                ))),
+            match crate::input::read_text(&path, &crate::input::RESULT) {
+                Ok(s) => {
+                    files.push((name.to_string(), s.clone().into_bytes()));
+                    Ok(Some(s))
+                }
+                Err(e) if e.is_not_found() => Ok(None),
+                Err(e) => Err(SensitivityFileError(e.to_string())),
             }
         };
-        let movements = match read(UNCERTAINTY_CSV)? {
+        let summary = read(SENSITIVITY_JSON)?;
+        // trials.csv is not parsed, only carried with the run.
+        read(TRIALS_CSV)?;
+        let movements = read(UNCERTAINTY_CSV)?;
+        let movements = match movements {
             Some(text) => Self::parse_movements_csv(&text)?,
             None => Vec::new(),
         };
-        let summary = match read(SENSITIVITY_JSON)? {
+        let summary = match summary {
             Some(text) => Some(Self::parse_summary_json(&text)?),
             None => None,
         };
-        Ok(SavedSensitivity { summary, movements })
+        Ok(SavedSensitivity {
+            summary,
+            movements,
+            files,
+        })
     }
 }
 
@@ -518,6 +548,7 @@ mod tests {
         let s = SavedSensitivity {
             movements: rows,
             summary: None,
+            files: Vec::new(),
         };
         assert_eq!(s.band(Objective::ActivationSquared).len(), 1);
         assert_eq!(s.band(Objective::StressSquared)[0].1, 12.0);

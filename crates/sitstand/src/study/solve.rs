@@ -100,8 +100,41 @@ pub struct Shortfall {
     pub frame: u32,
     pub time_s: f64,
     pub joint: Joint,
-    /// Required minus achievable moment (N·m, signed, sitstand's moment convention).
+    /// Required minus achievable moment (N·m, signed, sitstand's moment convention: positive
+    /// when an extension — plantarflexion — moment falls short, negative when a flexion —
+    /// dorsiflexion — moment does).
     pub shortfall_nm: f64,
+}
+
+impl Shortfall {
+    /// The direction of the moment that falls short: `hip_extension` for a positive shortfall,
+    /// `hip_flexion` for a negative one (knee likewise, ankle plantarflexion / dorsiflexion).
+    pub fn direction(&self) -> &'static str {
+        if self.shortfall_nm >= 0.0 {
+            self.joint.moment_name()
+        } else {
+            self.joint.angle_name()
+        }
+    }
+
+    /// In words, the amount as a magnitude with its direction: "the hip flexion moment falls
+    /// short by 103.6 N·m".
+    ///
+    /// ```
+    /// use sitstand::api::{self, MovementRequest, Scenario};
+    ///
+    /// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(18.0, 67.0))?;
+    /// let w = m.first().outcome.worst_shortfall.unwrap();
+    /// assert!(w.describe().starts_with("the hip extension moment falls short by "));
+    /// # Ok::<(), api::Error>(())
+    /// ```
+    pub fn describe(&self) -> String {
+        format!(
+            "the {} moment falls short by {:.1} N·m",
+            self.direction().replace('_', " "),
+            self.shortfall_nm.abs()
+        )
+    }
 }
 
 /// What a movement gives under one objective and one parameter set.

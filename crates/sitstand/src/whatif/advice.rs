@@ -67,8 +67,11 @@ pub struct AdviceRequest {
     pub objective: Objective,
     /// Random parameter sets for the interval of the peak force (`None`: no interval).
     pub trials: Option<u32>,
-    pub fine_step_cm: f64,
-    pub fine_step_deg: f64,
+    /// Steps of the fine search: hip position (cm) and trunk lean (degrees). `None`:
+    /// [`DEFAULT_FINE_STEP`], or the scenario grid's step when that is finer
+    /// ([`AdviceRequest::fine_steps`]).
+    pub fine_step_cm: Option<f64>,
+    pub fine_step_deg: Option<f64>,
     /// Evaluate the whole fine lattice instead of refining around the best coarse candidates.
     pub exhaustive: bool,
     pub hip_offset: HipOffsetRule,
@@ -84,15 +87,41 @@ impl Default for AdviceRequest {
             strength: Vec::new(),
             objective: Objective::ActivationSquared,
             trials: None,
-            fine_step_cm: 0.25,
-            fine_step_deg: 0.25,
+            fine_step_cm: None,
+            fine_step_deg: None,
             exhaustive: false,
             hip_offset: HipOffsetRule::ScaleWithHeight,
         }
     }
 }
 
+/// The fine search's step when none is given (cm and degrees), or the grid's when finer.
+pub const DEFAULT_FINE_STEP: f64 = 0.25;
+/// The finest fine step, as a fraction of the grid's step (the refinement evaluates up to
+/// (2 / fraction + 1)² postures around each of its seeds per round).
+pub const FINEST_STEP_FRACTION: f64 = 0.1;
+
 impl AdviceRequest {
+    /// The fine search's steps for a grid (cm, degrees): the given ones, or by default
+    /// [`DEFAULT_FINE_STEP`] or the grid's own step when that is finer.
+    ///
+    /// ```
+    /// use sitstand::api::{AdviceRequest, Scenario};
+    ///
+    /// let mut s = Scenario::paper_default();
+    /// assert_eq!(AdviceRequest::default().fine_steps(&s.postures), (0.25, 0.25));
+    /// s.postures.hip_x_step_cm = 0.1;
+    /// assert_eq!(AdviceRequest::default().fine_steps(&s.postures), (0.1, 0.25));
+    /// ```
+    pub fn fine_steps(&self, grid: &crate::config::PostureConfig) -> (f64, f64) {
+        (
+            self.fine_step_cm
+                .unwrap_or(DEFAULT_FINE_STEP.min(grid.hip_x_step_cm)),
+            self.fine_step_deg
+                .unwrap_or(DEFAULT_FINE_STEP.min(grid.trunk_step_deg)),
+        )
+    }
+
     /// The configuration changes the request makes, as dotted keys.
     pub fn assignments(&self) -> Vec<(String, f64)> {
         let mut a = Vec::new();

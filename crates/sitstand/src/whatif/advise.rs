@@ -151,11 +151,16 @@ pub fn advise_controlled(
     let ev = &ctx.evaluator;
 
     let coarse_lattice = Lattice::of(&scenario.postures);
+    let (fine_step_cm, fine_step_deg) = request.fine_steps(&scenario.postures);
+    // The front door checks the steps (api::advise); a lattice beyond the posture limit would be
+    // refused there, so none is searched here.
     let fine_lattice = Lattice::spanning(
         &scenario.postures,
-        request.fine_step_cm,
-        request.fine_step_deg,
-    );
+        fine_step_cm,
+        fine_step_deg,
+        crate::config::MAX_POSTURES,
+    )
+    .unwrap_or(coarse_lattice);
     let coarse = ev.evaluate_lattice(&coarse_lattice, &params, Rejecting::Every);
     let coarse_best = best(&coarse).copied();
     control.check()?;
@@ -204,8 +209,8 @@ pub fn advise_controlled(
         coarse_postures: coarse.len(),
         coarse_adopted: coarse.iter().filter(|c| c.rejections.is_empty()).count(),
         coarse_qualifying: coarse.iter().filter(|c| c.qualifies()).count(),
-        fine_hip_x_step_cm: request.fine_step_cm,
-        fine_trunk_step_deg: request.fine_step_deg,
+        fine_hip_x_step_cm: fine_lattice.hip_x_step_cm,
+        fine_trunk_step_deg: fine_lattice.trunk_step_deg,
         exhaustive: request.exhaustive,
         fine_postures_evaluated: fine_evaluated,
         refinement_rounds: rounds,

@@ -99,27 +99,44 @@ pub struct Lattice {
 
 impl Lattice {
     /// The scenario's posture grid (the paper's 41 × 71 by default), the same values as
-    /// [`crate::posture::generate`].
+    /// [`crate::posture::generate`]. A grid without a count (only an unvalidated scenario's)
+    /// gives an empty lattice.
     pub fn of(p: &PostureConfig) -> Lattice {
-        Lattice::spanning(p, p.hip_x_step_cm, p.trunk_step_deg)
+        Lattice::spanning(p, p.hip_x_step_cm, p.trunk_step_deg, usize::MAX).unwrap_or(Lattice {
+            hip_x_min_cm: p.hip_x_min_cm,
+            hip_x_step_cm: p.hip_x_step_cm,
+            hip_x_count: 0,
+            trunk_min_deg: p.trunk_min_deg,
+            trunk_step_deg: p.trunk_step_deg,
+            trunk_count: 0,
+        })
     }
 
-    /// The scenario's posture range at other steps.
-    pub fn spanning(p: &PostureConfig, hip_x_step_cm: f64, trunk_step_deg: f64) -> Lattice {
-        Lattice {
+    /// The scenario's posture range at other steps, or `None` when it holds more than
+    /// `max_points` points (or has no finite count: see [`crate::config::grid_count`]).
+    pub fn spanning(
+        p: &PostureConfig,
+        hip_x_step_cm: f64,
+        trunk_step_deg: f64,
+        max_points: usize,
+    ) -> Option<Lattice> {
+        let hip_x_count = crate::config::grid_count(p.hip_x_min_cm, p.hip_x_max_cm, hip_x_step_cm)?;
+        let trunk_count =
+            crate::config::grid_count(p.trunk_min_deg, p.trunk_max_deg, trunk_step_deg)?;
+        hip_x_count
+            .checked_mul(trunk_count)
+            .filter(|&n| n <= max_points)?;
+        Some(Lattice {
             hip_x_min_cm: p.hip_x_min_cm,
             hip_x_step_cm,
-            hip_x_count: crate::config::grid_count(p.hip_x_min_cm, p.hip_x_max_cm, hip_x_step_cm),
+            hip_x_count,
             trunk_min_deg: p.trunk_min_deg,
             trunk_step_deg,
-            trunk_count: crate::config::grid_count(
-                p.trunk_min_deg,
-                p.trunk_max_deg,
-                trunk_step_deg,
-            ),
-        }
+            trunk_count,
+        })
     }
 
+    /// Number of points (the product fits: see [`Lattice::spanning`]).
     pub fn len(&self) -> usize {
         self.hip_x_count * self.trunk_count
     }
@@ -354,7 +371,7 @@ mod tests {
         assert_eq!(l.len(), 2911);
         assert_eq!(l.point(71), (1.0, 0.0));
         assert_eq!(l.point(70), (0.0, 70.0));
-        let fine = Lattice::spanning(&s.postures, 0.25, 0.25);
+        let fine = Lattice::spanning(&s.postures, 0.25, 0.25, usize::MAX).unwrap();
         assert_eq!((fine.hip_x_count, fine.trunk_count), (161, 281));
         assert_eq!(fine.index_of(14.0, 11.0), (56, 44));
         assert_eq!(fine.at(56, 44), (14.0, 11.0));

@@ -23,6 +23,7 @@ use thiserror::Error;
 use super::keys::{self, HipOffsetRule};
 use crate::config::{grid_count, ConfigError, Objective, Scenario};
 use crate::control::Control;
+use crate::csv_format::readable;
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
 use crate::sensitivity::run::TrialMetrics;
@@ -148,20 +149,37 @@ impl SweepParameter {
         if step <= 0.0 {
             return Err(SweepError::Range {
                 key,
-                message: format!("STEP = {step} must be positive"),
+                message: format!("STEP = {} must be positive", readable(step)),
             });
         }
         if from > to {
             return Err(SweepError::Range {
                 key,
-                message: format!("FROM = {from} exceeds TO = {to}"),
+                message: format!("FROM = {} exceeds TO = {}", readable(from), readable(to)),
             });
         }
-        let n = grid_count(from, to, step);
-        if n > MAX_POINTS {
-            return Err(SweepError::TooManyPoints { points: n });
+        let Some(n) = grid_count(from, to, step).filter(|&n| n <= MAX_POINTS) else {
+            return Err(SweepError::Range {
+                key,
+                message: format!(
+                    "{} to {} in steps of {} gives more than {MAX_POINTS} values; allowed: at most {MAX_POINTS} points",
+                    readable(from),
+                    readable(to),
+                    readable(step)
+                ),
+            });
+        };
+        let values: Vec<f64> = (0..n).map(|i| snap(from + i as f64 * step)).collect();
+        if values.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(SweepError::Range {
+                key,
+                message: format!(
+                    "STEP = {} is below the precision of the values (13 significant digits of {}); allowed: a step that changes the value",
+                    readable(step),
+                    readable(from)
+                ),
+            });
         }
-        let values = (0..n).map(|i| snap(from + i as f64 * step)).collect();
         Ok(SweepParameter {
             key,
             from,
@@ -212,7 +230,10 @@ impl SweepPlan {
                 key: parameters[0].key.clone(),
             });
         }
-        let total: usize = parameters.iter().map(|p| p.values.len()).product();
+        let total = parameters
+            .iter()
+            .try_fold(1usize, |n, p| n.checked_mul(p.values.len()))
+            .unwrap_or(usize::MAX);
         if total > MAX_POINTS {
             return Err(SweepError::TooManyPoints { points: total });
         }

@@ -41,12 +41,13 @@ pub const EMBEDDED_DEFAULT_JSON: &str =
 /// Error loading or validating a muscle table.
 #[derive(Debug, thiserror::Error)]
 pub enum MuscleTableError {
-    /// The file could not be read.
-    #[error("muscle table '{path}': cannot read the file: {source}")]
+    /// The file could not be read: missing, not a regular file, too large or not text
+    /// ([`crate::input::read_text`]).
+    #[error("{source}")]
     Io {
         path: String,
         #[source]
-        source: std::io::Error,
+        source: crate::input::InputError,
     },
     /// The text is not JSON (this includes numbers out of range such as `1e999`, and `NaN`).
     #[error("muscle table '{source_name}': not valid JSON: {message}")]
@@ -91,10 +92,13 @@ impl MuscleTable {
     pub fn from_file(path: impl AsRef<Path>) -> Result<MuscleTable, MuscleTableError> {
         let path = path.as_ref();
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| MuscleTableError::Io {
-            path: name.clone(),
-            source,
-        })?;
+        let text =
+            crate::input::read_text(path, &crate::input::MUSCLE_TABLE).map_err(|source| {
+                MuscleTableError::Io {
+                    path: name.clone(),
+                    source,
+                }
+            })?;
         MuscleTable::from_json_str(&name, &text)
     }
 
