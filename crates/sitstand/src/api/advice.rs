@@ -52,6 +52,33 @@ fn fine_step(argument: &'static str, v: f64, coarse: f64, grid_key: &str) -> Res
     }
 }
 
+/// A configuration error caused by a request value, named by its request field (`mass_kg`:
+/// the CLI's `--mass-kg`), its message kept.
+fn request_error(request: &AdviceRequest, e: crate::config::ConfigError) -> Error {
+    use crate::config::ConfigError;
+    let key = match &e {
+        ConfigError::OutOfRange { key, .. }
+        | ConfigError::NonFinite { key, .. }
+        | ConfigError::Relation { key, .. }
+        | ConfigError::Invalid { key, .. } => key.as_str(),
+        _ => return e.into(),
+    };
+    let argument = match key {
+        "body.height_m" if request.height_m.is_some() => "height_m",
+        "body.mass_kg" if request.mass_kg.is_some() => "mass_kg",
+        "chair.seat_height_m" if request.seat_height_m.is_some() => "seat_height_m",
+        "postures.max_hip_flexion_deg" if request.max_hip_flexion_deg.is_some() => {
+            "max_hip_flexion_deg"
+        }
+        k if k.ends_with(".strength_scale") && !request.strength.is_empty() => "strength",
+        _ => return e.into(),
+    };
+    Error::Argument {
+        argument,
+        message: e.to_string(),
+    }
+}
+
 /// Searches the movement space of the paper (seat-off hip position × trunk lean, cosine joint
 /// trajectories) for the movement of least peak hip contact force that one person can perform:
 /// reachable, within the seat-off joint windows and their hip-flexion limit, balanced, and within
@@ -105,7 +132,9 @@ pub fn advise(
             "postures.trunk_step_deg",
         )?;
     }
-    let scenario = request.scenario(base)?;
+    let scenario = request
+        .scenario(base)
+        .map_err(|e| request_error(request, e))?;
     let (step_cm, step_deg) = request.fine_steps(&scenario.postures);
     if request.exhaustive
         && Lattice::spanning(&scenario.postures, step_cm, step_deg, MAX_POSTURES).is_none()

@@ -31,6 +31,8 @@
 
 use thiserror::Error;
 
+use crate::csv_format::readable;
+
 /// Most data rows a motion or storage file may hold: 33 minutes at 100 Hz, 5.5 minutes at
 /// 1 kHz (docs/reliability.md). A force file sampled faster may hold [`MAX_FORCE_ROWS`].
 pub const MAX_MOTION_ROWS: usize = 200_000;
@@ -131,7 +133,7 @@ pub enum StoErrorKind {
     NotANumber(String),
     #[error("value '{0}' is not finite (NaN or infinite values are not allowed)")]
     NotFinite(String),
-    #[error("time {value} does not increase (previous row: {previous})")]
+    #[error("time {} does not increase (previous row: {})", readable(*value), readable(*previous))]
     TimeNotIncreasing { previous: f64, value: f64 },
     #[error("blank line inside the data (OpenSim's reader would stop here)")]
     BlankLineInData,
@@ -139,7 +141,7 @@ pub enum StoErrorKind {
     TooManyRows { max: usize },
     #[error("{found} columns; allowed: at most {max}")]
     TooManyColumns { found: usize, max: usize },
-    #[error("time step {step} s (from time {previous}); allowed: [{}, {}] s (a recording sampled at 1 Hz to 1 MHz)", TIME_STEP_RANGE_S.0, TIME_STEP_RANGE_S.1)]
+    #[error("time step {} s (from time {}); allowed: [{}, {}] s (a recording sampled at 1 Hz to 1 MHz)", readable(*step), readable(*previous), readable(TIME_STEP_RANGE_S.0), TIME_STEP_RANGE_S.1)]
     TimeStep { previous: f64, step: f64 },
 }
 

@@ -102,14 +102,17 @@ impl OutputSet {
 
     /// Writes the set as `dest`'s result folder (see [`Staging::commit`]): the destination then
     /// holds these files and their manifest, or — after an error or a cancellation through
-    /// `control` — what it held before.
+    /// `control`, checked before each file and before the folder is put in place — what it held
+    /// before. Progress counts the files staged.
     pub fn commit(&self, dest: &Destination, control: &Control) -> Result<Manifest, OutputError> {
         let staging = Staging::begin(dest)?;
-        for (rel, bytes) in &self.files {
+        let total = self.files.len() as u64;
+        for (i, (rel, bytes)) in self.files.iter().enumerate() {
             if control.is_cancelled() {
                 return Err(OutputError::Cancelled);
             }
             staging.add(rel, bytes)?;
+            control.report(i as u64 + 1, total);
         }
         staging.commit(control)
     }

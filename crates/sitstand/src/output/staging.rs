@@ -51,6 +51,10 @@ fn running(pid: u32) -> bool {
     if pid == std::process::id() {
         return true;
     }
+    // 0 and negative values address process groups, not a process.
+    if pid == 0 || pid > i32::MAX as u32 {
+        return false;
+    }
     // SAFETY: kill with signal 0 only checks whether the process exists.
     let r = unsafe { libc::kill(pid as libc::pid_t, 0) };
     r == 0 || std::io::Error::last_os_error().raw_os_error() == Some(libc::EPERM)
