@@ -30,9 +30,11 @@ use crate::body::kinematics::pose;
 use crate::body::BodyModel;
 use crate::config::HatReference;
 use crate::interop::filter::{smooth_and_differentiate, Differentiated, LowPass};
-use crate::interop::measured::{in_degrees, uniform_time_step, MotionError};
+use crate::interop::measured::{
+    check_joint_angles, in_degrees, radians_under_degrees, uniform_time_step, MotionError,
+};
 use crate::interop::sto::{Layout, StoTable};
-use crate::joint::JointAngles;
+use crate::joint::{Joint, JointAngles};
 use crate::trajectory::JointState;
 
 /// One leg's kinematics over every frame of the recording.
@@ -83,6 +85,15 @@ pub struct ReadSettings {
     pub filter: Option<LowPass>,
 }
 
+/// The index of a mapped column among the table's data columns.
+fn column_index(table: &StoTable, c: &Column) -> usize {
+    table
+        .labels
+        .iter()
+        .position(|l| *l == c.column)
+        .expect("the mapping only names columns the file has")
+}
+
 fn column_values(
     table: &StoTable,
     layout: &Layout,
@@ -90,11 +101,7 @@ fn column_values(
     rotation: bool,
     in_degrees: bool,
 ) -> Result<Vec<f64>, MotionError> {
-    let index = table
-        .labels
-        .iter()
-        .position(|l| *l == c.column)
-        .expect("the mapping only names columns the file has");
+    let index = column_index(table, c);
     let raw = &table.columns[index];
     let scale = if rotation && in_degrees {
         c.sign * std::f64::consts::PI / 180.0
@@ -153,12 +160,35 @@ pub fn kinematics(
     };
     let family = mapping.set.family();
     let mut warnings = Vec::new();
+    let raw: Vec<(&str, &[f64])> = mapping
+        .legs
+        .iter()
+        .flat_map(|leg| leg.joints.iter())
+        .map(|c| {
+            (
+                c.column.as_str(),
+                table.columns[column_index(table, c)].as_slice(),
+            )
+        })
+        .collect();
+    warnings.extend(radians_under_degrees(in_degrees, &raw));
     let mut legs = Vec::new();
     let mut hat_lean_rad = None;
     for leg in &mapping.legs {
         let h = read(&leg.joints[0])?;
         let k = read(&leg.joints[1])?;
         let d = read(&leg.joints[2])?;
+        // Anatomical angles no joint reaches are refused, atypical ones warned about
+        // (interop::measured::ANGLE_LIMITS_DEG, TYPICAL_ANGLES_DEG).
+        for (joint, values) in Joint::ALL.into_iter().zip([&h, &k, &d]) {
+            let c = &leg.joints[joint.index()];
+            let column = column_index(table, c) + 2;
+            if let Some(w) =
+                check_joint_angles(joint, values, layout, column, &c.column, in_degrees)?
+            {
+                warnings.push(format!("{} {w}", leg.side.key()));
+            }
+        }
         let (theta, foot) = match (&trunk, family) {
             (Some((p, l)), Some(fam)) => {
                 let mut th: Vec<Vec<f64>> = (0..3).map(|_| Vec::with_capacity(n)).collect();
@@ -349,10 +379,31 @@ mod tests {
             assert!(s.accelerations.knee().abs() < 1e-6);
         }
         assert!(k.warnings.is_empty(), "{:?}", k.warnings);
-        // Read with Rajagopal's knee sign, the knee flexes backwards: a warning names the key.
-        let k = read(&table(Some(true)), 1.0, None).unwrap();
-        assert_eq!(k.warnings.len(), 1, "{:?}", k.warnings);
-        assert!(k.warnings[0].contains("analyze.knee_flexion_sign"));
+        // Read with Rajagopal's knee sign, the knee bends backwards by 100°, which no knee
+        // does: refused, the error naming the sign's key.
+        let e = read(&table(Some(true)), 1.0, None).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                MotionError::AngleBeyondRange {
+                    angle: "knee_flexion",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("analyze.knee_flexion_sign"), "{e}");
+        // Hyperextended by 20° at most: warnings (beyond the typical range; negative in most
+        // frames) that name the sign.
+        let mut t = table(Some(true));
+        t.columns[1].iter_mut().for_each(|k| *k *= 0.2);
+        let k = read(&t, 1.0, None).unwrap();
+        assert_eq!(k.warnings.len(), 2, "{:?}", k.warnings);
+        assert!(
+            k.warnings.iter().all(|w| w.contains("sign")),
+            "{:?}",
+            k.warnings
+        );
     }
 
     #[test]
