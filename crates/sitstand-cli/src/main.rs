@@ -10,8 +10,13 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let cli = args::Cli::parse();
+    common::install_signal_handler();
     common::set_preset(cli.preset.map(Into::into));
     match commands::run(cli) {
+        Ok(()) if common::check_interrupt(&common::interrupt_flag()).is_err() => {
+            eprintln!("sitstand: interrupted; the results had been written completely");
+            ExitCode::from(130)
+        }
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             eprintln!("sitstand: error: {}", f.message());

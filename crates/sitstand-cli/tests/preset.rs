@@ -89,9 +89,12 @@ fn the_calibrated_preset_is_labelled_in_every_output_of_reproduce() {
     for (name, svg) in figures(&lit) {
         assert!(!svg.contains("model-label"), "{name}");
     }
-    assert!(!std::fs::read_to_string(lit.join("report.html"))
-        .unwrap()
-        .contains("PAPER-CALIBRATED"));
+    // (The report's deviations section, docs/deviations.md, names the preset; its label is
+    // the model-label paragraph.)
+    let lit_html = std::fs::read_to_string(lit.join("report.html")).unwrap();
+    assert!(lit_html
+        .contains("<p class=\"model-label\" id=\"model-label\">Model: literature parameters"));
+    assert!(!lit_html.contains("model-label calibrated"));
 }
 
 #[test]

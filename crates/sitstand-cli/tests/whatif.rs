@@ -223,7 +223,14 @@ fn advise_gives_an_interval_by_default_and_warns_when_only_some_trials_solve_it(
         "{w}"
     );
     // --trials 0: no interval, and the output says so.
-    let o = sitstand(&["advise", "--trials", "0", "--out", out.to_str().unwrap()]);
+    let o = sitstand(&[
+        "advise",
+        "--trials",
+        "0",
+        "--overwrite",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success());
     assert!(text(&o.stdout).contains("no interval"));
     assert!(json(&out.join("advice.json"))["movement"]["interval"].is_null());
@@ -271,6 +278,7 @@ fn advise_names_what_binds_and_what_does_not() {
         "advise",
         "--max-hip-flexion-deg",
         "84",
+        "--overwrite",
         "--out",
         out.to_str().unwrap(),
     ]);
@@ -293,6 +301,7 @@ fn the_hip_limit_message_agrees_with_the_advised_hip_flexion() {
         "advise",
         "--max-hip-flexion-deg",
         "80",
+        "--overwrite",
         "--out",
         out.to_str().unwrap(),
     ]);

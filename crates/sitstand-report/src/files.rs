@@ -4,12 +4,12 @@
 //! ([`OutputSet::commit`]: every file complete or none).
 
 use sitstand::api::{
-    AdviceResults, MotionAnalysis, MovementResults, OpenSimExport, OutputSet, SavedSensitivity,
-    SensitivityResults, StudyResults, SweepResult,
+    AdviceResults, MotionAdviceResults, MovementResults, OpenSimExport, OutputSet,
+    RecordingResults, SavedSensitivity, SensitivityResults, StudyResults, SweepResult,
 };
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
-use sitstand::sensitivity::results::{SENSITIVITY_JSON, TRIALS_CSV, UNCERTAINTY_CSV};
 
+pub use crate::recording_files::RiseRow;
 use crate::{figure_files, labelled_movement_files, study_files, OutputFile, ReportError};
 
 fn add_all(files: &mut OutputSet, more: Vec<OutputFile>) {
@@ -20,7 +20,8 @@ fn add_all(files: &mut OutputSet, more: Vec<OutputFile>) {
 
 /// `sitstand reproduce`: `summary.json`, `movements.csv`, `comparison.json`, `body.json`,
 /// `muscles.json`, `scenario.toml`, the figures (SVG and PNG) and `report.html`; `sensitivity`,
-/// a sensitivity run of the same study, adds its intervals to Figs 5a–b and the report.
+/// a sensitivity run of the same study, adds its intervals to Figs 5a–b and the report, and its
+/// files (`sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`) to the set.
 pub fn reproduce(
     results: &StudyResults,
     sensitivity: Option<&SavedSensitivity>,
@@ -44,13 +45,16 @@ pub fn reproduce(
         results.scenario.to_toml_string().into_bytes(),
     );
     add_all(&mut files, study_files(results, sensitivity)?);
+    // The sensitivity run whose intervals the figures show belongs to the folder too.
+    for (name, bytes) in sensitivity.map_or(&[][..], |s| s.files.as_slice()) {
+        files.add(name, bytes.clone());
+    }
     Ok(files)
 }
 
-fn one_movement(
-    m: &MovementResults,
-    source: Option<serde_json::Value>,
-) -> Result<OutputSet, ReportError> {
+/// `sitstand movement`: `frames.csv`, `body.json`, `muscles.json`, `movement.json` and the
+/// movement's figures (Figs 4 and 6), for the first requested objective.
+pub fn movement(m: &MovementResults) -> Result<OutputSet, ReportError> {
     let detail = m.first();
     let mut files = OutputSet::new();
     files.add("frames.csv", frames_csv(detail));
@@ -64,7 +68,7 @@ fn one_movement(
             &m.muscle_table_digest,
         ),
     );
-    let mut json = movement_json(detail, m.body.mass_kg, source);
+    let mut json = movement_json(detail, m.body.mass_kg, None);
     if let (false, Some(obj)) = (m.scenario.preset.is_literature(), json.as_object_mut()) {
         obj.insert("preset".into(), serde_json::json!(m.scenario.preset));
         obj.insert("model".into(), serde_json::json!(m.scenario.model_line()));
@@ -81,25 +85,35 @@ fn one_movement(
     Ok(files)
 }
 
-/// `sitstand movement`: `frames.csv`, `body.json`, `muscles.json`, `movement.json` and the
-/// movement's figures (Figs 4 and 6), for the first requested objective.
-pub fn movement(results: &MovementResults) -> Result<OutputSet, ReportError> {
-    one_movement(results, None)
+/// `sitstand analyze`, one recording (its folder's files, docs/measured.md): `recording.json`,
+/// `kinematics.csv`, `body.json`, `muscles.json`, and per rise `rise_K/movement.json`,
+/// `rise_K/frames_{right,left}.csv`, `rise_K/residual_*.csv` (with a force file) and, with
+/// `figures`, the rise's Figs 4 and 6.
+pub fn analyze(results: &RecordingResults, figures: bool) -> Result<OutputSet, ReportError> {
+    crate::recording_files::recording_output(results, figures)
 }
 
-/// `sitstand analyze`: what [`movement`] writes, `movement.json` also saying where the motion came
-/// from and how it was filtered.
-pub fn analyze(results: &MotionAnalysis) -> Result<OutputSet, ReportError> {
-    let source = serde_json::to_value(&results.source).expect("the motion source serialises");
-    one_movement(&results.movement, Some(source))
+/// `sitstand analyze FILES_OR_FOLDERS…`: what lies beside the recordings' folders —
+/// `recordings.csv` (one row per rise and leg, the rows of [`recording_rows`]), `recordings.html`
+/// and its figures; `warnings` as (recording, warning).
+pub fn recordings_page(
+    rows: &[RiseRow],
+    warnings: &[(String, String)],
+) -> Result<OutputSet, ReportError> {
+    crate::recordings_page::page(rows, warnings)
+}
+
+/// The rows of `recordings.csv` of one recording.
+pub fn recording_rows(results: &RecordingResults) -> Vec<RiseRow> {
+    crate::recording_files::rows(results)
 }
 
 /// `sitstand sensitivity`: `sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`.
 pub fn sensitivity(results: &SensitivityResults) -> OutputSet {
     let mut files = OutputSet::new();
-    files.add_json(SENSITIVITY_JSON, &results.summary);
-    files.add(TRIALS_CSV, results.trials_csv());
-    files.add(UNCERTAINTY_CSV, results.movements_csv());
+    for (name, bytes) in results.files() {
+        files.add(name, bytes);
+    }
     files
 }
 
@@ -132,6 +146,14 @@ pub fn advise(results: &AdviceResults) -> Result<OutputSet, ReportError> {
     .map(|f| f.labelled(label))
     .collect();
     add_all(&mut files, figure_files(&figures)?);
+    Ok(files)
+}
+
+/// `sitstand advise --from-motion`: what [`advise`] writes for the recording's person and seat,
+/// and `from_motion.json` (each rise beside the advice).
+pub fn advise_from_motion(results: &MotionAdviceResults) -> Result<OutputSet, ReportError> {
+    let mut files = advise(&results.advice)?;
+    files.add_json("from_motion.json", &results.from_motion);
     Ok(files)
 }
 

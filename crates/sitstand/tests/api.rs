@@ -145,7 +145,7 @@ fn bad_input_is_an_input_error_naming_what_is_wrong() {
     let e = api::advise(
         &s,
         &AdviceRequest {
-            fine_step_cm: 2.0,
+            fine_step_cm: Some(2.0),
             ..AdviceRequest::default()
         },
         &Control::default(),
@@ -153,14 +153,21 @@ fn bad_input_is_an_input_error_naming_what_is_wrong() {
     .unwrap_err();
     assert_eq!(
         e.to_string(),
-        "fine_step_cm 2 is out of range; allowed: (0, 1] (the scenario grid's step)"
+        "fine_step_cm 2 is out of range; allowed: [0.1, 1] (1/10 of the scenario grid's step postures.hip_x_step_cm = 1, up to that step)"
     );
     let bad = api::MotionInput {
         name: "x.mot".into(),
         text: "nothing".into(),
     };
-    let e = api::analyze_motion(&s, &bad, Objective::ActivationSquared).unwrap_err();
-    assert!(e.to_string().starts_with("motion file 'x.mot', "), "{e}");
+    let subject = api::subject(&s, &api::PersonRequest::default()).unwrap();
+    let e = api::analyze_motion(
+        &subject,
+        &api::RecordingRequest::of(bad),
+        &api::RecordingOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e.kind(), api::ErrorKind::Input);
+    assert!(e.to_string().starts_with("motion file 'x.mot'"), "{e}");
 }
 
 #[test]

@@ -1,14 +1,14 @@
 //! `sitstand advise`: the movement of least hip contact force for one person, in plain language.
 
-use sitstand::api::{self, AdviceRequest, Control, HipOffsetRule, StrengthGroup};
-use sitstand::body::BodyModel;
-use sitstand::recording::advice::{advise_from_recording, MotionAdvice};
-use sitstand::recording::Person;
-use sitstand::study::detail::movement_detail;
+use sitstand::api::{
+    self, AdviceRequest, Control, Destination, HipOffsetRule, MotionInput, RecordingRequest, RunId,
+    StrengthGroup,
+};
 
 use crate::args::AdviseArgs;
 use crate::common::{
-    check_interrupt, commit, interrupt_flag, load_scenario, set_threads, Failure, Result,
+    check_interrupt, commit, destination, interrupt_flag, load_scenario, set_threads,
+    warn_implausible, Failure, Result,
 };
 
 /// Parses `GROUP=SCALE`.
@@ -61,19 +61,35 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             HipOffsetRule::ScaleWithHeight
         },
     };
+    let run = match &a.from_motion {
+        None => RunId::new("advise", &base, &request),
+        Some(path) => RunId::new(
+            "advise",
+            &base,
+            &serde_json::json!({
+                "advice": &request,
+                "from_motion": path.display().to_string(),
+                "model": a.model.as_ref().map(|m| m.display().to_string()),
+            }),
+        ),
+    };
+    let dest = destination(&a.out.out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
-    if let Some(path) = &a.from_motion {
-        let (person, table, analysis) =
-            super::analyze::recording_for_advice(&base, path, a.model.as_deref(), &request)?;
-        let advised = advise_from_recording(&person, &table, &analysis, &request)
-            .map_err(|e| Failure::Input(format!("--from-motion '{}': {e}", path.display())))?;
-        return write_from_motion(&a, &person, &table, advised);
-    }
     let cancel = interrupt_flag();
-    let results = api::advise(&base, &request, &Control::default().with_cancel(&cancel))?;
+    let control = Control::default().with_cancel(&cancel);
+    if let Some(path) = &a.from_motion {
+        return from_motion(&a, &dest, path, &request, &control);
+    }
+    // The person's body (height, mass, strength) is checked for plausibility as a scenario is.
+    if let Ok(person) = request.scenario(&base) {
+        if person.body != base.body || person.chair != base.chair {
+            warn_implausible(&person);
+        }
+    }
+    let results = api::advise(&base, &request, &control)?;
     let files = sitstand_report::files::advise(&results)?;
     check_interrupt(&cancel)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
     for line in &results.advice.summary {
         println!("{line}");
     }
@@ -82,42 +98,27 @@ pub fn run(a: AdviseArgs) -> Result<()> {
 
 /// `advise --from-motion`: advice.json and its figures for the person and seat of the recording,
 /// and from_motion.json (each rise beside the advice).
-fn write_from_motion(
+fn from_motion(
     a: &AdviseArgs,
-    person: &Person,
-    table: &sitstand::muscle::table::MuscleTable,
-    m: MotionAdvice,
+    dest: &Destination,
+    path: &std::path::Path,
+    request: &AdviceRequest,
+    control: &Control,
 ) -> Result<()> {
-    let scenario =
-        sitstand::recording::paper_map::seat_scenario(&person.scenario, m.seat_off_hip_height_m)
-            .unwrap_or_else(|_| person.scenario.clone());
-    let body = BodyModel::from_scenario(&scenario);
-    let detail = |x: Option<&sitstand::whatif::advise::AdvisedMovement>| {
-        x.and_then(|x| {
-            movement_detail(
-                &scenario,
-                table,
-                x.hip_x_cm,
-                x.trunk_deg,
-                m.advice.objective,
-            )
-        })
-    };
-    let advised = detail(m.advice.movement.as_ref());
-    let typical = detail(m.advice.typical_normal.as_ref());
-    let mut files = api::OutputSet::new();
-    files.add_json("advice.json", &m.advice);
-    files.add_json("from_motion.json", &m);
-    let figures = sitstand_report::figures::advice::advice_figures(
-        &body,
-        &m.advice,
-        advised.as_ref(),
-        typical.as_ref(),
-    );
-    for f in sitstand_report::figure_files(&figures)? {
-        files.add(f.path, f.bytes);
+    let subject = super::analyze::the_subject(
+        a.config.config.as_deref(),
+        request.height_m,
+        request.mass_kg,
+        a.model.as_deref(),
+    )?;
+    let recording = RecordingRequest::of(MotionInput::read(path)?);
+    let results = api::advise_from_motion(&subject, &recording, request, control)?;
+    for w in &results.warnings {
+        eprintln!("sitstand: warning: {}: {w}", recording.name);
     }
-    commit(&files, &a.out.out)?;
+    let files = sitstand_report::files::advise_from_motion(&results)?;
+    commit(&files, dest)?;
+    let m = &results.from_motion;
     println!(
         "The recording's seat: seat-off hip {:.3} m above the floor, so a seat {:.3} m high.",
         m.seat_off_hip_height_m, m.seat_height_m

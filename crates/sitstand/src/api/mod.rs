@@ -13,7 +13,9 @@
 //! | [`run_sensitivity`] | random parameter sets through the study | [`SensitivityResults`] |
 //! | [`run_sweep`] | the study over a range of configuration values | [`SweepResult`] |
 //! | [`advise`] | the movement of least hip contact force for one person | [`AdviceResults`] |
-//! | [`analyze_motion`] | a measured motion (OpenSim `.mot`/`.sto` text) | [`MotionAnalysis`] |
+//! | [`subject`] | the person of recordings: body from height, mass or a scaled model | [`Subject`] |
+//! | [`analyze_motion`] | a recording (OpenSim `.mot`/`.sto` text): every rise, both legs | [`RecordingResults`] |
+//! | [`advise_from_motion`] | the advice for a recording's person, beside each rise | [`MotionAdviceResults`] |
 //!
 //! Every call takes a validated-or-not [`Scenario`] (it is validated again, so a scenario edited
 //! field by field cannot slip through) and loads the muscle table the scenario names. Long calls
@@ -51,8 +53,9 @@ mod sweep;
 pub use advice::{advise, AdviceResults};
 pub use error::{Error, ErrorKind};
 pub use motion::{
-    analyze_motion, FirstFrameAngles, Lowpass, MotionAnalysis, MotionColumn, MotionInput,
-    MotionSource,
+    advise_from_motion, analyze_motion, subject, MotionAdviceResults, MotionInput, PersonRequest,
+    RecordingOptions, RecordingRequest, RecordingResults, RecordingSource, Subject,
+    MAX_RECORDING_TRIALS,
 };
 pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,
@@ -61,8 +64,11 @@ pub use movement::{
 pub use sensitivity::{run_sensitivity, SensitivityRequest};
 pub use study::{
     load_scenario, load_scenario_with_preset, muscle_report, run_study, saved_sensitivity_for,
-    SensitivityLookup,
+    warnings, SensitivityLookup,
 };
+
+/// A scenario value possible but implausible ([`warnings`]), with its plausible range.
+pub use crate::config::Warning;
 pub use sweep::{run_sweep, SweepRequest};
 
 // The scenario and the objectives.
@@ -170,7 +176,17 @@ pub use crate::control::Progress;
 /// # Ok::<(), sitstand::api::Error>(())
 /// ```
 pub use crate::muscle::table::MuscleReport;
-pub use crate::output::OutputSet;
+
+// Result folders (docs/reliability.md): checked before a run, written whole or not at all.
+
+pub use crate::output::{
+    exit_if_idle, Destination, Existing, Manifest, ManifestFile, OutputError, OutputSet, RunId,
+    Staging, MANIFEST,
+};
+
+// Input files: regular files only, each kind with a size limit.
+
+pub use crate::input::{read_text, InputError, Limit};
 
 // Sensitivity results.
 
@@ -453,7 +469,7 @@ pub use crate::study::summary::Summary;
 /// use sitstand::api::{self, AdviceRequest, Control, Scenario};
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
-/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let request = AdviceRequest { fine_step_cm: Some(1.0), fine_step_deg: Some(1.0), ..AdviceRequest::default() };
 /// let a = api::advise(&small, &request, &Control::default())?.advice;
 /// assert!(a.movement.is_some() && a.explanation.is_none());
 /// assert!(a.search.fine_postures_evaluated > 0);
@@ -484,7 +500,7 @@ pub use crate::whatif::advise::AdviceRequest;
 /// use sitstand::api::{self, AdviceRequest, Control, Scenario};
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
-/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let request = AdviceRequest { fine_step_cm: Some(1.0), fine_step_deg: Some(1.0), ..AdviceRequest::default() };
 /// let m = api::advise(&small, &request, &Control::default())?.advice.movement.unwrap();
 /// assert_eq!(m.ankle_in_front_of_hip_cm, m.hip_x_cm);
 /// assert!(m.heel_in_front_of_hip_cm < m.ankle_in_front_of_hip_cm);
@@ -574,6 +590,35 @@ pub use crate::whatif::literature::{LiteratureCheck, Verdict};
 /// An interval over the random parameter sets with the number of sets behind it.
 pub use crate::whatif::sweep::TrialSpread;
 
+/// The padding of a recording's low-pass filter at its ends.
+///
+/// ```
+/// assert_ne!(sitstand::api::Padding::Even, sitstand::api::Padding::Odd);
+/// ```
+pub use crate::interop::filter::Padding;
+pub use crate::recording::advice::{MotionAdvice, RiseBesideAdvice};
+/// What a recording's analysis holds (docs/measured.md): its coordinate mapping, kinematics,
+/// body, force plates and warnings ([`RecordingAnalysis`]); per rise its phase (with the rule
+/// that found seat-off, [`SeatOffRule`]), legs ([`LegRise`]: the movement frame by frame, the
+/// measured seat-off posture, foot pitch, interval, residual, the paper's map) and asymmetry
+/// ([`RiseAnalysis`]); the person ([`Person`]: scenario and where the body came from,
+/// [`BodySource`]); the advice beside a recording's rises ([`MotionAdvice`]).
+///
+/// ```
+/// use sitstand::api::{BodySource, PersonRequest, Scenario};
+///
+/// let s = sitstand::api::subject(&Scenario::paper_default(), &PersonRequest::default())?;
+/// assert_eq!(s.person.source, BodySource::Scenario);
+/// # Ok::<(), sitstand::api::Error>(())
+/// ```
+pub use crate::recording::analysis::{
+    Asymmetry, FootPitch, LegRise, MeasuredPosture, OutOfPlane, PeakInterval, RecordingAnalysis,
+    RiseAnalysis,
+};
+pub use crate::recording::person::BodySource;
+pub use crate::recording::phases::{Rise, SeatOffRule};
+pub use crate::recording::Person;
+
 use crate::muscle::table::MuscleTable;
 
 /// The scenario, validated, and the muscle table it names.
@@ -589,7 +634,7 @@ fn within(argument: &'static str, v: f64, lo: f64, hi: f64) -> Result<f64, Error
     } else {
         Err(Error::OutOfRange {
             argument,
-            value: v.to_string(),
+            value: crate::csv_format::readable(v),
             allowed: format!("[{lo}, {hi}]"),
         })
     }

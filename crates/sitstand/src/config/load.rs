@@ -13,8 +13,8 @@ use super::preset::Preset;
 use super::scenario::Scenario;
 use super::validate::validate;
 
-/// The embedded default scenario (the paper's study), verbatim, with its comments.
-pub const DEFAULT_TOML: &str = include_str!("default.toml");
+use super::defaults::default_table;
+pub use super::defaults::DEFAULT_TOML;
 
 impl Scenario {
     /// The paper's study, from the embedded default.
@@ -30,10 +30,11 @@ impl Scenario {
 
     /// [`Scenario::from_file`] over a preset's values.
     pub fn from_file_with(path: &Path, preset: Option<Preset>) -> Result<Scenario, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text =
+            crate::input::read_text(path, &crate::input::CONFIG).map_err(|e| ConfigError::Io {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?;
         let mut scenario =
             Scenario::from_preset_and_overrides(preset, &text, &path.display().to_string())?;
         // A relative muscle-table path is relative to the configuration file.
@@ -243,12 +244,6 @@ impl Scenario {
 
 fn preset_names() -> String {
     Preset::ALL.map(|p| p.key()).join(", ")
-}
-
-fn default_table() -> Table {
-    DEFAULT_TOML
-        .parse()
-        .expect("the embedded default scenario is valid TOML")
 }
 
 fn unknown_key(key: &str) -> ConfigError {

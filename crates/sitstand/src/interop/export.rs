@@ -15,6 +15,7 @@ use super::mapping::{ExportCoordinate, EXPORT_COORDINATES, SIDES};
 use super::osim::model_xml;
 use super::sto::{StoTable, StoWriteError};
 use crate::body::BodyModel;
+use crate::csv_format::decimal;
 use crate::muscle::Muscle;
 use crate::output::OutputSet;
 use crate::study::detail::MovementDetail;
@@ -128,7 +129,7 @@ fn push_both_legs(
             .iter()
             .flat_map(|_| EXPORT_COORDINATES.iter().map(|c| value(c, f)))
             .collect();
-        t.push_row(f.time_s, &row);
+        t.push_row(decimal(f.time_s), &row);
     }
 }
 
@@ -168,7 +169,7 @@ pub fn muscle_forces_table(detail: &MovementDetail, description: &str) -> StoTab
         feasibility_comment(detail),
     ];
     for f in &detail.frames {
-        t.push_row(f.time_s, &f.forces_n);
+        t.push_row(decimal(f.time_s), &f.forces_n);
     }
     t
 }
@@ -185,7 +186,7 @@ pub fn hip_contact_table(detail: &MovementDetail, description: &str) -> StoTable
     ];
     for f in &detail.frames {
         t.push_row(
-            f.time_s,
+            decimal(f.time_s),
             &[-f.hjcf_n[0], -f.hjcf_n[1], 0.0, f.hjcf_magnitude_n],
         );
     }
@@ -207,7 +208,7 @@ pub fn gait10dof18musc_table(detail: &MovementDetail, description: &str) -> StoT
             .zip(gait10dof18musc::ROTATIONAL)
             .map(|(&v, rot)| if rot { v.to_degrees() } else { v })
             .collect();
-        t.push_row(f.time_s, &row);
+        t.push_row(decimal(f.time_s), &row);
     }
     t
 }

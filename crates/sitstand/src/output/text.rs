@@ -153,7 +153,7 @@ pub fn movement_text(detail: &MovementDetail, body: &BodyModel, model_line: &str
             "{name}: not solvable: {} frames infeasible; worst at t = {:.2} s, {}\n",
             o.infeasible_frames,
             w.time_s,
-            w.in_words()
+            format!("{} per leg", w.describe())
         ));
     }
     out.push_str(model_line);
