@@ -182,7 +182,7 @@ pub fn scatter(text: &ScatterText, series: &[Series]) -> Figure {
             };
             entries.push(LegendEntry::new(
                 Swatch::Whisker(st.band),
-                format!("{sym} 2.5–97.5 %{trials}{omitted}"),
+                format!("{sym} sensitivity 2.5–97.5 %{trials}{omitted}"),
             ));
         }
     }

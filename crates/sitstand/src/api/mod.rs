@@ -586,7 +586,7 @@ pub use crate::whatif::HipOffsetRule;
 pub use crate::whatif::output::table_text as sweep_table;
 
 /// How a sweep compares with a published finding (see [`SweepResult::literature`]).
-pub use crate::whatif::literature::{LiteratureCheck, Verdict};
+pub use crate::whatif::sweep::literature::{LiteratureCheck, Verdict};
 /// An interval over the random parameter sets with the number of sets behind it.
 pub use crate::whatif::sweep::TrialSpread;
 

@@ -16,6 +16,9 @@ use crate::joint::Joint;
 use crate::muscle::MuscleParameters;
 use crate::posture::Rejection;
 
+/// A hip-flexion limit at or above this is "no limit" (the default 180°).
+pub const NO_HIP_LIMIT_DEG: f64 = 180.0;
+
 /// One constraint a movement must meet.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -86,7 +89,7 @@ fn range_deg(cs: &[Candidate], joint: Joint) -> (f64, f64) {
 /// found, until a round finds none less flexed.
 fn least_hip_flexion(evaluator: &Evaluator, only: &[Candidate], fine: &Lattice) -> Option<f64> {
     let mut relaxed = evaluator.scenario.clone();
-    relaxed.postures.max_hip_flexion_deg = super::limits::NO_HIP_LIMIT_DEG;
+    relaxed.postures.max_hip_flexion_deg = NO_HIP_LIMIT_DEG;
     let ev = Evaluator::new(&relaxed, evaluator.table, evaluator.objective);
     let p = &evaluator.scenario.postures;
     let (ri, rj) = (

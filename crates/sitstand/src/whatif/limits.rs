@@ -32,8 +32,7 @@ use crate::posture::Rejection;
 pub const STRONGER: f64 = 2.0;
 /// Fine-lattice steps around the advised movement looked at, in each direction.
 pub const NEIGHBOURHOOD_STEPS: i64 = 2;
-/// A hip-flexion limit at or above this is "no limit" (the default 180°).
-pub const NO_HIP_LIMIT_DEG: f64 = 180.0;
+pub use super::explain::NO_HIP_LIMIT_DEG;
 
 /// The model's limits, said with every advice (docs/whatif.md, "Limits").
 pub const MODEL_LIMITS: &str = "Model limits: a 2-D (sagittal) model with both legs alike and no arms; the movement is prescribed — from seat-off, every joint follows a cosine profile to standing in the set time, and nothing before seat-off (the forward lean, the push-off momentum) is modelled; the muscles are a generic model (8 per leg; parameters as the model line says), not measured on you. This is a simulation result, not clinical advice.";

@@ -18,7 +18,6 @@ pub mod explain;
 pub mod interval;
 pub mod keys;
 pub mod limits;
-pub mod literature;
 pub mod output;
 pub mod refine;
 pub mod search;
@@ -30,3 +29,6 @@ pub use advise::{advise, Advice, AdviceRequest, StrengthGroup};
 pub use keys::HipOffsetRule;
 pub use search::{Candidate, Evaluator, Lattice};
 pub use sweep::{SweepPlan, SweepResult};
+
+/// The sweeps' comparison with published findings (a part of [`sweep`]).
+pub use sweep::literature;

@@ -15,13 +15,15 @@
 //! sets (trial `t` = the draw of trial `t` of `sitstand sensitivity`, the same draws at every
 //! point), giving the spread of each headline quantity.
 
+pub mod literature;
+
 use std::sync::atomic::AtomicBool;
 
 use serde::Serialize;
 use thiserror::Error;
 
+use self::literature::LiteratureCheck;
 use super::keys::{self, HipOffsetRule};
-use super::literature::{self, LiteratureCheck};
 use crate::config::{grid_count, ConfigError, Objective, Scenario};
 use crate::control::Control;
 use crate::csv_format::{decimal, readable};
@@ -389,7 +391,7 @@ pub struct SweepResult {
     pub base_configuration_digest: String,
     pub points: Vec<PointResult>,
     /// How the sweep compares with published measurements, where it can be
-    /// ([`super::literature`]).
+    /// ([`literature`]).
     pub literature: Vec<LiteratureCheck>,
 }
 

@@ -18,8 +18,8 @@
 
 use serde::Serialize;
 
-use super::keys::SEAT_HEIGHT;
-use super::sweep::{PointResult, SweepParameter};
+use super::{PointResult, SweepParameter};
+use crate::whatif::keys::SEAT_HEIGHT;
 
 /// How a swept quantity moves against the literature.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
