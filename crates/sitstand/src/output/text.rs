@@ -150,10 +150,10 @@ pub fn movement_text(detail: &MovementDetail, body: &BodyModel, model_line: &str
         ));
     } else if let Some(w) = o.worst_shortfall {
         out.push_str(&format!(
-            "{name}: not solvable: {} frames infeasible; worst at t = {:.2} s, {}\n",
+            "{name}: not solvable: {} frames infeasible; worst at t = {:.2} s, {} per leg\n",
             o.infeasible_frames,
             w.time_s,
-            format!("{} per leg", w.describe())
+            w.describe()
         ));
     }
     out.push_str(model_line);
