@@ -34,6 +34,9 @@ pub enum Command {
     /// The movement of least hip contact force for one person's body, seat, hip-flexion range
     /// and strength, in plain language (writes advice.json and figures).
     Advise(AdviseArgs),
+    /// A local web application: a patient's advice, the study explored live, a recording
+    /// analysed, and the JSON API behind them (docs/serve.md). Ctrl-C stops it.
+    Serve(ServeArgs),
     /// Print the embedded default scenario (every parameter, documented).
     Config {
         /// Print the effective scenario after applying this file instead.
@@ -234,6 +237,9 @@ pub struct AdviseArgs {
     /// The most hip flexion the person can reach, degrees (default: no limit).
     #[arg(long)]
     pub max_hip_flexion_deg: Option<f64>,
+    /// Movement time from seat-off to standing, s (default: the scenario's, 1.55).
+    #[arg(long)]
+    pub movement_duration_s: Option<f64>,
     /// GROUP=SCALE: multiplies the maximum force of a muscle group (all, hip_extensors,
     /// knee_extensors, plantarflexors, or one muscle such as gluteus_maximus); repeatable.
     #[arg(long = "strength", value_name = "GROUP=SCALE")]
@@ -306,6 +312,32 @@ pub struct AnalyzeArgs {
     pub objective: ObjectiveArgs,
     #[command(flatten)]
     pub out: OutArg,
+    #[command(flatten)]
+    pub threads: ThreadsArg,
+}
+
+/// `sitstand serve`.
+#[derive(Debug, Args)]
+pub struct ServeArgs {
+    /// Address to listen on. The default answers this machine only; any other address (e.g.
+    /// 0.0.0.0) makes the application reachable from the network (a warning says so).
+    #[arg(long, default_value = "127.0.0.1")]
+    pub bind: std::net::IpAddr,
+    /// Port (0: any free port; the URL printed says which).
+    #[arg(long, default_value_t = 8080)]
+    pub port: u16,
+    /// Computations running at once (default: one per core).
+    #[arg(long)]
+    pub workers: Option<usize>,
+    /// Requests waiting beyond those running; more are answered 503 (busy) with Retry-After.
+    #[arg(long, default_value_t = 32)]
+    pub queue: usize,
+    /// Time limit of one request in seconds, waiting included.
+    #[arg(long, default_value_t = 20.0)]
+    pub time_limit_s: f64,
+    /// Largest recording upload, MB (motion and force files together).
+    #[arg(long, default_value_t = 32.0)]
+    pub max_upload_mb: f64,
     #[command(flatten)]
     pub threads: ThreadsArg,
 }

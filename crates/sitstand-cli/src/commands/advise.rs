@@ -39,6 +39,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
         mass_kg: a.mass_kg,
         seat_height_m: a.seat_height_m,
         max_hip_flexion_deg: a.max_hip_flexion_deg,
+        movement_duration_s: a.movement_duration_s,
         strength: a
             .strength
             .iter()

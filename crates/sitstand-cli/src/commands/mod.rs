@@ -10,6 +10,7 @@ mod muscles;
 mod print;
 mod reproduce;
 mod sensitivity;
+mod serve;
 mod sweep;
 
 use crate::args::{Cli, Command};
@@ -24,6 +25,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Analyze(a) => analyze::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Advise(a) => advise::run(a),
+        Command::Serve(a) => serve::run(a),
         Command::Config { config } => config::run(config.as_deref()),
         Command::Muscles { config, json } => muscles::run(config.config.as_deref(), json),
     }

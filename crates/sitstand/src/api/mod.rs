@@ -63,7 +63,7 @@ pub use movement::{
 };
 pub use sensitivity::{run_sensitivity, SensitivityRequest};
 pub use study::{
-    load_scenario, muscle_report, run_study, saved_sensitivity_for, SensitivityLookup,
+    load_scenario, muscle_report, run_study, saved_sensitivity_for, SensitivityLookup, StudyRequest,
 };
 pub use sweep::{run_sweep, SweepRequest};
 

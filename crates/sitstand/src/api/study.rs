@@ -2,12 +2,16 @@
 
 use std::path::Path;
 
+use serde::Serialize;
+
 use super::{inputs, Error};
-use crate::config::Scenario;
+use crate::config::{Objective, Scenario};
 use crate::control::Control;
 use crate::muscle::table::MuscleReport;
 use crate::sensitivity::results::SavedSensitivity;
 use crate::study::StudyResults;
+use crate::whatif::advise::{AdviceRequest, StrengthGroup};
+use crate::whatif::{keys, HipOffsetRule};
 
 /// The scenario: the embedded default (the paper's study), overridden by the TOML file at `path`
 /// when given. Errors name the file, the key and what is allowed.
@@ -51,6 +55,105 @@ pub fn load_scenario(path: Option<&Path>) -> Result<Scenario, Error> {
 pub fn run_study(scenario: &Scenario, control: &Control) -> Result<StudyResults, Error> {
     let table = inputs(scenario)?;
     Ok(StudyResults::run(scenario, &table, control)?)
+}
+
+/// The paper's study under other conditions: a person's body, seat, movement time, strength,
+/// the force–length curve's width, the objectives and the seat-off grid's resolution (what the
+/// web server's explore page changes). `None` keeps the base scenario's value; the changes are
+/// applied as the configuration keys they name, in the order of the fields (strength entries in
+/// their order, a later one overriding an earlier one for the same muscle), and the hip-above-seat
+/// offset follows the height by `hip_offset` as in `sweep` and `advise` (docs/whatif.md).
+///
+/// ```
+/// use sitstand::api::{self, Control, Objective, Scenario, StrengthGroup, StudyRequest};
+///
+/// let request = StudyRequest {
+///     seat_height_m: Some(0.45),
+///     strength: vec![(StrengthGroup::HipExtensors, 0.8)],
+///     force_length_width: Some(0.6),
+///     objectives: Some(vec![Objective::StressSquared]),
+///     grid_step: Some((5.0, 5.0)),
+///     ..StudyRequest::default()
+/// };
+/// let scenario = request.scenario(&Scenario::paper_default())?;
+/// assert_eq!(scenario.chair.seat_height_m, 0.45);
+/// assert_eq!(scenario.muscles.force_length.width, 0.6);
+/// assert_eq!(scenario.muscles.hamstrings.strength_scale, 0.8);
+/// let study = api::run_study(&scenario, &Control::default())?;
+/// assert_eq!(study.objectives, [Objective::StressSquared]);
+/// assert_eq!(study.summary.postures_generated, 9 * 15);
+/// // A value out of range is the configuration's error, naming the key.
+/// let e = StudyRequest { force_length_width: Some(-1.0), ..StudyRequest::default() }
+///     .scenario(&Scenario::paper_default())
+///     .unwrap_err();
+/// assert!(e.to_string().contains("muscles.force_length.width"), "{e}");
+/// # Ok::<(), api::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StudyRequest {
+    pub height_m: Option<f64>,
+    pub mass_kg: Option<f64>,
+    pub seat_height_m: Option<f64>,
+    /// Movement time from seat-off to standing, s.
+    pub movement_duration_s: Option<f64>,
+    /// Strength scales, applied in order (a later entry overrides an earlier one).
+    pub strength: Vec<(StrengthGroup, f64)>,
+    /// Width of the Gaussian active force–length curve (`muscles.force_length.width`).
+    pub force_length_width: Option<f64>,
+    /// The static-optimisation objectives, in order (each at most once).
+    pub objectives: Option<Vec<Objective>>,
+    /// The seat-off grid's steps: hip position (cm) and trunk lean (degrees).
+    pub grid_step: Option<(f64, f64)>,
+    pub hip_offset: HipOffsetRule,
+}
+
+impl Default for StudyRequest {
+    fn default() -> Self {
+        StudyRequest {
+            height_m: None,
+            mass_kg: None,
+            seat_height_m: None,
+            movement_duration_s: None,
+            strength: Vec::new(),
+            force_length_width: None,
+            objectives: None,
+            grid_step: None,
+            hip_offset: HipOffsetRule::ScaleWithHeight,
+        }
+    }
+}
+
+impl StudyRequest {
+    /// The configuration changes the request makes, as dotted keys (the objectives aside).
+    pub fn assignments(&self) -> Vec<(String, f64)> {
+        let mut a = AdviceRequest {
+            height_m: self.height_m,
+            mass_kg: self.mass_kg,
+            seat_height_m: self.seat_height_m,
+            movement_duration_s: self.movement_duration_s,
+            strength: self.strength.clone(),
+            ..AdviceRequest::default()
+        }
+        .assignments();
+        if let Some(w) = self.force_length_width {
+            a.push(("muscles.force_length.width".into(), w));
+        }
+        if let Some((cm, deg)) = self.grid_step {
+            a.push(("postures.hip_x_step_cm".into(), cm));
+            a.push(("postures.trunk_step_deg".into(), deg));
+        }
+        a
+    }
+
+    /// The base scenario with the request applied, validated.
+    pub fn scenario(&self, base: &Scenario) -> Result<Scenario, Error> {
+        let mut s = keys::apply(base, &self.assignments(), self.hip_offset)?;
+        if let Some(o) = &self.objectives {
+            s.optimisation.objectives = o.clone();
+            crate::config::validate(&s)?;
+        }
+        Ok(s)
+    }
 }
 
 /// The muscle table a scenario uses, beside the paper's Table 1 (`sitstand muscles`).

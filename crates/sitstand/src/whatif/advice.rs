@@ -62,6 +62,8 @@ pub struct AdviceRequest {
     pub mass_kg: Option<f64>,
     pub seat_height_m: Option<f64>,
     pub max_hip_flexion_deg: Option<f64>,
+    /// Movement time from seat-off to standing, s (`movement.duration_s`).
+    pub movement_duration_s: Option<f64>,
     /// Strength scales, applied in order (a later entry overrides an earlier one).
     pub strength: Vec<(StrengthGroup, f64)>,
     pub objective: Objective,
@@ -81,6 +83,7 @@ impl Default for AdviceRequest {
             mass_kg: None,
             seat_height_m: None,
             max_hip_flexion_deg: None,
+            movement_duration_s: None,
             strength: Vec::new(),
             objective: Objective::ActivationSquared,
             trials: None,
@@ -101,6 +104,7 @@ impl AdviceRequest {
             ("body.mass_kg", self.mass_kg),
             (keys::SEAT_HEIGHT, self.seat_height_m),
             ("postures.max_hip_flexion_deg", self.max_hip_flexion_deg),
+            ("movement.duration_s", self.movement_duration_s),
         ] {
             if let Some(v) = v {
                 a.push((key.to_string(), v));

@@ -1,0 +1,48 @@
+//! `sitstand serve`: the local web application (crates/sitstand-serve; docs/serve.md).
+
+use std::time::Duration;
+
+use sitstand_serve::{Limits, ServeConfig};
+
+use crate::args::ServeArgs;
+use crate::common::{set_threads, Failure, Result};
+
+pub fn run(a: ServeArgs) -> Result<()> {
+    set_threads(a.threads.threads)?;
+    let defaults = Limits::default();
+    if !(a.time_limit_s.is_finite() && a.time_limit_s > 0.0 && a.time_limit_s <= 3600.0) {
+        return Err(Failure::Input(format!(
+            "--time-limit-s {} is out of range; allowed: (0, 3600]",
+            a.time_limit_s
+        )));
+    }
+    if !(a.max_upload_mb.is_finite() && a.max_upload_mb > 0.0 && a.max_upload_mb <= 1024.0) {
+        return Err(Failure::Input(format!(
+            "--max-upload-mb {} is out of range; allowed: (0, 1024]",
+            a.max_upload_mb
+        )));
+    }
+    let workers = a
+        .workers
+        .unwrap_or(a.threads.threads.unwrap_or(defaults.workers));
+    if workers == 0 || workers > 1024 {
+        return Err(Failure::Input(format!(
+            "--workers {workers} is out of range; allowed: 1..=1024"
+        )));
+    }
+    let config = ServeConfig {
+        bind: a.bind,
+        port: a.port,
+        limits: Limits {
+            workers,
+            queue: a.queue,
+            time_limit: Duration::from_secs_f64(a.time_limit_s),
+            max_upload_bytes: (a.max_upload_mb * 1024.0 * 1024.0) as usize,
+            ..defaults
+        },
+    };
+    sitstand_serve::run(&config).map_err(|e| match e {
+        sitstand_serve::ServeError::Limits(m) => Failure::Input(m),
+        other => Failure::Runtime(other.to_string()),
+    })
+}

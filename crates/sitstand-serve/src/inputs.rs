@@ -1,0 +1,423 @@
+//! The JSON bodies of the API's requests and the front-door requests they become. Field names
+//! are the front door's (and so the CLI's flags without `--`): `height_m` is `--height-m`. A
+//! field left out keeps the scenario's value, as a flag left out does. Unknown fields, wrong
+//! types and unknown names are input errors naming the field. The server's own limits (below)
+//! are stricter than the CLI's where one request could otherwise hold a worker for minutes.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+use sitstand::api::{
+    AdviceRequest, HipOffsetRule, MotionInput, Objective, PersonRequest, RecordingOptions,
+    RecordingRequest, StrengthGroup, StudyRequest,
+};
+
+use crate::error::ApiError;
+
+/// Most random parameter sets per request (the CLI allows more: a long run belongs there).
+pub const MAX_TRIALS: u32 = 100;
+/// The explore page's coarse grid: hip position (cm) and trunk lean (°) steps.
+pub const COARSE_GRID: (f64, f64) = (2.0, 2.0);
+/// Longest display name of an uploaded file, characters.
+pub const MAX_NAME_CHARS: usize = 200;
+
+/// The objective, as `--objective` spells it in JSON (`activation_squared`, `stress_squared`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ObjectiveName {
+    ActivationSquared,
+    StressSquared,
+}
+
+impl From<ObjectiveName> for Objective {
+    fn from(o: ObjectiveName) -> Objective {
+        match o {
+            ObjectiveName::ActivationSquared => Objective::ActivationSquared,
+            ObjectiveName::StressSquared => Objective::StressSquared,
+        }
+    }
+}
+
+impl ObjectiveName {
+    pub fn flag(self) -> &'static str {
+        match self {
+            ObjectiveName::ActivationSquared => "activation-squared",
+            ObjectiveName::StressSquared => "stress-squared",
+        }
+    }
+}
+
+/// `POST /api/advice`: what `sitstand advise` takes (its default search: the scenario grid
+/// refined to 0.25 cm × 0.25°).
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct AdviceInput {
+    pub height_m: Option<f64>,
+    pub mass_kg: Option<f64>,
+    pub seat_height_m: Option<f64>,
+    pub max_hip_flexion_deg: Option<f64>,
+    pub movement_duration_s: Option<f64>,
+    /// Group (or muscle) → scale of its maximum force.
+    #[serde(default)]
+    pub strength: BTreeMap<String, f64>,
+    pub objective: Option<ObjectiveName>,
+    pub trials: Option<u32>,
+    #[serde(default)]
+    pub fixed_hip_offset: bool,
+}
+
+/// `POST /api/study`: the paper's study under other conditions (the explore page).
+#[derive(Debug, Clone, Default, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyInput {
+    pub height_m: Option<f64>,
+    pub mass_kg: Option<f64>,
+    pub seat_height_m: Option<f64>,
+    pub movement_duration_s: Option<f64>,
+    #[serde(default)]
+    pub strength: BTreeMap<String, f64>,
+    pub force_length_width: Option<f64>,
+    /// One objective, or both (the default, as the paper).
+    pub objective: Option<StudyObjective>,
+    /// `paper` (1 cm × 1°, the default) or `coarse` (2 cm × 2°: a quarter of the work).
+    pub grid: Option<Grid>,
+    #[serde(default)]
+    pub fixed_hip_offset: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StudyObjective {
+    ActivationSquared,
+    StressSquared,
+    Both,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Grid {
+    Paper,
+    Coarse,
+}
+
+/// An uploaded file: its name (shown in messages; never opened) and its text.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileInput {
+    pub name: String,
+    pub text: String,
+}
+
+/// `POST /api/recording`: what `sitstand analyze --motion` and `advise --from-motion` take.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RecordingInput {
+    pub motion: FileInput,
+    pub grf: Option<FileInput>,
+    /// A scaled OpenSim 4 model of the person (`--model`).
+    pub model: Option<FileInput>,
+    pub height_m: Option<f64>,
+    pub mass_kg: Option<f64>,
+    pub objective: Option<ObjectiveName>,
+    /// Random parameter sets for each rise's interval (default: the scenario's, 10).
+    pub trials: Option<u32>,
+    /// For the advice: as `advise --from-motion` (the seat from the recording unless given).
+    pub seat_height_m: Option<f64>,
+    pub max_hip_flexion_deg: Option<f64>,
+    #[serde(default)]
+    pub strength: BTreeMap<String, f64>,
+}
+
+/// Parses a JSON body, naming the field of an error.
+pub fn parse<T: serde::de::DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
+    let mut de = serde_json::Deserializer::from_slice(body);
+    let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        if path.is_empty() || path == "." {
+            ApiError::input(format!("request body: {inner}"))
+        } else {
+            ApiError::input_about(&path, format!("{path}: {inner}"))
+        }
+    })?;
+    de.end()
+        .map_err(|e| ApiError::input(format!("request body: {e}")))?;
+    Ok(value)
+}
+
+fn finite(argument: &str, v: Option<f64>) -> Result<(), ApiError> {
+    match v {
+        Some(x) if !x.is_finite() => Err(ApiError::input_about(
+            argument,
+            format!("{argument} {x} is not a finite number"),
+        )),
+        _ => Ok(()),
+    }
+}
+
+fn trials(t: Option<u32>) -> Result<Option<u32>, ApiError> {
+    match t {
+        Some(n) if n > MAX_TRIALS => Err(ApiError::input_about(
+            "trials",
+            format!(
+                "trials {n} is out of range; allowed: [0, {MAX_TRIALS}] on the server (the CLI runs more)"
+            ),
+        )),
+        t => Ok(t),
+    }
+}
+
+/// The strength map as the front door's ordered list: `all` first, then the groups, then single
+/// muscles (the order of [`StrengthGroup::names`]), so a more specific entry overrides a broader
+/// one — as `--strength all=… --strength hip_extensors=…` in that order does.
+pub fn strength(map: &BTreeMap<String, f64>) -> Result<Vec<(StrengthGroup, f64)>, ApiError> {
+    let names = StrengthGroup::names();
+    for (name, v) in map {
+        if !names.contains(&name.as_str()) {
+            return Err(ApiError::input_about(
+                "strength",
+                format!(
+                    "strength '{name}': unknown group '{name}'; allowed: {}",
+                    names.join(", ")
+                ),
+            ));
+        }
+        if !v.is_finite() {
+            return Err(ApiError::input_about(
+                "strength",
+                format!("strength '{name}': SCALE '{v}' is not a number"),
+            ));
+        }
+    }
+    Ok(names
+        .iter()
+        .filter_map(|n| {
+            map.get(*n)
+                .map(|v| (StrengthGroup::parse(n).expect("a listed name"), *v))
+        })
+        .collect())
+}
+
+fn hip_offset(fixed: bool) -> HipOffsetRule {
+    if fixed {
+        HipOffsetRule::Fixed
+    } else {
+        HipOffsetRule::ScaleWithHeight
+    }
+}
+
+impl AdviceInput {
+    pub fn request(&self) -> Result<AdviceRequest, ApiError> {
+        for (a, v) in [
+            ("height_m", self.height_m),
+            ("mass_kg", self.mass_kg),
+            ("seat_height_m", self.seat_height_m),
+            ("max_hip_flexion_deg", self.max_hip_flexion_deg),
+            ("movement_duration_s", self.movement_duration_s),
+        ] {
+            finite(a, v)?;
+        }
+        Ok(AdviceRequest {
+            height_m: self.height_m,
+            mass_kg: self.mass_kg,
+            seat_height_m: self.seat_height_m,
+            max_hip_flexion_deg: self.max_hip_flexion_deg,
+            movement_duration_s: self.movement_duration_s,
+            strength: strength(&self.strength)?,
+            objective: self
+                .objective
+                .unwrap_or(ObjectiveName::ActivationSquared)
+                .into(),
+            trials: trials(self.trials)?,
+            hip_offset: hip_offset(self.fixed_hip_offset),
+            ..AdviceRequest::default()
+        })
+    }
+
+    /// The same advice on the command line.
+    pub fn command(&self) -> String {
+        let mut c = vec!["sitstand advise".to_string()];
+        for (flag, v) in [
+            ("--height-m", self.height_m),
+            ("--mass-kg", self.mass_kg),
+            ("--seat-height-m", self.seat_height_m),
+            ("--max-hip-flexion-deg", self.max_hip_flexion_deg),
+            ("--movement-duration-s", self.movement_duration_s),
+        ] {
+            if let Some(v) = v {
+                c.push(format!("{flag} {v}"));
+            }
+        }
+        for (g, v) in self.request().map(|r| r.strength).unwrap_or_default() {
+            c.push(format!("--strength {}={v}", group_name(g)));
+        }
+        if let Some(o) = self.objective {
+            c.push(format!("--objective {}", o.flag()));
+        }
+        if let Some(t) = self.trials {
+            c.push(format!("--trials {t}"));
+        }
+        if self.fixed_hip_offset {
+            c.push("--fixed-hip-offset".into());
+        }
+        c.push("--out DIR".into());
+        c.join(" ")
+    }
+}
+
+/// The name [`StrengthGroup::parse`] reads back.
+pub fn group_name(g: StrengthGroup) -> &'static str {
+    StrengthGroup::names()
+        .into_iter()
+        .find(|n| StrengthGroup::parse(n) == Some(g))
+        .expect("every group has a name")
+}
+
+impl StudyInput {
+    pub fn request(&self) -> Result<StudyRequest, ApiError> {
+        for (a, v) in [
+            ("height_m", self.height_m),
+            ("mass_kg", self.mass_kg),
+            ("seat_height_m", self.seat_height_m),
+            ("movement_duration_s", self.movement_duration_s),
+            ("force_length_width", self.force_length_width),
+        ] {
+            finite(a, v)?;
+        }
+        let objectives = match self.objective.unwrap_or(StudyObjective::Both) {
+            StudyObjective::ActivationSquared => vec![Objective::ActivationSquared],
+            StudyObjective::StressSquared => vec![Objective::StressSquared],
+            StudyObjective::Both => Objective::ALL.to_vec(),
+        };
+        Ok(StudyRequest {
+            height_m: self.height_m,
+            mass_kg: self.mass_kg,
+            seat_height_m: self.seat_height_m,
+            movement_duration_s: self.movement_duration_s,
+            strength: strength(&self.strength)?,
+            force_length_width: self.force_length_width,
+            objectives: Some(objectives),
+            grid_step: match self.grid.unwrap_or(Grid::Paper) {
+                Grid::Paper => None,
+                Grid::Coarse => Some(COARSE_GRID),
+            },
+            hip_offset: hip_offset(self.fixed_hip_offset),
+        })
+    }
+}
+
+fn file(f: &FileInput, what: &str) -> Result<MotionInput, ApiError> {
+    let name = f.name.trim();
+    if name.is_empty() || name.chars().count() > MAX_NAME_CHARS {
+        return Err(ApiError::input_about(
+            what,
+            format!("{what}.name must be 1 to {MAX_NAME_CHARS} characters"),
+        ));
+    }
+    Ok(MotionInput {
+        name: name.to_string(),
+        text: f.text.clone(),
+    })
+}
+
+impl RecordingInput {
+    pub fn person(&self) -> Result<PersonRequest, ApiError> {
+        finite("height_m", self.height_m)?;
+        finite("mass_kg", self.mass_kg)?;
+        Ok(PersonRequest {
+            height_m: self.height_m,
+            mass_kg: self.mass_kg,
+            model: self.model.as_ref().map(|m| file(m, "model")).transpose()?,
+        })
+    }
+
+    pub fn recording(&self) -> Result<RecordingRequest, ApiError> {
+        let mut r = RecordingRequest::of(file(&self.motion, "motion")?);
+        r.grf = self.grf.as_ref().map(|g| file(g, "grf")).transpose()?;
+        Ok(r)
+    }
+
+    pub fn options(&self) -> Result<RecordingOptions, ApiError> {
+        Ok(RecordingOptions {
+            objective: self
+                .objective
+                .unwrap_or(ObjectiveName::ActivationSquared)
+                .into(),
+            trials: trials(self.trials)?,
+            ..RecordingOptions::default()
+        })
+    }
+
+    pub fn advice(&self) -> Result<AdviceRequest, ApiError> {
+        finite("seat_height_m", self.seat_height_m)?;
+        finite("max_hip_flexion_deg", self.max_hip_flexion_deg)?;
+        Ok(AdviceRequest {
+            height_m: self.height_m,
+            mass_kg: self.mass_kg,
+            seat_height_m: self.seat_height_m,
+            max_hip_flexion_deg: self.max_hip_flexion_deg,
+            strength: strength(&self.strength)?,
+            objective: self
+                .objective
+                .unwrap_or(ObjectiveName::ActivationSquared)
+                .into(),
+            ..AdviceRequest::default()
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unknown_fields_and_groups_are_named() {
+        let e = parse::<AdviceInput>(br#"{"heigth_m": 1.7}"#).unwrap_err();
+        assert!(e.message().contains("heigth_m"), "{}", e.message());
+        let e = parse::<AdviceInput>(br#"{"height_m": "tall"}"#).unwrap_err();
+        assert!(e.message().starts_with("height_m: "), "{}", e.message());
+        let a = parse::<AdviceInput>(br#"{"strength": {"hips": 0.5}}"#).unwrap();
+        let e = a.request().unwrap_err();
+        assert!(
+            e.message().contains("unknown group 'hips'"),
+            "{}",
+            e.message()
+        );
+        assert!(parse::<AdviceInput>(b"{} trailing").is_err());
+    }
+
+    #[test]
+    fn strength_applies_broad_groups_first() {
+        let mut m = BTreeMap::new();
+        m.insert("vastus".to_string(), 0.5);
+        m.insert("all".to_string(), 0.9);
+        m.insert("knee_extensors".to_string(), 0.7);
+        let s = strength(&m).unwrap();
+        assert_eq!(
+            s,
+            vec![
+                (StrengthGroup::All, 0.9),
+                (StrengthGroup::KneeExtensors, 0.7),
+                (StrengthGroup::parse("vastus").unwrap(), 0.5)
+            ]
+        );
+        let a = AdviceInput {
+            strength: m,
+            height_m: Some(1.6),
+            ..AdviceInput::default()
+        };
+        assert_eq!(
+            a.command(),
+            "sitstand advise --height-m 1.6 --strength all=0.9 --strength knee_extensors=0.7 --strength vastus=0.5 --out DIR"
+        );
+    }
+
+    #[test]
+    fn the_server_caps_trials() {
+        let a = AdviceInput {
+            trials: Some(MAX_TRIALS + 1),
+            ..AdviceInput::default()
+        };
+        assert!(a.request().unwrap_err().message().contains("trials"));
+    }
+}

@@ -1,0 +1,258 @@
+//! The routes: three pages and their assets (embedded), and the JSON API under `/api/`.
+//!
+//! | route | what |
+//! |---|---|
+//! | `GET /`, `/explore`, `/recording` | the pages |
+//! | `GET /assets/NAME` | their scripts and style sheet |
+//! | `GET /api/openapi.json` | the API described (OpenAPI 3.0) |
+//! | `GET /api/defaults` | the form's defaults, the strength groups, the server's limits |
+//! | `GET /api/health` | `{"status": "ok", …}` |
+//! | `POST /api/advice` | `sitstand advise` |
+//! | `POST /api/study` | `sitstand reproduce` under other conditions (the explore page) |
+//! | `POST /api/recording` | `sitstand analyze --motion` and `advise --from-motion` |
+
+use std::sync::Arc;
+
+use axum::body::{Body, Bytes};
+use axum::extract::{Path, Request, State};
+use axum::http::{header, HeaderValue, Method, StatusCode};
+use axum::middleware::{self, Next};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::Router;
+use serde_json::json;
+use sitstand::api::{self, Scenario, StrengthGroup};
+
+use crate::assets;
+use crate::cache::Cache;
+use crate::error::ApiError;
+use crate::gate::Gate;
+use crate::inputs::{self, AdviceInput, RecordingInput, StudyInput};
+use crate::views::{AdviceAnswer, RecordingAnswer, StudyAnswer};
+use crate::Limits;
+
+/// What every request shares.
+#[derive(Debug)]
+pub struct AppState {
+    pub limits: Limits,
+    pub gate: Gate,
+    pub cache: Cache,
+    /// The scenario every request starts from: the paper's.
+    pub base: Scenario,
+}
+
+impl AppState {
+    pub fn new(limits: Limits) -> AppState {
+        AppState {
+            gate: Gate::new(limits.workers, limits.queue, limits.time_limit),
+            cache: Cache::new(limits.cache_bytes),
+            base: Scenario::paper_default(),
+            limits,
+        }
+    }
+}
+
+type Shared = State<Arc<AppState>>;
+
+/// The whole application.
+pub fn router(state: Arc<AppState>) -> Router {
+    Router::new()
+        .route("/", get(|| page("index.html")))
+        .route("/explore", get(|| page("explore.html")))
+        .route("/recording", get(|| page("recording.html")))
+        .route("/assets/{name}", get(asset))
+        .route("/api/openapi.json", get(openapi))
+        .route("/api/defaults", get(defaults))
+        .route("/api/health", get(health))
+        .route("/api/advice", post(advice))
+        .route("/api/study", post(study))
+        .route("/api/recording", post(recording))
+        .fallback(not_found)
+        .method_not_allowed_fallback(method_not_allowed)
+        .layer(middleware::from_fn(headers))
+        .with_state(state)
+}
+
+/// Security headers on every answer: the pages may load and call only this server.
+async fn headers(request: Request, next: Next) -> Response {
+    let mut r = next.run(request).await;
+    let h = r.headers_mut();
+    for (k, v) in [
+        (
+            header::CONTENT_SECURITY_POLICY,
+            "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data:; connect-src 'self'; frame-ancestors 'none'; form-action 'self'; base-uri 'none'",
+        ),
+        (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
+        (header::REFERRER_POLICY, "no-referrer"),
+        (header::CACHE_CONTROL, "no-store"),
+    ] {
+        h.insert(k, HeaderValue::from_static(v));
+    }
+    r
+}
+
+async fn page(name: &'static str) -> Response {
+    match assets::get(name) {
+        Some((bytes, kind)) => ([(header::CONTENT_TYPE, kind)], bytes).into_response(),
+        None => not_found().await,
+    }
+}
+
+async fn asset(Path(name): Path<String>) -> Response {
+    // Only the embedded names exist; nothing is looked up on disk.
+    match assets::get(&name) {
+        Some((bytes, kind)) if !name.ends_with(".html") => {
+            ([(header::CONTENT_TYPE, kind)], bytes).into_response()
+        }
+        _ => not_found().await,
+    }
+}
+
+async fn not_found() -> Response {
+    ApiError::Input {
+        status: StatusCode::NOT_FOUND,
+        message: "no such page; the pages are /, /explore and /recording, the API is described at /api/openapi.json".into(),
+        argument: None,
+    }
+    .into_response()
+}
+
+async fn method_not_allowed(method: Method) -> Response {
+    ApiError::Input {
+        status: StatusCode::METHOD_NOT_ALLOWED,
+        message: format!("method {method} is not allowed here (see /api/openapi.json)"),
+        argument: None,
+    }
+    .into_response()
+}
+
+fn json_bytes(bytes: Bytes) -> Response {
+    ([(header::CONTENT_TYPE, "application/json")], bytes).into_response()
+}
+
+fn to_json<T: serde::Serialize>(v: &T) -> Result<Vec<u8>, api::Error> {
+    serde_json::to_vec(v).map_err(|e| api::Error::Runtime(e.to_string()))
+}
+
+async fn openapi(State(st): Shared) -> Response {
+    json_bytes(Bytes::from(
+        serde_json::to_vec(&crate::openapi::document(&st.limits)).expect("a JSON document"),
+    ))
+}
+
+async fn health(State(st): Shared) -> Response {
+    axum::Json(json!({
+        "status": "ok",
+        "version": env!("CARGO_PKG_VERSION"),
+        "admitted": st.gate.admitted(),
+        "cached_bytes": st.cache.bytes(),
+    }))
+    .into_response()
+}
+
+async fn defaults(State(st): Shared) -> Response {
+    let s = &st.base;
+    let l = &st.limits;
+    axum::Json(json!({
+        "height_m": s.body.height_m,
+        "mass_kg": s.body.mass_kg,
+        "seat_height_m": s.chair.seat_height_m,
+        "max_hip_flexion_deg": s.postures.max_hip_flexion_deg,
+        "movement_duration_s": s.movement.duration_s,
+        "force_length_width": s.muscles.force_length.width,
+        "trials": s.sensitivity.trials,
+        "objectives": ["activation_squared", "stress_squared"],
+        "strength_groups": StrengthGroup::names(),
+        "limits": {
+            "workers": l.workers,
+            "queue": l.queue,
+            "time_limit_s": l.time_limit.as_secs_f64(),
+            "max_body_bytes": l.max_body_bytes,
+            "max_upload_bytes": l.max_upload_bytes,
+            "max_trials": inputs::MAX_TRIALS,
+        },
+    }))
+    .into_response()
+}
+
+/// The body, at most `limit` bytes (413 beyond).
+async fn read_body(body: Body, limit: usize) -> Result<Bytes, ApiError> {
+    axum::body::to_bytes(body, limit)
+        .await
+        .map_err(|_| ApiError::Input {
+            status: StatusCode::PAYLOAD_TOO_LARGE,
+            message: format!("the request body is larger than the server's limit of {limit} bytes"),
+            argument: None,
+        })
+}
+
+/// The cached answer for `key`, or `compute`'s through the gate (then cached).
+async fn cached<F>(st: &AppState, key: String, compute: F) -> Result<Response, ApiError>
+where
+    F: FnOnce(&api::Control) -> Result<Vec<u8>, api::Error> + Send + 'static,
+{
+    if let Some(hit) = st.cache.get(&key) {
+        return Ok(json_bytes(hit));
+    }
+    let bytes = Bytes::from(st.gate.run(compute).await?);
+    st.cache.put(key, bytes.clone());
+    Ok(json_bytes(bytes))
+}
+
+fn key<T: serde::Serialize>(what: &str, input: &T) -> String {
+    format!(
+        "{what} {}",
+        serde_json::to_string(input).expect("an input serialises")
+    )
+}
+
+async fn advice(State(st): Shared, body: Body) -> Result<Response, ApiError> {
+    let bytes = read_body(body, st.limits.max_body_bytes).await?;
+    let input: AdviceInput = inputs::parse(&bytes)?;
+    let request = input.request()?;
+    let command = input.command();
+    let base = st.base.clone();
+    cached(&st, key("advice", &input), move |control| {
+        let r = api::advise(&base, &request, control)?;
+        to_json(&AdviceAnswer::of(&r, command))
+    })
+    .await
+}
+
+async fn study(State(st): Shared, body: Body) -> Result<Response, ApiError> {
+    let bytes = read_body(body, st.limits.max_body_bytes).await?;
+    let input: StudyInput = inputs::parse(&bytes)?;
+    let scenario = input.request()?.scenario(&st.base)?;
+    cached(&st, key("study", &input), move |control| {
+        let r = api::run_study(&scenario, control)?;
+        to_json(&StudyAnswer::of(&r))
+    })
+    .await
+}
+
+async fn recording(State(st): Shared, body: Body) -> Result<Response, ApiError> {
+    let bytes = read_body(body, st.limits.max_upload_bytes).await?;
+    let input: RecordingInput = inputs::parse(&bytes)?;
+    let person = input.person()?;
+    let recording = input.recording()?;
+    let options = input.options()?;
+    let advice = input.advice()?;
+    let command = format!(
+        "sitstand analyze --motion {}{} --out DIR",
+        recording.motion.name,
+        recording
+            .grf
+            .as_ref()
+            .map_or(String::new(), |g| format!(" --grf {}", g.name))
+    );
+    let base = st.base.clone();
+    cached(&st, key("recording", &input), move |control| {
+        let subject = api::subject(&base, &person)?;
+        control.check()?;
+        let r = api::analyze_motion(&subject, &recording, &options)?;
+        control.check()?;
+        let a = api::advise_from_motion(&subject, &recording, &advice, control)?;
+        to_json(&RecordingAnswer::of(&r, &a, command)?)
+    })
+    .await
+}
