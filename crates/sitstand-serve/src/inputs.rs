@@ -128,13 +128,18 @@ pub struct RecordingInput {
     pub strength: BTreeMap<String, f64>,
 }
 
-/// Parses a JSON body, naming the field of an error.
+/// Parses a JSON body, naming the field of an error. An empty body is `{}` (every default).
 pub fn parse<T: serde::de::DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
+    let body: &[u8] = if body.iter().all(u8::is_ascii_whitespace) {
+        b"{}"
+    } else {
+        body
+    };
     let mut de = serde_json::Deserializer::from_slice(body);
     let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner();
-        if path.is_empty() || path == "." {
+        if path.is_empty() || path == "." || path == "?" {
             ApiError::input(format!("request body: {inner}"))
         } else {
             ApiError::input_about(&path, format!("{path}: {inner}"))

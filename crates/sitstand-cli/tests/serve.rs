@@ -1,0 +1,538 @@
+//! `sitstand serve` against the command line: the server is the real binary (`serve --port 0`,
+//! the URL read from what it prints), every answer compared with the files the CLI writes for
+//! the same inputs (`advise`, `reproduce`, `analyze --motion`, `advise --from-motion`), bad
+//! inputs answered 4xx with the CLI's message, a full queue and a passed time limit answered 503
+//! with Retry-After, Ctrl-C stopping it cleanly.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use serde_json::{json, Value};
+
+const BIN: &str = env!("CARGO_BIN_EXE_sitstand");
+
+fn fixtures() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/recordings")
+}
+
+/// A running `sitstand serve`; SIGINT on drop.
+struct Server {
+    child: Child,
+    addr: String,
+    stderr: Option<std::process::ChildStderr>,
+}
+
+impl Server {
+    fn start(args: &[&str]) -> Server {
+        let mut child = Command::new(BIN)
+            .args(["serve", "--port", "0"])
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("sitstand serve starts");
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        // "sitstand serve: open http://127.0.0.1:PORT/ (Ctrl-C stops)"
+        let url = line
+            .split_whitespace()
+            .find(|w| w.starts_with("http://"))
+            .unwrap_or_else(|| panic!("no URL in {line:?}"));
+        let addr = url
+            .trim_start_matches("http://")
+            .trim_end_matches('/')
+            .to_string();
+        let stderr = child.stderr.take();
+        Server {
+            child,
+            addr,
+            stderr,
+        }
+    }
+
+    fn interrupt(&mut self) -> (std::process::ExitStatus, String) {
+        let status = Command::new("kill")
+            .args(["-INT", &self.child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            if let Some(s) = self.child.try_wait().unwrap() {
+                let mut err = String::new();
+                if let Some(mut e) = self.stderr.take() {
+                    e.read_to_string(&mut err).unwrap();
+                }
+                return (s, err);
+            }
+            assert!(
+                Instant::now() < deadline,
+                "the server did not stop on SIGINT"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        if self.child.try_wait().ok().flatten().is_none() {
+            let _ = Command::new("kill")
+                .args(["-INT", &self.child.id().to_string()])
+                .status();
+            let _ = self.child.wait();
+        }
+    }
+}
+
+struct Answer {
+    status: u16,
+    headers: Vec<(String, String)>,
+    body: Vec<u8>,
+}
+
+impl Answer {
+    fn json(&self) -> Value {
+        serde_json::from_slice(&self.body).unwrap_or_else(|e| {
+            panic!(
+                "{e}: {}",
+                String::from_utf8_lossy(&self.body[..self.body.len().min(300)])
+            )
+        })
+    }
+    fn header(&self, name: &str) -> Option<&str> {
+        self.headers
+            .iter()
+            .find(|(k, _)| k.eq_ignore_ascii_case(name))
+            .map(|(_, v)| v.as_str())
+    }
+}
+
+/// One HTTP/1.1 request on its own connection.
+fn request(addr: &str, method: &str, path: &str, body: &[u8]) -> Answer {
+    let mut s = TcpStream::connect(addr).unwrap();
+    s.set_read_timeout(Some(Duration::from_secs(120))).unwrap();
+    write!(
+        s,
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    )
+    .unwrap();
+    s.write_all(body).unwrap();
+    let mut raw = Vec::new();
+    s.read_to_end(&mut raw).unwrap();
+    let split = raw
+        .windows(4)
+        .position(|w| w == b"\r\n\r\n")
+        .expect("a head");
+    let head = String::from_utf8_lossy(&raw[..split]).to_string();
+    let mut lines = head.lines();
+    let status: u16 = lines
+        .next()
+        .unwrap()
+        .split_whitespace()
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    let headers: Vec<(String, String)> = lines
+        .filter_map(|l| l.split_once(':'))
+        .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+        .collect();
+    let mut body = raw[split + 4..].to_vec();
+    if headers
+        .iter()
+        .any(|(k, v)| k.eq_ignore_ascii_case("transfer-encoding") && v.contains("chunked"))
+    {
+        body = dechunk(&body);
+    }
+    Answer {
+        status,
+        headers,
+        body,
+    }
+}
+
+fn dechunk(mut b: &[u8]) -> Vec<u8> {
+    let mut out = Vec::new();
+    loop {
+        let end = b.windows(2).position(|w| w == b"\r\n").unwrap();
+        let n = usize::from_str_radix(std::str::from_utf8(&b[..end]).unwrap().trim(), 16).unwrap();
+        if n == 0 {
+            return out;
+        }
+        out.extend_from_slice(&b[end + 2..end + 2 + n]);
+        b = &b[end + 4 + n..];
+    }
+}
+
+fn post(addr: &str, path: &str, body: &Value) -> Answer {
+    request(addr, "POST", path, body.to_string().as_bytes())
+}
+
+fn cli(args: &[&str], cwd: &Path) -> std::process::Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap()
+}
+
+fn read_json(p: &Path) -> Value {
+    serde_json::from_slice(&std::fs::read(p).unwrap()).unwrap()
+}
+
+fn cli_error(out: &std::process::Output) -> String {
+    let e = String::from_utf8_lossy(&out.stderr);
+    e.lines()
+        .find_map(|l| l.strip_prefix("sitstand: error: "))
+        .unwrap_or_else(|| panic!("no error line in {e}"))
+        .to_string()
+}
+
+#[test]
+fn the_api_answers_what_the_cli_writes() {
+    let server = Server::start(&[]);
+    let a = &server.addr;
+    let dir = tempfile::tempdir().unwrap();
+
+    // Advice: the same inputs as flags and as JSON.
+    let out = cli(
+        &[
+            "advise",
+            "--height-m",
+            "1.62",
+            "--mass-kg",
+            "68",
+            "--seat-height-m",
+            "0.45",
+            "--max-hip-flexion-deg",
+            "100",
+            "--movement-duration-s",
+            "1.8",
+            "--strength",
+            "all=0.9",
+            "--strength",
+            "hip_extensors=0.8",
+            "--trials",
+            "10",
+            "--out",
+            "advice",
+        ],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let body = json!({"height_m": 1.62, "mass_kg": 68, "seat_height_m": 0.45, "max_hip_flexion_deg": 100,
+        "movement_duration_s": 1.8, "strength": {"hip_extensors": 0.8, "all": 0.9}, "trials": 10});
+    let r = post(a, "/api/advice", &body);
+    assert_eq!(r.status, 200);
+    assert_eq!(r.header("content-type"), Some("application/json"));
+    let answer = r.json();
+    assert_eq!(
+        answer["advice"],
+        read_json(&dir.path().join("advice/advice.json"))
+    );
+    assert_eq!(
+        answer["advice"]["effective"]["movement_duration_s"],
+        json!(1.8)
+    );
+    for fig in ["advice_posture", "advice_movement"] {
+        let svg =
+            std::fs::read_to_string(dir.path().join(format!("advice/figures/{fig}.svg"))).unwrap();
+        assert_eq!(answer["figures"][fig].as_str().unwrap(), svg, "{fig}");
+    }
+    assert!(answer["command"]
+        .as_str()
+        .unwrap()
+        .contains("--strength all=0.9 --strength hip_extensors=0.8"));
+    let advised = &answer["advised"];
+    let n = advised["sticks"].as_array().unwrap().len();
+    assert_eq!(n, advised["times_s"].as_array().unwrap().len());
+    assert_eq!(n, advised["hjcf_n"].as_array().unwrap().len());
+    let peak = advised["hjcf_n"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .fold(0.0, f64::max);
+    let advised_peak = answer["advice"]["movement"]["peak_hjcf_n"]
+        .as_f64()
+        .unwrap();
+    // The advice's search and the movement's detail solve the same frames (to the last bits).
+    assert!(
+        (peak - advised_peak).abs() <= 1e-9 * advised_peak,
+        "{peak} {advised_peak}"
+    );
+    // The same request again: the cached answer, byte for byte.
+    assert_eq!(post(a, "/api/advice", &body).body, r.body);
+
+    // The study under other conditions: reproduce with the same values in a scenario file.
+    std::fs::write(
+        dir.path().join("study.toml"),
+        "[chair]\nseat_height_m = 0.45\n[muscles.force_length]\nwidth = 0.6\n[postures]\nhip_x_step_cm = 2.0\ntrunk_step_deg = 2.0\n[muscles.vastus]\nstrength_scale = 0.8\n[muscles.rectus_femoris]\nstrength_scale = 0.8\n",
+    )
+    .unwrap();
+    let out = cli(
+        &["reproduce", "--config", "study.toml", "--out", "study"],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r = post(
+        a,
+        "/api/study",
+        &json!({"seat_height_m": 0.45, "force_length_width": 0.6, "grid": "coarse", "strength": {"knee_extensors": 0.8}}),
+    );
+    assert_eq!(r.status, 200);
+    let answer = r.json();
+    let summary = read_json(&dir.path().join("study/summary.json"));
+    assert_eq!(answer["summary"], summary);
+    assert_eq!(
+        answer["comparison"],
+        read_json(&dir.path().join("study/comparison.json"))
+    );
+    let svg = std::fs::read_to_string(
+        dir.path()
+            .join("study/figures/fig5a_hjcf_vs_seat_off_hip.svg"),
+    )
+    .unwrap();
+    assert_eq!(
+        answer["figures"]["fig5a_hjcf_vs_seat_off_hip"]
+            .as_str()
+            .unwrap(),
+        svg
+    );
+
+    // A recording with its force file, and the advice for its person.
+    let f = fixtures();
+    for name in ["legs_rise.mot", "legs_rise_grf.mot"] {
+        std::fs::copy(f.join(name), dir.path().join(name)).unwrap();
+    }
+    let out = cli(
+        &[
+            "analyze",
+            "--motion",
+            "legs_rise.mot",
+            "--grf",
+            "legs_rise_grf.mot",
+            "--height-m",
+            "1.74",
+            "--out",
+            "rec",
+        ],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = cli(
+        &[
+            "advise",
+            "--from-motion",
+            "legs_rise.mot",
+            "--height-m",
+            "1.74",
+            "--out",
+            "from",
+        ],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = |n: &str| std::fs::read_to_string(f.join(n)).unwrap();
+    let r = post(
+        a,
+        "/api/recording",
+        &json!({"motion": {"name": "legs_rise.mot", "text": text("legs_rise.mot")},
+                "grf": {"name": "legs_rise_grf.mot", "text": text("legs_rise_grf.mot")},
+                "height_m": 1.74}),
+    );
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let answer = r.json();
+    assert_eq!(
+        answer["recording"],
+        read_json(&dir.path().join("rec/recording.json"))
+    );
+    assert_eq!(
+        answer["rises"][0],
+        read_json(&dir.path().join("rec/rise_1/movement.json"))
+    );
+    assert_eq!(answer["rises"].as_array().unwrap().len(), 1);
+    assert_eq!(
+        answer["advice"]["advice"],
+        read_json(&dir.path().join("from/advice.json"))
+    );
+    assert_eq!(
+        answer["advice"]["from_motion"],
+        read_json(&dir.path().join("from/from_motion.json"))
+    );
+    assert_eq!(
+        answer["rows"].as_array().unwrap().len(),
+        2,
+        "one row per leg"
+    );
+    assert!(answer["figures"]["recordings_postures"]
+        .as_str()
+        .unwrap()
+        .starts_with("<svg"));
+}
+
+#[test]
+fn bad_input_answers_4xx_with_the_clis_message() {
+    let server = Server::start(&[]);
+    let a = &server.addr;
+    let dir = tempfile::tempdir().unwrap();
+    // Out of range: the configuration's message, as the CLI prints it.
+    let out = cli(&["advise", "--height-m", "9", "--out", "x"], dir.path());
+    assert_eq!(out.status.code(), Some(2));
+    let r = post(a, "/api/advice", &json!({"height_m": 9}));
+    assert_eq!(r.status, 400);
+    assert_eq!(r.json()["error"].as_str().unwrap(), cli_error(&out));
+    assert_eq!(r.json()["kind"], "input");
+    // A strength value out of range.
+    let out = cli(
+        &["advise", "--strength", "vastus=-1", "--out", "x"],
+        dir.path(),
+    );
+    let r = post(a, "/api/advice", &json!({"strength": {"vastus": -1}}));
+    assert_eq!(r.status, 400);
+    assert_eq!(r.json()["error"].as_str().unwrap(), cli_error(&out));
+    // A malformed motion file: the same message naming the file.
+    std::fs::write(dir.path().join("bad.mot"), "not a motion\n").unwrap();
+    let out = cli(
+        &["analyze", "--motion", "bad.mot", "--out", "x"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    let r = post(
+        a,
+        "/api/recording",
+        &json!({"motion": {"name": "bad.mot", "text": "not a motion\n"}}),
+    );
+    assert_eq!(r.status, 400);
+    assert_eq!(r.json()["error"].as_str().unwrap(), cli_error(&out));
+    // Unknown fields, wrong types, malformed JSON, unknown groups: named.
+    for (body, needle) in [
+        (r#"{"height":1.7}"#, "unknown field `height`"),
+        (r#"{"height_m":"tall"}"#, "height_m"),
+        (r#"{"strength":{"hips":0.5}}"#, "unknown group 'hips'"),
+        (r#"{"trials":1000}"#, "trials"),
+        ("{", "request body"),
+        ("[1]", "request body"),
+    ] {
+        let r = request(a, "POST", "/api/advice", body.as_bytes());
+        assert_eq!(r.status, 400, "{body}");
+        let e = r.json()["error"].as_str().unwrap().to_string();
+        assert!(e.contains(needle), "{body}: {e}");
+    }
+    let r = post(a, "/api/study", &json!({"grid": "fine"}));
+    assert_eq!(r.status, 400);
+    // Too large, no such page, wrong method: 413, 404, 405, each with a JSON message.
+    let big = vec![b' '; 70 * 1024];
+    assert_eq!(request(a, "POST", "/api/advice", &big).status, 413);
+    let r = request(a, "GET", "/etc/passwd", b"");
+    assert_eq!(r.status, 404);
+    assert!(r.json()["error"].is_string());
+    assert_eq!(request(a, "GET", "/assets/../Cargo.toml", b"").status, 404);
+    assert_eq!(request(a, "GET", "/api/advice", b"").status, 405);
+    // The pages, their assets and the API's description.
+    for p in [
+        "/",
+        "/explore",
+        "/recording",
+        "/assets/app.css",
+        "/assets/advice.js",
+    ] {
+        let r = request(a, "GET", p, b"");
+        assert_eq!(r.status, 200, "{p}");
+        assert!(r
+            .header("content-security-policy")
+            .unwrap()
+            .contains("default-src 'self'"));
+    }
+    let doc = request(a, "GET", "/api/openapi.json", b"").json();
+    for p in [
+        "/api/advice",
+        "/api/study",
+        "/api/recording",
+        "/api/defaults",
+        "/api/health",
+    ] {
+        assert!(doc["paths"].get(p).is_some(), "{p} documented");
+    }
+}
+
+#[test]
+fn a_full_queue_and_the_time_limit_answer_503_and_ctrl_c_stops_cleanly() {
+    // One worker, no queue: a second request while the first computes is refused at once.
+    let mut server = Server::start(&["--workers", "1", "--queue", "0"]);
+    let a = server.addr.clone();
+    let slow = {
+        let a = a.clone();
+        std::thread::spawn(move || post(&a, "/api/study", &json!({"mass_kg": 61})))
+    };
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while request(&a, "GET", "/api/health", b"").json()["admitted"] != json!(1) {
+        assert!(
+            Instant::now() < deadline,
+            "the first request was never admitted"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let r = post(&a, "/api/advice", &json!({"mass_kg": 62}));
+    assert_eq!(r.status, 503);
+    assert!(r.header("retry-after").unwrap().parse::<u64>().unwrap() > 0);
+    assert!(r.json()["error"].as_str().unwrap().contains("busy"));
+    assert_eq!(slow.join().unwrap().status, 200);
+    assert_eq!(post(&a, "/api/advice", &json!({"mass_kg": 62})).status, 200);
+    let (status, stderr) = server.interrupt();
+    assert!(status.success(), "{status:?}: {stderr}");
+    assert!(stderr.contains("stopped"), "{stderr}");
+
+    // A time limit shorter than a study: stopped through the cancel flag, 503.
+    let server = Server::start(&["--time-limit-s", "0.05"]);
+    let r = post(&server.addr, "/api/study", &json!({"mass_kg": 63}));
+    assert_eq!(r.status, 503);
+    assert!(r.header("retry-after").is_some());
+    assert!(r.json()["error"].as_str().unwrap().contains("time limit"));
+    // The worker is free again at once: a quick request still gets its answer.
+    assert_eq!(
+        request(&server.addr, "GET", "/api/health", b"").json()["admitted"],
+        json!(0)
+    );
+}
+
+#[test]
+fn another_bind_address_warns_and_bad_limits_are_refused() {
+    let mut server = Server::start(&["--bind", "0.0.0.0"]);
+    let (_, stderr) = server.interrupt();
+    assert!(
+        stderr.contains("warning") && stderr.contains("reachable from other machines"),
+        "{stderr}"
+    );
+    let server = Server::start(&[]);
+    drop(server);
+    let out = Command::new(BIN)
+        .args(["serve", "--time-limit-s", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--time-limit-s"));
+}
