@@ -73,7 +73,7 @@
     const e = a.effective;
     $('#sheet-for').textContent = `For a person of ${fmt(e.height_m, 2)} m and ${fmt(e.mass_kg, 1)} kg, on a seat ${fmt(e.seat_height_m, 2)} m high.`;
     $('#sheet-feet').textContent = m
-      ? `Sit near the front of the seat. Put your feet so that your heels are about ${fmt(m.heel_in_front_of_hip_cm, 0)} cm in front of the seat's front edge (ankles ${fmt(m.ankle_in_front_of_hip_cm, 0)} cm).`
+      ? `Sit near the front of the seat. Put your feet so that your heels are about ${fmt(Math.abs(m.heel_in_front_of_hip_cm), 0)} cm ${m.heel_in_front_of_hip_cm >= 0 ? 'in front of' : 'behind'} the seat's front edge (ankles ${fmt(m.ankle_in_front_of_hip_cm, 0)} cm in front of it).`
       : 'No movement fits all the limits given: ask your clinician.';
     $('#sheet-lean').textContent = m ? `Lean your upper body about ${fmt(m.trunk_deg, 0)}° forward from upright as you lift off the seat.` : '';
     $('#sheet-rise').textContent = m ? `Then rise smoothly to standing in about ${fmt(e.movement_duration_s, 1)} seconds.` : '';
