@@ -338,6 +338,9 @@ pub struct ServeArgs {
     /// Largest recording upload, MB (motion and force files together).
     #[arg(long, default_value_t = 32.0)]
     pub max_upload_mb: f64,
+    /// Memory for answers to identical requests, MB (0: no cache). Nothing is kept on disk.
+    #[arg(long, default_value_t = 64.0)]
+    pub cache_mb: f64,
     #[command(flatten)]
     pub threads: ThreadsArg,
 }

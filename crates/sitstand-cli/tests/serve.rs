@@ -482,7 +482,7 @@ fn bad_input_answers_4xx_with_the_clis_message() {
 #[test]
 fn a_full_queue_and_the_time_limit_answer_503_and_ctrl_c_stops_cleanly() {
     // One worker, no queue: a second request while the first computes is refused at once.
-    let mut server = Server::start(&["--workers", "1", "--queue", "0"]);
+    let mut server = Server::start(&["--workers", "1", "--queue", "0", "--cache-mb", "0"]);
     let a = server.addr.clone();
     let slow = {
         let a = a.clone();
@@ -507,7 +507,7 @@ fn a_full_queue_and_the_time_limit_answer_503_and_ctrl_c_stops_cleanly() {
     assert!(stderr.contains("stopped"), "{stderr}");
 
     // A time limit shorter than a study: stopped through the cancel flag, 503.
-    let server = Server::start(&["--time-limit-s", "0.05"]);
+    let server = Server::start(&["--time-limit-s", "0.05", "--cache-mb", "0"]);
     let r = post(&server.addr, "/api/study", &json!({"mass_kg": 63}));
     assert_eq!(r.status, 503);
     assert!(r.header("retry-after").is_some());

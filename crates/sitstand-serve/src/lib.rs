@@ -132,7 +132,11 @@ pub async fn serve_until(
         .await
         .map_err(|source| ServeError::Bind { addr, source })?;
     let local = listener.local_addr()?;
-    let app = router(Arc::new(AppState::new(config.limits)));
+    let state = Arc::new(AppState::new(config.limits));
+    if config.limits.cache_bytes > 0 {
+        tokio::spawn(routes::prewarm(state.clone()));
+    }
+    let app = router(state);
     ready(local);
     axum::serve(listener, app)
         .with_graceful_shutdown(shutdown)

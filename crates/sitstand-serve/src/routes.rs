@@ -31,12 +31,18 @@ use crate::inputs::{self, AdviceInput, RecordingInput, StudyInput};
 use crate::views::{AdviceAnswer, RecordingAnswer, StudyAnswer};
 use crate::Limits;
 
+/// One computation that identical concurrent requests share.
+type InFlight = Arc<tokio::sync::OnceCell<Result<Bytes, ApiError>>>;
+
 /// What every request shares.
 #[derive(Debug)]
 pub struct AppState {
     pub limits: Limits,
     pub gate: Gate,
     pub cache: Cache,
+    /// Computations running now, by request: a second identical request waits for the first's
+    /// answer instead of computing it again.
+    in_flight: std::sync::Mutex<std::collections::HashMap<String, InFlight>>,
     /// The scenario every request starts from: the paper's.
     pub base: Scenario,
 }
@@ -46,10 +52,24 @@ impl AppState {
         AppState {
             gate: Gate::new(limits.workers, limits.queue, limits.time_limit),
             cache: Cache::new(limits.cache_bytes),
+            in_flight: std::sync::Mutex::new(std::collections::HashMap::new()),
             base: Scenario::paper_default(),
             limits,
         }
     }
+}
+
+/// Computes (and caches) the answers the pages ask for when they open — the paper's study and
+/// the typical adult's advice — so that the first visitors get them at once.
+pub async fn prewarm(state: Arc<AppState>) {
+    let open_explore = StudyInput::default();
+    let open_advice = AdviceInput {
+        objective: Some(inputs::ObjectiveName::ActivationSquared),
+        trials: Some(state.base.sensitivity.trials),
+        ..AdviceInput::default()
+    };
+    let _ = study_answer(&state, open_explore).await;
+    let _ = advice_answer(&state, open_advice).await;
 }
 
 type Shared = State<Arc<AppState>>;
@@ -186,17 +206,39 @@ async fn read_body(body: Body, limit: usize) -> Result<Bytes, ApiError> {
         })
 }
 
-/// The cached answer for `key`, or `compute`'s through the gate (then cached).
-async fn cached<F>(st: &AppState, key: String, compute: F) -> Result<Response, ApiError>
+/// The cached answer for `key`, or that of an identical request computing now, or `compute`'s
+/// through the gate (then cached). Answers are deterministic, so sharing them changes nothing.
+async fn cached<F>(st: &AppState, key: String, compute: F) -> Result<Bytes, ApiError>
 where
     F: FnOnce(&api::Control) -> Result<Vec<u8>, api::Error> + Send + 'static,
 {
     if let Some(hit) = st.cache.get(&key) {
-        return Ok(json_bytes(hit));
+        return Ok(hit);
     }
-    let bytes = Bytes::from(st.gate.run(compute).await?);
-    st.cache.put(key, bytes.clone());
-    Ok(json_bytes(bytes))
+    let cell = {
+        let mut m = st.in_flight.lock().unwrap_or_else(|e| e.into_inner());
+        m.entry(key.clone()).or_default().clone()
+    };
+    let answer = cell
+        .get_or_init(|| async {
+            let r = st
+                .gate
+                .run(compute)
+                .await
+                .map(Bytes::from)
+                .map_err(ApiError::from);
+            if let Ok(bytes) = &r {
+                st.cache.put(key.clone(), bytes.clone());
+            }
+            r
+        })
+        .await
+        .clone();
+    st.in_flight
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .remove(&key);
+    answer
 }
 
 fn key<T: serde::Serialize>(what: &str, input: &T) -> String {
@@ -208,11 +250,16 @@ fn key<T: serde::Serialize>(what: &str, input: &T) -> String {
 
 async fn advice(State(st): Shared, body: Body) -> Result<Response, ApiError> {
     let bytes = read_body(body, st.limits.max_body_bytes).await?;
-    let input: AdviceInput = inputs::parse(&bytes)?;
+    Ok(json_bytes(
+        advice_answer(&st, inputs::parse(&bytes)?).await?,
+    ))
+}
+
+async fn advice_answer(st: &AppState, input: AdviceInput) -> Result<Bytes, ApiError> {
     let request = input.request()?;
     let command = input.command();
     let base = st.base.clone();
-    cached(&st, key("advice", &input), move |control| {
+    cached(st, key("advice", &input), move |control| {
         let r = api::advise(&base, &request, control)?;
         to_json(&AdviceAnswer::of(&r, command))
     })
@@ -221,9 +268,12 @@ async fn advice(State(st): Shared, body: Body) -> Result<Response, ApiError> {
 
 async fn study(State(st): Shared, body: Body) -> Result<Response, ApiError> {
     let bytes = read_body(body, st.limits.max_body_bytes).await?;
-    let input: StudyInput = inputs::parse(&bytes)?;
+    Ok(json_bytes(study_answer(&st, inputs::parse(&bytes)?).await?))
+}
+
+async fn study_answer(st: &AppState, input: StudyInput) -> Result<Bytes, ApiError> {
     let scenario = input.request()?.scenario(&st.base)?;
-    cached(&st, key("study", &input), move |control| {
+    cached(st, key("study", &input), move |control| {
         let r = api::run_study(&scenario, control)?;
         to_json(&StudyAnswer::of(&r))
     })
@@ -246,7 +296,7 @@ async fn recording(State(st): Shared, body: Body) -> Result<Response, ApiError> 
             .map_or(String::new(), |g| format!(" --grf {}", g.name))
     );
     let base = st.base.clone();
-    cached(&st, key("recording", &input), move |control| {
+    let answer = cached(&st, key("recording", &input), move |control| {
         let subject = api::subject(&base, &person)?;
         control.check()?;
         let r = api::analyze_motion(&subject, &recording, &options)?;
@@ -259,5 +309,6 @@ async fn recording(State(st): Shared, body: Body) -> Result<Response, ApiError> 
         let a = api::advise_from_motion(&subject, &motion_only, &advice, control)?;
         to_json(&RecordingAnswer::of(&r, &a, command)?)
     })
-    .await
+    .await?;
+    Ok(json_bytes(answer))
 }

@@ -22,6 +22,12 @@ pub fn run(a: ServeArgs) -> Result<()> {
             a.max_upload_mb
         )));
     }
+    if !(a.cache_mb.is_finite() && (0.0..=65536.0).contains(&a.cache_mb)) {
+        return Err(Failure::Input(format!(
+            "--cache-mb {} is out of range; allowed: [0, 65536]",
+            a.cache_mb
+        )));
+    }
     let workers = a
         .workers
         .unwrap_or(a.threads.threads.unwrap_or(defaults.workers));
@@ -38,6 +44,7 @@ pub fn run(a: ServeArgs) -> Result<()> {
             queue: a.queue,
             time_limit: Duration::from_secs_f64(a.time_limit_s),
             max_upload_bytes: (a.max_upload_mb * 1024.0 * 1024.0) as usize,
+            cache_bytes: (a.cache_mb * 1024.0 * 1024.0) as usize,
             ..defaults
         },
     };
