@@ -3,7 +3,9 @@
 # table of all stage times closes the run. What it needs and how long each stage takes: README.md.
 #
 #   SITSTAND_SKIP_OPENSIM=1   skip the OpenSim stage (e.g. offline: it needs PyPI once)
-#   SITSTAND_SKIP_BROWSER=1   skip the headless-Chromium stage
+#   SITSTAND_SKIP_BROWSER=1   skip the headless-Chromium stages
+#   SITSTAND_SKIP_API=1       skip the API fuzzing stage (it needs PyPI once)
+#   SITSTAND_SKIP_LOAD=1      skip the load test
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,8 +36,29 @@ browser() {
   command -v chromium >/dev/null || (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium)
   (cd tests/browser && npm ci --no-audit --no-fund && npm test)
 }
+serve_browser() {
+  # `sitstand serve`'s pages in the same browser: the advice form against `sitstand advise`, a
+  # shared URL, keyboard-only use, the explore page's sliders, a recording uploaded.
+  command -v chromium >/dev/null || (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium)
+  (cd tests/browser && { [[ -d node_modules/playwright-core ]] || npm ci --no-audit --no-fund; } && npm run test:serve)
+}
 if [[ "${SITSTAND_SKIP_BROWSER:-0}" != 1 ]]; then
   stage "report in headless Chromium (tests/browser)" browser
+  stage "web application in headless Chromium (tests/browser/serve.test.mjs)" serve_browser
+fi
+
+# The JSON API fuzzed against its own OpenAPI document (schemathesis from PyPI in .venv-api,
+# created when missing): no 5xx, every answer as documented (docs/serve.md).
+if [[ "${SITSTAND_SKIP_API:-0}" != 1 ]]; then
+  stage "API fuzzed against its OpenAPI document (tests/api, schemathesis)" tests/api/run.sh
+fi
+
+# A bounded load test on loopback: 20 clients for 30 s (advice and the coarse study, every
+# request different, one per client every 3 s): no errors, the server's memory flat, latency
+# figures printed (BENCHMARKS.md).
+if [[ "${SITSTAND_SKIP_LOAD:-0}" != 1 ]]; then
+  stage "load test of sitstand serve (20 clients, 30 s, loopback)" \
+    python3 scripts/loadtest.py --clients 20 --seconds 30 --profile mixed-paced
 fi
 
 # OpenSim interoperability (docs/opensim.md): OpenSim 4.6 loads sitstand's exports and its
