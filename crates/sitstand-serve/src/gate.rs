@@ -154,7 +154,7 @@ mod tests {
     #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
     async fn the_time_limit_raises_the_cancel_flag() {
         let gate = Gate::new(1, 0, Duration::from_millis(50));
-        let r = gate
+        let r: Result<(), _> = gate
             .run(|control| loop {
                 control.check()?;
                 std::thread::sleep(Duration::from_millis(1));
