@@ -10,7 +10,11 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let cli = args::Cli::parse();
-    common::install_signal_handler();
+    // The web server stops on its own signals (it drains its requests and exits 0); every
+    // other command gets the one interruption policy of common::install_signal_handler.
+    if !matches!(cli.command, args::Command::Serve(_)) {
+        common::install_signal_handler();
+    }
     match commands::run(cli) {
         Ok(()) if common::check_interrupt(&common::interrupt_flag()).is_err() => {
             eprintln!("sitstand: interrupted; the results had been written completely");
