@@ -21,7 +21,6 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '..', '..');
 const bin = process.env.SITSTAND_BIN || path.join(root, 'target', 'release', 'sitstand');
 const browserPath = process.env.CHROMIUM || '/usr/bin/chromium';
-const fixture = path.join(root, 'crates', 'sitstand-report', 'tests', 'fixtures', 'movements_uncertainty.csv');
 
 const FIGURES = [
   'fig3a_seat_off_grid', 'fig3b_seat_off_sticks', 'fig4_kinematics',
@@ -36,16 +35,19 @@ test('report.html renders, shows every figure and plays a clicked movement', asy
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'sitstand-browser-'));
   const out = path.join(tmp, 'out');
   fs.mkdirSync(out);
-  // A sensitivity run's per-movement spread, as `sitstand sensitivity` leaves it in DIR.
-  fs.copyFileSync(fixture, path.join(out, 'movements_uncertainty.csv'));
+  // A sensitivity run's per-movement spread in DIR (a short run: the band is what is checked),
+  // then the study written over it: a study joins a sensitivity run of itself.
+  const sens = spawnSync(bin, ['sensitivity', '--trials', '8', '--out', out], { encoding: 'utf8' });
+  assert.equal(sens.status, 0, `sitstand sensitivity failed:\n${sens.stderr}`);
   const run = spawnSync(bin, ['reproduce', '--out', out], { encoding: 'utf8' });
   assert.equal(run.status, 0, `sitstand reproduce failed:\n${run.stderr}`);
   const summary = JSON.parse(fs.readFileSync(path.join(out, 'summary.json'), 'utf8'));
   // Columns by their header names: the CSV's schema is declared once, in the library.
-  const [header, ...lines] = fs.readFileSync(fixture, 'utf8').trim().split('\n');
+  const uncertainty = path.join(out, 'movements_uncertainty.csv');
+  const [header, ...lines] = fs.readFileSync(uncertainty, 'utf8').trim().split('\n');
   const col = Object.fromEntries(header.split(',').map((name, i) => [name, i]));
   for (const name of ['objective', 'peak_hjcf_p025_n_per_kg', 'peak_hjcf_p975_n_per_kg']) {
-    assert.ok(name in col, `${name} is a column of ${fixture}`);
+    assert.ok(name in col, `${name} is a column of ${uncertainty}`);
   }
   const bandRows = lines.map((l) => l.split(','))
     .filter((c) => c[col.peak_hjcf_p025_n_per_kg] !== '' && c[col.peak_hjcf_p975_n_per_kg] !== '');
