@@ -49,6 +49,15 @@ test('report.html renders, shows every figure and plays a clicked movement', asy
   for (const name of ['objective', 'peak_hjcf_p025_n_per_kg', 'peak_hjcf_p975_n_per_kg']) {
     assert.ok(name in col, `${name} is a column of ${uncertainty}`);
   }
+  // The movements solvable with the nominal parameters, per objective (movements.csv).
+  const [mHeader, ...mLines] = fs.readFileSync(path.join(out, 'movements.csv'), 'utf8').trim().split('\n');
+  const mCol = Object.fromEntries(mHeader.split(',').map((name, i) => [name, i]));
+  const nominal = new Set();
+  for (const c of mLines.map((l) => l.split(','))) {
+    for (const key of Object.keys(summary.objectives)) {
+      if (c[mCol[`feasible_${key}`]] === 'true') nominal.add(`${key} ${c[mCol.hip_x_cm]} ${c[mCol.trunk_deg]}`);
+    }
+  }
   const bandRows = lines.map((l) => l.split(','))
     .filter((c) => c[col.peak_hjcf_p025_n_per_kg] !== '' && c[col.peak_hjcf_p975_n_per_kg] !== '');
 
@@ -95,8 +104,13 @@ test('report.html renders, shows every figure and plays a clicked movement', asy
   for (const [key, o] of Object.entries(summary.objectives)) {
     const n = await page.locator(`#fig5a_hjcf_vs_seat_off_hip .pt[data-objective="${key}"]`).count();
     assert.equal(n, o.movements_feasible, `Fig. 5a points of ${key}`);
+    // A whisker only for a movement with a nominal point (solvable with the nominal parameters):
+    // the intervals of movements solvable in only some draws are counted, not drawn (issue 13).
     const band = page.locator(`#fig5a_hjcf_vs_seat_off_hip .band[data-objective="${key}"] line`);
-    assert.equal(await band.count(), bandRows.filter((c) => c[col.objective] === key).length, `band of ${key}`);
+    const withPoint = bandRows.filter((c) => c[col.objective] === key
+      && nominal.has(`${key} ${c[col.hip_x_cm]} ${c[col.trunk_deg]}`));
+    assert.ok(withPoint.length > 0, `movements with a point and an interval under ${key}`);
+    assert.equal(await band.count(), withPoint.length, `band of ${key}`);
   }
 
   // Hover a point: its seat-off posture and values appear.
