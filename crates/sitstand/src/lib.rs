@@ -18,7 +18,7 @@
 //! both on the source, `tests/module_order.rs`). The identifiers [`joint::Joint`] and
 //! [`muscle_id::Muscle`] live in leaf modules ([`joint`], [`muscle_id`]) that every stage may use,
 //! from the configuration on ([`muscle`] re-exports `Muscle`); so do run control ([`control`])
-//! and the way tables are written ([`csv_format`]); [`paper`] holds the paper's numbers for
+//! and the way tables are written ([`csv_format`], [`table`]); [`paper`] holds the paper's numbers for
 //! comparison only.
 //!
 //! Units are SI inside (m, kg, s, N, rad); degrees appear only at the edges (configuration,
@@ -42,5 +42,6 @@ pub mod posture;
 pub mod recording;
 pub mod sensitivity;
 pub mod study;
+pub mod table;
 pub mod trajectory;
 pub mod whatif;

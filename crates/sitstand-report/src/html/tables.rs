@@ -44,9 +44,9 @@ pub fn comparison(rows: &[ComparisonRow], objectives: &[(String, String)]) -> St
         let _ = write!(
             h,
             "<tr data-key=\"{}\"><td>{}</td><td>{}</td><td class=\"num\">{}</td>",
-            escape(r.key),
-            escape(r.label),
-            escape(r.unit),
+            escape(&r.key),
+            escape(&r.label),
+            escape(&r.unit),
             fmt_value(Some(r.paper), r.paper_sd)
         );
         let cell = |v: &SitstandValue| {
@@ -84,7 +84,7 @@ pub fn comparison(rows: &[ComparisonRow], objectives: &[(String, String)]) -> St
         let _ = writeln!(
             h,
             "<td>{previous}</td><td>{}</td></tr>",
-            escape(r.paper_source)
+            escape(&r.paper_source)
         );
     }
     h.push_str("</tbody></table>\n");

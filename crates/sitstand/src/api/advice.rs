@@ -1,6 +1,6 @@
 //! `advise`: the movement of least hip contact force for one person.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::{inputs, with_trials, Error};
 use crate::body::BodyModel;
@@ -23,7 +23,7 @@ use crate::whatif::search::Lattice;
 /// assert!(advised.outcome.peak_hjcf_n <= typical.outcome.peak_hjcf_n);
 /// # Ok::<(), api::Error>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AdviceResults {
     /// `advice.json`.
     pub advice: Advice,

@@ -58,7 +58,9 @@ pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,
     DEFAULT_EXPORT_TIME_STEP_S,
 };
-pub use sensitivity::{run_sensitivity, SensitivityRequest};
+pub use sensitivity::{
+    merge_sensitivity, run_sensitivity, run_sensitivity_shard, SensitivityRequest,
+};
 pub use study::{
     load_scenario, muscle_report, run_study, saved_sensitivity_for, SensitivityLookup,
 };
@@ -213,6 +215,57 @@ pub use crate::sensitivity::results::UncertaintyRow;
 /// ```
 pub use crate::sensitivity::results::SensitivityFileError;
 pub use crate::sensitivity::results::{SavedSensitivity, SensitivityResults};
+
+/// A shard of a sensitivity run (`sensitivity_shard.json`): see [`run_sensitivity_shard`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, SensitivityShard, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(2), seed: None };
+/// let shard = api::run_sensitivity_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &Control::default())?;
+/// let text = String::from_utf8(shard.to_json()).unwrap();
+/// assert_eq!(SensitivityShard::parse(&text, "shard.json").unwrap(), shard);
+/// assert!(SensitivityShard::parse("{}", "x.json").unwrap_err().contains("x.json"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::shard::SensitivityShard;
+
+/// One trial of a [`SensitivityShard`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(2), seed: None };
+/// let shard = api::run_sensitivity_shard(&small, &request, TrialsRange::new(1, 2).unwrap(), &Control::default())?;
+/// let t = &shard.records[0];
+/// assert_eq!((t.trial, t.peak_hjcf_n.len()), (1, shard.objectives.len()));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::shard::ShardTrial;
+
+/// The trials of a shard, `START..STOP` (see [`run_sensitivity_shard`]).
+///
+/// ```
+/// let r: sitstand::api::TrialsRange = "0..25".parse().unwrap();
+/// assert_eq!((r.start, r.stop, r.len()), (0, 25, 25));
+/// ```
+pub use crate::sensitivity::shard::TrialsRange;
+
+/// One trial's headline metrics under one objective (a row of `trials.csv` without the draw).
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(1), seed: None };
+/// let shard = api::run_sensitivity_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &Control::default())?;
+/// let m = shard.records[0].metrics[0];
+/// assert!(m.optimal_movements <= shard.movements);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::run::TrialMetrics;
 
 // Study results.
 

@@ -1,6 +1,6 @@
 //! `run_movement` and `export_opensim`: one movement, frame by frame.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::{inputs, within, Error};
 use crate::body::BodyModel;
@@ -21,7 +21,7 @@ use crate::study::solve::ObjectiveSet;
 /// let r = r.with_objective(Objective::StressSquared);
 /// assert_eq!((r.hip_x_cm, r.objectives[0]), (14.0, Objective::StressSquared));
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MovementRequest {
     /// Hip joint behind the ankle at seat-off, cm; allowed [-100, 200].
     pub hip_x_cm: f64,
@@ -65,7 +65,7 @@ impl MovementRequest {
 /// assert!(worst.shortfall_nm.abs() > 0.0);
 /// # Ok::<(), api::Error>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MovementResults {
     pub scenario: Scenario,
     pub body: BodyModel,
@@ -164,7 +164,7 @@ pub const DEFAULT_EXPORT_TIME_STEP_S: f64 = 0.001;
 /// let r = ExportRequest { movement: MovementRequest::new(14.0, 11.0), time_step_s: None };
 /// assert_eq!(r.time_step_s.unwrap_or(DEFAULT_EXPORT_TIME_STEP_S), 0.001);
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ExportRequest {
     pub movement: MovementRequest,
     /// Frame spacing (s), replacing the scenario's `movement.time_step_s`; `None`:
@@ -183,7 +183,7 @@ pub struct ExportRequest {
 /// assert!(!e.description.contains('='));
 /// # Ok::<(), api::Error>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OpenSimExport {
     pub movement: MovementResults,
     pub time_step_s: f64,

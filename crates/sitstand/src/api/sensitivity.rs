@@ -1,12 +1,13 @@
 //! `run_sensitivity`: random parameter sets through the whole study.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::{inputs, with_trials, Error};
 use crate::config::Scenario;
 use crate::control::Control;
 use crate::muscle::MuscleParameters;
 use crate::sensitivity::results::SensitivityResults;
+use crate::sensitivity::shard::{check_coverage, SensitivityShard, TrialsRange};
 use crate::study::PreparedStudy;
 
 /// How many trials, from which seed (`None`: the scenario's `sensitivity.trials` and
@@ -19,7 +20,7 @@ use crate::study::PreparedStudy;
 /// let big = SensitivityRequest { trials: Some(1000), ..paper };
 /// assert_eq!((big.trials, big.seed), (Some(1000), None));
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct SensitivityRequest {
     pub trials: Option<u32>,
     pub seed: Option<u64>,
@@ -55,13 +56,7 @@ pub fn run_sensitivity(
     request: &SensitivityRequest,
     control: &Control,
 ) -> Result<SensitivityResults, Error> {
-    let mut scenario = match request.trials {
-        Some(n) => with_trials(scenario, n)?,
-        None => scenario.clone(),
-    };
-    if let Some(seed) = request.seed {
-        scenario.sensitivity.seed = seed;
-    }
+    let scenario = request_scenario(scenario, request)?;
     let table = inputs(&scenario)?;
     let prepared = PreparedStudy::new_controlled(&scenario, &table, control)?;
     let nominal = MuscleParameters::from_scenario(&scenario);
@@ -71,5 +66,146 @@ pub fn run_sensitivity(
         scenario.sensitivity.trials,
         control,
     )?;
+    Ok(SensitivityResults::of(&prepared, &run))
+}
+
+/// The scenario with the request's trials and seed.
+fn request_scenario(scenario: &Scenario, request: &SensitivityRequest) -> Result<Scenario, Error> {
+    let mut scenario = match request.trials {
+        Some(n) => with_trials(scenario, n)?,
+        None => scenario.clone(),
+    };
+    if let Some(seed) = request.seed {
+        scenario.sensitivity.seed = seed;
+    }
+    Ok(scenario)
+}
+
+/// The trials `range` of the sensitivity run `request` describes (`request.trials` is the
+/// whole run's), to be merged with the other shards by [`merge_sensitivity`]: a run split over
+/// processes, machines or a cluster's workers. Progress counts the range's trials.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(4), seed: None };
+/// let shard = api::run_sensitivity_shard(&small, &request, TrialsRange::new(1, 3).unwrap(), &Control::default())?;
+/// assert_eq!((shard.trials, shard.records.len()), (4, 2));
+/// assert_eq!(shard.records[0].trial, 1);
+/// // A range beyond the run is an input error naming the argument.
+/// let e = api::run_sensitivity_shard(&small, &request, TrialsRange::new(2, 9).unwrap(), &Control::default())
+///     .unwrap_err();
+/// assert_eq!(e.argument(), Some("trials_range"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn run_sensitivity_shard(
+    scenario: &Scenario,
+    request: &SensitivityRequest,
+    range: TrialsRange,
+    control: &Control,
+) -> Result<SensitivityShard, Error> {
+    let scenario = request_scenario(scenario, request)?;
+    range
+        .check(scenario.sensitivity.trials)
+        .map_err(|message| Error::Argument {
+            argument: "trials_range",
+            message,
+        })?;
+    let table = inputs(&scenario)?;
+    let prepared = PreparedStudy::new_controlled(&scenario, &table, control)?;
+    let nominal = MuscleParameters::from_scenario(&scenario);
+    let run =
+        crate::sensitivity::run::run_shard(&prepared, &nominal, range.as_range(), control)?;
+    Ok(SensitivityShard::of(
+        &scenario,
+        table.digest(),
+        &run,
+        prepared.movements(),
+    ))
+}
+
+fn shard_error(message: String) -> Error {
+    Error::Argument {
+        argument: "shards",
+        message,
+    }
+}
+
+/// The results of a sensitivity run from its shards (any order): exactly what
+/// [`run_sensitivity`] gives for the whole run — the files are byte-identical. The shards must
+/// be of one run (same scenario, trials, seed, muscle table and sitstand version) and cover its
+/// trials without a gap or an overlap; the study is prepared again (deterministically) for the
+/// movements' postures.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(5), seed: Some(3) };
+/// let c = Control::default();
+/// let shard = |a, b| api::run_sensitivity_shard(&small, &request, TrialsRange::new(a, b).unwrap(), &c);
+/// let parts = [shard(3, 5)?, shard(0, 3)?];
+/// assert_eq!(api::merge_sensitivity(&parts, &c)?, api::run_sensitivity(&small, &request, &c)?);
+/// // A missing shard is named.
+/// let e = api::merge_sensitivity(&parts[..1], &c).unwrap_err();
+/// assert!(e.to_string().contains("trials 0..3 are in no shard"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn merge_sensitivity(
+    shards: &[SensitivityShard],
+    control: &Control,
+) -> Result<SensitivityResults, Error> {
+    let first = shards
+        .first()
+        .ok_or_else(|| shard_error("no shards to merge".into()))?;
+    for s in shards {
+        let differs = |what: &str| {
+            shard_error(format!(
+                "the shard of trials {} is of another run than that of trials {} ({what} differs)",
+                s.range, first.range
+            ))
+        };
+        if s.version != first.version {
+            return Err(differs("sitstand version"));
+        }
+        if s.configuration_digest != first.configuration_digest || s.trials != first.trials {
+            return Err(differs("scenario"));
+        }
+        if s.muscle_table_digest != first.muscle_table_digest {
+            return Err(differs("muscle table"));
+        }
+    }
+    if first.version != env!("CARGO_PKG_VERSION") {
+        return Err(shard_error(format!(
+            "the shards were computed by sitstand {}, this is {}",
+            first.version,
+            env!("CARGO_PKG_VERSION")
+        )));
+    }
+    let mut sorted: Vec<&SensitivityShard> = shards.iter().collect();
+    sorted.sort_by_key(|s| s.range.start);
+    let ranges: Vec<TrialsRange> = sorted.iter().map(|s| s.range).collect();
+    check_coverage(&ranges, first.trials).map_err(shard_error)?;
+    let scenario = first.scenario().map_err(shard_error)?;
+    let table = inputs(&scenario)?;
+    if table.digest() != first.muscle_table_digest {
+        return Err(shard_error(format!(
+            "the muscle table '{}' is not the one the shards were computed with",
+            table.source_name
+        )));
+    }
+    let prepared = PreparedStudy::new_controlled(&scenario, &table, control)?;
+    if prepared.movements() != first.movements {
+        return Err(shard_error(format!(
+            "the shards have {} movements, the study {}",
+            first.movements,
+            prepared.movements()
+        )));
+    }
+    let runs: Vec<_> = sorted.iter().map(|s| s.run(&scenario)).collect();
+    let refs: Vec<_> = runs.iter().collect();
+    let run = crate::sensitivity::run::merge(&prepared, first.trials, &refs);
+    control.check()?;
     Ok(SensitivityResults::of(&prepared, &run))
 }

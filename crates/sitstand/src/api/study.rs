@@ -77,7 +77,7 @@ pub fn muscle_report(scenario: &Scenario) -> Result<MuscleReport, Error> {
 /// assert!(found.warning.unwrap().contains("sensitivity.json"));
 /// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SensitivityLookup {
     /// Results of a run of the same study (`None`: none, unreadable, or of another study).
     pub sensitivity: Option<SavedSensitivity>,

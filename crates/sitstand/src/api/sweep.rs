@@ -1,6 +1,6 @@
 //! `run_sweep`: the whole study at each value of one or two configuration values.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::{inputs, with_trials, Error};
 use crate::config::Scenario;
@@ -18,7 +18,7 @@ use crate::whatif::HipOffsetRule;
 /// r.hip_offset = HipOffsetRule::Fixed; // keep chair.hip_above_seat_m as configured
 /// assert_eq!(r.parameters.len(), 1);
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepRequest {
     /// One or two `NAME=FROM:TO:STEP` (or `NAME=VALUE`), `NAME` any numeric configuration key,
     /// e.g. `chair.seat_height_m=0.35:0.55:0.05`; two give a grid (the first outermost).

@@ -6,12 +6,12 @@
 
 pub mod kinematics;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::{Scenario, SegmentFractions};
 
 /// A moving rigid segment.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Segment {
     pub mass_kg: f64,
     pub length_m: f64,
@@ -49,7 +49,7 @@ impl Segment {
 }
 
 /// The foot, flat and fixed on the floor. X positions are relative to the ankle joint.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Foot {
     pub mass_kg: f64,
     pub length_m: f64,
@@ -65,7 +65,7 @@ pub struct Foot {
 }
 
 /// Every body parameter as used by the simulation, in SI units.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BodyModel {
     pub height_m: f64,
     pub mass_kg: f64,

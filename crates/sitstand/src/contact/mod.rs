@@ -10,7 +10,7 @@
 //! fixed in the pelvis, femur or tibia frame and rotated with those segments.
 
 use nalgebra::{Rotation2, Vector2};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::body::kinematics::Pose;
 use crate::config::{DistalSegment, Scenario};
@@ -25,7 +25,7 @@ pub const HIP_MUSCLES: [Muscle; 4] = [
 ];
 
 /// One hip muscle's line of action in segment frames, scaled to the body (m).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LineOfAction {
     pub muscle: Muscle,
     /// Pelvic point, pelvis frame (x anterior, y superior in standing), relative to the hip centre.
@@ -36,7 +36,7 @@ pub struct LineOfAction {
 }
 
 /// The four lines of action of Eq. 7.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HipContactModel {
     pub lines: [LineOfAction; 4],
     /// Whether the hamstrings' pelvic point was placed at the gluteus maximus via point \[P\].

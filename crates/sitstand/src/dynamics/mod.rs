@@ -11,13 +11,13 @@
 //! the HAT), knee extension = −τ_thigh, ankle plantarflexion = τ_shank.
 
 use nalgebra::Vector2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::body::kinematics::Pose;
 use crate::body::{BodyModel, Segment};
 
 /// Intersegmental loads of one leg at one instant.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct JointLoads {
     /// Hip extension, knee extension, ankle plantarflexion moments (N·m), per leg.
     pub moments_nm: [f64; 3],

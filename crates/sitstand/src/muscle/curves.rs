@@ -4,7 +4,7 @@ use crate::config::{ForceLengthCurve, ForceVelocityConfig, ForceVelocityCurve};
 
 /// Active force–length curve f_ce(L̃). The paper's source (its ref. 30) is not identified; the
 /// default is the Gaussian of Thelen (2003), f_ce = exp(−(L̃ − 1)² / γ), γ = 0.45.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ForceLength {
     pub curve: ForceLengthCurve,
     /// γ of the Gaussian.
@@ -30,7 +30,7 @@ impl ForceLength {
 /// curvature, zero at ṽ ≤ −1. Lengthening: f_v = (f_ecc ṽ + c) / (ṽ + c), rising from 1 towards
 /// f_ecc, with c = (f_ecc − 1) / (s (1 + 1/A)) so that its slope at ṽ = 0 is s times the
 /// concentric slope 1 + 1/A.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ForceVelocity {
     pub curve: ForceVelocityCurve,
     /// v_max, in optimal fibre lengths per second.

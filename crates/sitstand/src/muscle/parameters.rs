@@ -1,7 +1,7 @@
 //! One set of muscle parameters (nominal, or one sensitivity trial) and the force limits they
 //! give: F_MAX,m = F_N_MAX,m · PCSA_m · σ \[P Eq. 6\], F_N_MAX,m = f_ce(L̃_m) f_v(L̇_m) \[P Eq. 5\].
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::curves::{ForceLength, ForceVelocity};
 use super::{Muscle, MUSCLE_COUNT};
@@ -9,7 +9,7 @@ use crate::config::Scenario;
 use crate::joint::Joint;
 
 /// Everything that sets the muscles' capacity and leverage, per leg.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MuscleParameters {
     /// Physiological cross-sectional area per muscle, cm².
     pub pcsa_cm2: [f64; MUSCLE_COUNT],
@@ -26,9 +26,7 @@ pub struct MuscleParameters {
     pub fibre_length_shift: [f64; MUSCLE_COUNT],
     /// Width γ of the Gaussian force–length curve per muscle ((1 + k) γ under "scale_width").
     pub force_length_width: [f64; MUSCLE_COUNT],
-    #[serde(skip)]
     pub force_length: ForceLength,
-    #[serde(skip)]
     pub force_velocity: ForceVelocity,
 }
 

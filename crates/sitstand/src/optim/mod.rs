@@ -16,7 +16,7 @@ use crate::joint::Joint;
 use crate::muscle::{MuscleParameters, MUSCLE_COUNT};
 
 /// Outcome of one frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum FrameStatus {
     /// Optimal forces meeting all three moments.
     Optimal,

@@ -5,7 +5,9 @@
 
 mod tables;
 
-pub use tables::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
+pub use tables::{
+    body_json, frames_csv, frames_table, movement_json, movements_csv, movements_table, muscles_json,
+};
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};

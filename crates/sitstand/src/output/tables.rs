@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use super::{csv_bytes, num};
+use crate::table::{Cell, Table};
 use crate::body::BodyModel;
 use crate::config::{DistalSegment, Scenario};
 use crate::contact::{HipContactModel, HIP_MUSCLES};
@@ -15,6 +15,12 @@ use crate::study::StudyResults;
 
 /// `movements.csv`: one row per generated posture.
 pub fn movements_csv(study: &StudyResults) -> Vec<u8> {
+    movements_table(study).to_csv()
+}
+
+/// The table of `movements.csv` (one row per generated posture; see docs/python.md for the
+/// columns and their units).
+pub fn movements_table(study: &StudyResults) -> Table {
     let mass = study.body.mass_kg;
     let mut header: Vec<String> = [
         "hip_x_cm",
@@ -51,75 +57,59 @@ pub fn movements_csv(study: &StudyResults) -> Vec<u8> {
     }
     let movement_of = study.movement_of_posture();
     let rows = study.postures.iter().map(|post| {
-        let mut r = vec![num(post.hip_x_cm), num(post.trunk_deg)];
+        let mut r = vec![Cell::from(post.hip_x_cm), Cell::from(post.trunk_deg)];
         for j in Joint::ALL {
-            r.push(
-                post.angles
-                    .map_or(String::new(), |q| num(q.get(j).to_degrees())),
-            );
+            r.push(Cell::from(post.angles.map(|q| q.get(j).to_degrees())));
         }
         let k = movement_of[post.index];
-        r.push(post.adopted().to_string());
-        r.push(k.is_some_and(|k| study.movements[k].normal).to_string());
-        r.push(post.rejections.to_key_string());
+        r.push(Cell::from(post.adopted()));
+        r.push(Cell::from(k.is_some_and(|k| study.movements[k].normal)));
+        r.push(Cell::from(post.rejections.to_key_string()));
         for o in 0..study.objectives.len() {
             match k {
                 Some(k) => {
                     let out = &study.movements[k].outcomes[o];
-                    r.push(out.feasible.to_string());
-                    r.push(if out.feasible {
-                        num(out.peak_hjcf_n / mass)
-                    } else {
-                        String::new()
-                    });
+                    r.push(Cell::from(out.feasible));
+                    r.push(Cell::from(out.feasible.then(|| out.peak_hjcf_n / mass)));
                 }
-                None => r.extend([String::new(), String::new()]),
+                None => r.extend([Cell::NO_BOOL, Cell::NO_NUMBER]),
             }
         }
         for stat in [false, true] {
             for j in Joint::ALL {
-                r.push(k.map_or(String::new(), |k| {
+                r.push(Cell::from(k.map(|k| {
                     let m = &study.movements[k];
                     let v = if stat {
                         m.peak_static_moments_nm
                     } else {
                         m.peak_moments_nm
                     };
-                    num(v[j.index()] / mass)
-                }));
+                    v[j.index()] / mass
+                })));
             }
         }
         for o in 0..study.objectives.len() {
             match k {
                 Some(k) => {
                     let out = &study.movements[k].outcomes[o];
-                    r.push(out.infeasible_frames.to_string());
-                    r.push(
-                        out.worst_shortfall
-                            .map_or(String::new(), |w| w.joint.key().to_string()),
-                    );
-                    r.push(
-                        out.worst_shortfall
-                            .map_or(String::new(), |w| num(w.shortfall_nm)),
-                    );
-                    let feasible = |v: f64| {
-                        if out.feasible {
-                            num(v / mass)
-                        } else {
-                            String::new()
-                        }
-                    };
+                    r.push(Cell::from(out.infeasible_frames));
+                    r.push(Cell::from(out.worst_shortfall.map(|w| w.joint.key())));
+                    r.push(Cell::from(out.worst_shortfall.map(|w| w.shortfall_nm)));
+                    let feasible = |v: f64| Cell::from(out.feasible.then(|| v / mass));
                     r.push(feasible(peak_hip_extensor_force_n(out)));
                     for m in Muscle::ALL {
                         r.push(feasible(out.peak_forces_n[m.index()]));
                     }
                 }
-                None => r.extend(std::iter::repeat_n(String::new(), 4 + Muscle::ALL.len())),
+                None => {
+                    r.extend([Cell::NO_INT, Cell::NO_TEXT, Cell::NO_NUMBER, Cell::NO_NUMBER]);
+                    r.extend(std::iter::repeat_n(Cell::NO_NUMBER, Muscle::ALL.len()));
+                }
             }
         }
         r
     });
-    csv_bytes(&header, rows)
+    Table::from_rows(header, rows)
 }
 
 /// `movement.json`: one movement's posture, feasibility and peaks (`mass_kg` divides forces and
@@ -158,6 +148,12 @@ pub fn movement_json(
 
 /// `frames.csv`: one row per frame of one movement.
 pub fn frames_csv(detail: &MovementDetail) -> Vec<u8> {
+    frames_table(detail).to_csv()
+}
+
+/// The table of `frames.csv` (one row per frame; see docs/python.md for the columns and their
+/// units).
+pub fn frames_table(detail: &MovementDetail) -> Table {
     let mut header: Vec<String> = vec!["time_s".into()];
     for j in Joint::ALL {
         header.push(format!("{}_deg", j.angle_name()));
@@ -199,32 +195,33 @@ pub fn frames_csv(detail: &MovementDetail) -> Vec<u8> {
     header.push("unmet_joint".into());
     header.push("unmet_moment_nm".into());
     let rows = detail.frames.iter().map(|f| {
-        let mut r = vec![num(f.time_s)];
-        r.extend(f.angles_rad.0.iter().map(|v| num(v.to_degrees())));
-        r.extend(f.velocities_rad_per_s.0.iter().map(|v| num(v.to_degrees())));
-        r.extend(f.moments_nm.iter().map(|&v| num(v)));
-        r.extend(f.static_moments_nm.iter().map(|&v| num(v)));
-        r.extend(f.hip_force_n.iter().map(|&v| num(v)));
+        let n = |v: f64| Cell::from(v);
+        let mut r = vec![n(f.time_s)];
+        r.extend(f.angles_rad.0.iter().map(|v| n(v.to_degrees())));
+        r.extend(f.velocities_rad_per_s.0.iter().map(|v| n(v.to_degrees())));
+        r.extend(f.moments_nm.iter().map(|&v| n(v)));
+        r.extend(f.static_moments_nm.iter().map(|&v| n(v)));
+        r.extend(f.hip_force_n.iter().map(|&v| n(v)));
         for i in 0..Muscle::ALL.len() {
-            r.push(num(f.forces_n[i]));
-            r.push(num(f.max_forces_n[i]));
-            r.push(num(f.fibre_length_ratio[i]));
+            r.push(n(f.forces_n[i]));
+            r.push(n(f.max_forces_n[i]));
+            r.push(n(f.fibre_length_ratio[i]));
         }
-        r.push(num(f.hjcf_n[0]));
-        r.push(num(f.hjcf_n[1]));
-        r.push(num(f.hjcf_magnitude_n));
-        r.push(f.feasible().to_string());
+        r.push(n(f.hjcf_n[0]));
+        r.push(n(f.hjcf_n[1]));
+        r.push(n(f.hjcf_magnitude_n));
+        r.push(Cell::from(f.feasible()));
         r.extend(
             f.accelerations_rad_per_s2
                 .0
                 .iter()
-                .map(|v| num(v.to_degrees())),
+                .map(|v| n(v.to_degrees())),
         );
-        r.extend(f.reserves_nm.iter().map(|&v| num(v)));
-        r.extend(f.fibre_length_rate_per_s.iter().map(|&v| num(v)));
-        r.extend(f.hip_muscle_directions.iter().flatten().map(|&v| num(v)));
+        r.extend(f.reserves_nm.iter().map(|&v| n(v)));
+        r.extend(f.fibre_length_rate_per_s.iter().map(|&v| n(v)));
+        r.extend(f.hip_muscle_directions.iter().flatten().map(|&v| n(v)));
         match f.status {
-            FrameStatus::Optimal => r.extend([String::new(), String::new()]),
+            FrameStatus::Optimal => r.extend([Cell::NO_TEXT, Cell::NO_NUMBER]),
             FrameStatus::Infeasible {
                 joint,
                 shortfall_nm,
@@ -232,11 +229,11 @@ pub fn frames_csv(detail: &MovementDetail) -> Vec<u8> {
             | FrameStatus::NotConverged {
                 joint,
                 shortfall_nm,
-            } => r.extend([joint.key().to_string(), num(shortfall_nm)]),
+            } => r.extend([Cell::from(joint.key()), n(shortfall_nm)]),
         }
         r
     });
-    csv_bytes(&header, rows)
+    Table::from_rows(header, rows)
 }
 
 #[derive(Serialize)]

@@ -12,7 +12,7 @@ mod rejections;
 pub use rejections::{Rejection, Rejections};
 
 use nalgebra::Vector2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::body::BodyModel;
 use crate::config::grid_count;
@@ -20,7 +20,7 @@ use crate::config::Scenario;
 use crate::joint::{Joint, JointAngles};
 
 /// One seat-off posture of the grid.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SeatOffPosture {
     /// Position in the grid (hip position outer, trunk lean inner).
     pub index: usize,

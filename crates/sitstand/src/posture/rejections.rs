@@ -1,6 +1,6 @@
 //! Why a seat-off posture was not adopted: a set of reasons, all that apply.
 
-use serde::{Serialize, Serializer};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 /// One reason for rejecting a posture.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -73,5 +73,21 @@ impl Rejections {
 impl Serialize for Rejections {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(&self.to_key_string())
+    }
+}
+
+impl<'de> Deserialize<'de> for Rejections {
+    /// Reads the keys joined by ';' that [`Rejections::to_key_string`] writes.
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        let mut set = Rejections::default();
+        for key in text.split(';').filter(|k| !k.is_empty()) {
+            let r = Rejection::ALL
+                .into_iter()
+                .find(|r| r.key() == key)
+                .ok_or_else(|| serde::de::Error::custom(format!("unknown rejection '{key}'")))?;
+            set.insert(r);
+        }
+        Ok(set)
     }
 }

@@ -6,6 +6,7 @@
 pub mod results;
 pub mod run;
 pub mod sampling;
+pub mod shard;
 
 pub use run::{run, Cancelled, SensitivityRun};
 pub use sampling::{apply, draw_trial, TrialDraw};

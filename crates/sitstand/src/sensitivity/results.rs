@@ -11,13 +11,14 @@ use serde::{Deserialize, Serialize};
 
 use super::run::{SensitivityRun, FINDING1_MIN_R_SQUARED};
 use crate::config::{Distribution, KOperation, Objective};
-use crate::csv_format::{cell, csv_bytes, csv_rows, num};
+use crate::csv_format::cell;
 use crate::joint::Joint;
 use crate::muscle::{Muscle, MUSCLE_COUNT};
 use crate::paper;
 use crate::study::headline::seat_off_hip_deg;
 use crate::study::stats::Spread;
 use crate::study::PreparedStudy;
+use crate::table::{Cell, Table};
 
 /// File names of a sensitivity run.
 pub const SENSITIVITY_JSON: &str = "sensitivity.json";
@@ -126,7 +127,7 @@ impl UncertaintyRow {
 }
 
 /// One row of `trials.csv`: one trial under one objective, with its sampled parameters.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrialRow {
     pub trial: u32,
     pub objective: Objective,
@@ -163,7 +164,7 @@ pub struct TrialRow {
 /// assert_eq!(r.movements.len(), 2 * r.summary.movements);
 /// # Ok::<(), api::Error>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SensitivityResults {
     pub summary: SensitivitySummary,
     /// Per trial, then objective (configured order).
@@ -289,6 +290,11 @@ fn trial_rows(prepared: &PreparedStudy, run: &SensitivityRun) -> Vec<TrialRow> {
 /// `trials.csv`: one row per trial and objective, with the sampled parameters (one column per
 /// muscle, per crossed muscle–joint pair, per muscle).
 pub fn trials_csv(trials: &[TrialRow]) -> Vec<u8> {
+    trials_table(trials).to_csv()
+}
+
+/// The table of `trials.csv`.
+pub fn trials_table(trials: &[TrialRow]) -> Table {
     let mut header: Vec<String> = vec!["trial".into(), "objective".into()];
     for m in Muscle::ALL {
         header.push(format!("pcsa_{}_cm2", m.key()));
@@ -315,29 +321,28 @@ pub fn trials_csv(trials: &[TrialRow]) -> Vec<u8> {
     ] {
         header.push(h.into());
     }
-    let opt = |v: Option<f64>| v.map_or(String::new(), num);
     let rows = trials.iter().map(|x| {
-        let mut row = vec![x.trial.to_string(), x.objective.key().to_string()];
-        row.extend(x.pcsa_cm2.iter().map(|&v| num(v)));
+        let mut row = vec![Cell::from(x.trial), Cell::from(x.objective.key())];
+        row.extend(x.pcsa_cm2.iter().map(|&v| Cell::from(v)));
         for m in Muscle::ALL {
             for &j in m.joints() {
-                row.push(num(x.moment_arms_m[j.index()][m.index()]));
+                row.push(Cell::from(x.moment_arms_m[j.index()][m.index()]));
             }
         }
-        row.extend(x.k.iter().map(|&v| num(v)));
-        row.push(x.optimal_movements.to_string());
-        row.push(opt(x.slope_n_per_kg_per_deg));
-        row.push(opt(x.intercept_n_per_kg));
-        row.push(opt(x.r_squared));
-        row.push(opt(x.normal_mean_peak_hjcf_n_per_kg));
-        row.push(opt(x.min_peak_hjcf_hip_x_cm));
-        row.push(opt(x.min_peak_hjcf_trunk_deg));
-        row.push(opt(x.min_peak_hjcf_seat_off_hip_deg));
-        row.push(x.finding1.to_string());
-        row.push(x.finding2.to_string());
+        row.extend(x.k.iter().map(|&v| Cell::from(v)));
+        row.push(Cell::from(x.optimal_movements));
+        row.push(Cell::from(x.slope_n_per_kg_per_deg));
+        row.push(Cell::from(x.intercept_n_per_kg));
+        row.push(Cell::from(x.r_squared));
+        row.push(Cell::from(x.normal_mean_peak_hjcf_n_per_kg));
+        row.push(Cell::from(x.min_peak_hjcf_hip_x_cm));
+        row.push(Cell::from(x.min_peak_hjcf_trunk_deg));
+        row.push(Cell::from(x.min_peak_hjcf_seat_off_hip_deg));
+        row.push(Cell::from(x.finding1));
+        row.push(Cell::from(x.finding2));
         row
     });
-    csv_bytes(&header, rows)
+    Table::from_rows(header, rows)
 }
 
 fn uncertainty_rows(prepared: &PreparedStudy, run: &SensitivityRun) -> Vec<UncertaintyRow> {
@@ -366,23 +371,47 @@ fn uncertainty_rows(prepared: &PreparedStudy, run: &SensitivityRun) -> Vec<Uncer
     rows
 }
 
-/// `movements_uncertainty.csv`: per adopted movement and objective, over trials.
+/// `movements_uncertainty.csv`: per adopted movement and objective, over trials. The columns
+/// are [`UncertaintyRow`]'s fields, in order (the file is read back through that type).
 pub fn movements_csv(rows: &[UncertaintyRow]) -> Vec<u8> {
-    let empty = UncertaintyRow {
-        hip_x_cm: 0.0,
-        trunk_deg: 0.0,
-        seat_off_hip_deg: 0.0,
-        seat_off_knee_deg: 0.0,
-        seat_off_ankle_deg: 0.0,
-        normal: false,
-        objective: Objective::ActivationSquared,
-        feasible_fraction: 0.0,
-        peak_hjcf_mean_n_per_kg: None,
-        peak_hjcf_sd_n_per_kg: None,
-        peak_hjcf_p025_n_per_kg: None,
-        peak_hjcf_p975_n_per_kg: None,
-    };
-    csv_rows(rows, &empty)
+    uncertainty_table(rows).to_csv()
+}
+
+/// The table of `movements_uncertainty.csv`.
+pub fn uncertainty_table(rows: &[UncertaintyRow]) -> Table {
+    let header = [
+        "hip_x_cm",
+        "trunk_deg",
+        "seat_off_hip_deg",
+        "seat_off_knee_deg",
+        "seat_off_ankle_deg",
+        "normal",
+        "objective",
+        "feasible_fraction",
+        "peak_hjcf_mean_n_per_kg",
+        "peak_hjcf_sd_n_per_kg",
+        "peak_hjcf_p025_n_per_kg",
+        "peak_hjcf_p975_n_per_kg",
+    ]
+    .map(String::from)
+    .to_vec();
+    let cells = rows.iter().map(|r| {
+        vec![
+            Cell::from(r.hip_x_cm),
+            Cell::from(r.trunk_deg),
+            Cell::from(r.seat_off_hip_deg),
+            Cell::from(r.seat_off_knee_deg),
+            Cell::from(r.seat_off_ankle_deg),
+            Cell::from(r.normal),
+            Cell::from(r.objective.key()),
+            Cell::from(r.feasible_fraction),
+            Cell::from(r.peak_hjcf_mean_n_per_kg),
+            Cell::from(r.peak_hjcf_sd_n_per_kg),
+            Cell::from(r.peak_hjcf_p025_n_per_kg),
+            Cell::from(r.peak_hjcf_p975_n_per_kg),
+        ]
+    });
+    Table::from_rows(header, cells)
 }
 
 /// A file of a sensitivity run that cannot be read.
@@ -537,6 +566,16 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains(SENSITIVITY_JSON), "{e}");
+    }
+
+    #[test]
+    fn the_table_writes_what_the_row_type_serialises() {
+        let rows = SavedSensitivity::parse_movements_csv(CSV).unwrap();
+        let mut w = csv::Writer::from_writer(Vec::new());
+        for r in &rows {
+            w.serialize(r).unwrap();
+        }
+        assert_eq!(movements_csv(&rows), w.into_inner().unwrap());
     }
 
     #[test]

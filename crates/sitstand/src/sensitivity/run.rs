@@ -6,9 +6,11 @@
 //! chunk is folded into the accumulators in trial order — so results are identical whatever the
 //! thread count, and memory does not grow with N beyond one small record per trial.
 
+use std::ops::Range;
 use std::sync::atomic::AtomicBool;
 
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
 use super::sampling::{trial, TrialDraw};
 use crate::config::Objective;
@@ -24,7 +26,7 @@ use crate::study::PreparedStudy;
 const CHUNK_TRIALS: u32 = 16;
 
 /// Per-trial metrics of one objective.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TrialMetrics {
     pub optimal_movements: usize,
     pub slope_n_per_kg_per_deg: Option<f64>,
@@ -108,25 +110,115 @@ pub fn run_controlled(
     trials: u32,
     control: &Control,
 ) -> Result<SensitivityRun, Cancelled> {
-    let scenario = &prepared.scenario;
-    let set = ObjectiveSet::of(&scenario.optimisation)
-        .expect("a validated scenario lists each objective once");
-    let objectives = set.as_slice().to_vec();
     let n_mov = prepared.movements();
     let mut out = SensitivityRun {
         trials,
-        objectives: objectives.clone(),
+        objectives: objectives(prepared),
         records: Vec::with_capacity(trials as usize),
-        movements: vec![vec![MovementAccumulator::default(); n_mov]; objectives.len()],
+        movements: Vec::new(),
     };
-    let mut start = 0;
-    while start < trials {
+    out.movements = vec![vec![MovementAccumulator::default(); n_mov]; out.objectives.len()];
+    let mass = prepared.body.mass_kg;
+    run_trials(prepared, nominal, 0..trials, control, |record, peaks| {
+        for (o, acc) in out.movements.iter_mut().enumerate() {
+            fold(mass, acc, peaks.column(o));
+        }
+        out.records.push(record);
+    })?;
+    Ok(out)
+}
+
+/// The trials `range` of a run: their records and, per trial, objective and movement, the peak
+/// HJCF (N) of each movement solved at every frame — what [`merge`] needs to give exactly the
+/// single run's results (the percentile estimators are folded in trial order, so the shards
+/// keep what is folded, not the estimators).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShardRun {
+    pub range: Range<u32>,
+    pub objectives: Vec<Objective>,
+    pub records: Vec<TrialRecord>,
+    /// Per trial of the range: `[objective][movement]`.
+    pub peaks_n: Vec<Vec<Vec<Option<f64>>>>,
+}
+
+/// Runs the trials `range` (trial `t` draws what it draws in any run); progress counts the
+/// range's trials.
+pub fn run_shard(
+    prepared: &PreparedStudy,
+    nominal: &MuscleParameters,
+    range: Range<u32>,
+    control: &Control,
+) -> Result<ShardRun, Cancelled> {
+    let mut out = ShardRun {
+        range: range.clone(),
+        objectives: objectives(prepared),
+        records: Vec::with_capacity(range.len()),
+        peaks_n: Vec::with_capacity(range.len()),
+    };
+    let n_obj = out.objectives.len();
+    run_trials(prepared, nominal, range, control, |record, peaks| {
+        out.peaks_n
+            .push((0..n_obj).map(|o| peaks.column(o).collect()).collect());
+        out.records.push(record);
+    })?;
+    Ok(out)
+}
+
+/// The single run of `trials` trials from shards covering `0..trials` in order, contiguous:
+/// the records concatenated and the per-movement accumulators folded in trial order, as
+/// [`run_controlled`] folds them (the caller checks the coverage).
+pub fn merge(prepared: &PreparedStudy, trials: u32, shards: &[&ShardRun]) -> SensitivityRun {
+    let n_mov = prepared.movements();
+    let objectives = objectives(prepared);
+    let mut movements = vec![vec![MovementAccumulator::default(); n_mov]; objectives.len()];
+    let mut records = Vec::with_capacity(trials as usize);
+    let mass = prepared.body.mass_kg;
+    for shard in shards {
+        for (record, peaks) in shard.records.iter().zip(&shard.peaks_n) {
+            for (acc, column) in movements.iter_mut().zip(peaks) {
+                fold(mass, acc, column.iter().copied());
+            }
+            records.push(record.clone());
+        }
+    }
+    SensitivityRun {
+        trials,
+        objectives,
+        records,
+        movements,
+    }
+}
+
+fn objectives(prepared: &PreparedStudy) -> Vec<Objective> {
+    ObjectiveSet::of(&prepared.scenario.optimisation)
+        .expect("a validated scenario lists each objective once")
+        .as_slice()
+        .to_vec()
+}
+
+/// Solves the trials of `range` in chunks, every (trial, movement) pair in parallel, and hands
+/// each trial in order to `sink`: its record and, per objective, the peak HJCF (N) of each
+/// movement solved at every frame (`None` otherwise).
+fn run_trials(
+    prepared: &PreparedStudy,
+    nominal: &MuscleParameters,
+    range: Range<u32>,
+    control: &Control,
+    mut sink: impl FnMut(TrialRecord, TrialPeaks<'_>),
+) -> Result<(), Cancelled> {
+    let scenario = &prepared.scenario;
+    let set = ObjectiveSet::of(&scenario.optimisation)
+        .expect("a validated scenario lists each objective once");
+    let n_obj = set.as_slice().len();
+    let n_mov = prepared.movements();
+    let total = range.len() as u64;
+    let mut start = range.start;
+    while start < range.end {
         control.check()?;
-        let end = (start + CHUNK_TRIALS).min(trials);
+        let end = (start + CHUNK_TRIALS).min(range.end);
         let chunk: Vec<(TrialDraw, MuscleParameters)> =
             (start..end).map(|t| trial(scenario, nominal, t)).collect();
         // outcomes[(trial_in_chunk * n_mov + movement) * n_obj + objective]
-        let n_obj = objectives.len();
         let mut outcomes = vec![MovementOutcome::default(); chunk.len() * n_mov * n_obj];
         outcomes
             .par_chunks_mut(n_obj)
@@ -145,31 +237,54 @@ pub fn run_controlled(
             });
         control.check()?;
         for (t, (draw, params)) in chunk.into_iter().enumerate() {
-            let mut metrics = Vec::with_capacity(objectives.len());
-            for o in 0..n_obj {
-                let column: Vec<MovementOutcome> = (0..n_mov)
-                    .map(|k| outcomes[(t * n_mov + k) * n_obj + o])
-                    .collect();
-                metrics.push(trial_metrics(prepared, &column));
-                fold(prepared, &mut out.movements[o], &column);
-            }
-            out.records.push(TrialRecord {
-                draw,
-                params,
-                metrics,
-            });
+            let trial_outcomes = &outcomes[t * n_mov * n_obj..(t + 1) * n_mov * n_obj];
+            let metrics = (0..n_obj)
+                .map(|o| {
+                    let column: Vec<MovementOutcome> =
+                        (0..n_mov).map(|k| trial_outcomes[k * n_obj + o]).collect();
+                    trial_metrics(prepared, &column)
+                })
+                .collect();
+            sink(
+                TrialRecord {
+                    draw,
+                    params,
+                    metrics,
+                },
+                TrialPeaks {
+                    outcomes: trial_outcomes,
+                    n_obj,
+                },
+            );
         }
         start = end;
-        control.report(start as u64, trials as u64);
+        control.report((start - range.start) as u64, total);
     }
-    Ok(out)
+    Ok(())
 }
 
-fn fold(prepared: &PreparedStudy, acc: &mut [MovementAccumulator], outcomes: &[MovementOutcome]) {
-    let mass = prepared.body.mass_kg;
-    for (a, o) in acc.iter_mut().zip(outcomes) {
-        if o.feasible {
-            let v = o.peak_hjcf_n / mass;
+/// One trial's outcomes, `[movement * n_obj + objective]`.
+struct TrialPeaks<'a> {
+    outcomes: &'a [MovementOutcome],
+    n_obj: usize,
+}
+
+impl TrialPeaks<'_> {
+    /// The peak HJCF (N) per movement under objective `o`, `None` where not solved.
+    fn column(&self, o: usize) -> impl Iterator<Item = Option<f64>> + '_ {
+        self.outcomes
+            .iter()
+            .skip(o)
+            .step_by(self.n_obj)
+            .map(|x| x.feasible.then_some(x.peak_hjcf_n))
+    }
+}
+
+/// Folds one trial's peaks (N) into the per-movement accumulators (as N/kg).
+fn fold(mass: f64, acc: &mut [MovementAccumulator], peaks_n: impl Iterator<Item = Option<f64>>) {
+    for (a, peak) in acc.iter_mut().zip(peaks_n) {
+        if let Some(p) = peak {
+            let v = p / mass;
             a.feasible_trials += 1;
             a.peak_hjcf.push(v);
             a.p025.push(v);

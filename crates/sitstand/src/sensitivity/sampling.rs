@@ -10,14 +10,14 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::{Distribution, KOperation, Scenario, SensitivityConfig};
 use crate::joint::Joint;
 use crate::muscle::{Muscle, MuscleParameters, MUSCLE_COUNT};
 
 /// The random offsets of one trial.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TrialDraw {
     pub trial: u32,
     /// Added to each PCSA (cm²).

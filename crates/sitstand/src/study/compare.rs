@@ -1,28 +1,28 @@
 //! The paper-vs-sitstand table: each number the paper reports beside sitstand's, per objective
 //! where it depends on the objective.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 use super::summary::Summary;
 use crate::paper::{Reported, MOVEMENT_ROWS, OBJECTIVE_ROWS};
 
 /// One row of the comparison.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ComparisonRow {
-    pub key: &'static str,
-    pub label: &'static str,
-    pub unit: &'static str,
+    pub key: String,
+    pub label: String,
+    pub unit: String,
     pub paper: f64,
     pub paper_sd: Option<f64>,
-    pub paper_source: &'static str,
+    pub paper_source: String,
     /// Previous studies' values, as the paper cites them.
-    pub previous: Vec<(f64, &'static str)>,
+    pub previous: Vec<(f64, String)>,
     /// sitstand's value per column (objective key, or "all" for objective-independent rows).
     pub sitstand: Vec<SitstandValue>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SitstandValue {
     pub column: String,
     pub value: Option<f64>,
@@ -51,13 +51,13 @@ fn lookup(root: &Value, path: &str) -> (Option<f64>, Option<f64>) {
 
 fn row(r: &Reported, values: Vec<SitstandValue>) -> ComparisonRow {
     ComparisonRow {
-        key: r.key,
-        label: r.label,
-        unit: r.unit,
+        key: r.key.to_string(),
+        label: r.label.to_string(),
+        unit: r.unit.to_string(),
         paper: r.value,
         paper_sd: r.sd,
-        paper_source: r.source,
-        previous: r.previous.to_vec(),
+        paper_source: r.source.to_string(),
+        previous: r.previous.iter().map(|&(v, s)| (v, s.to_string())).collect(),
         sitstand: values,
     }
 }
@@ -107,7 +107,7 @@ pub fn format_table(rows: &[ComparisonRow]) -> String {
     ));
     for r in rows {
         for (i, v) in r.sitstand.iter().enumerate() {
-            let label = if i == 0 { r.label } else { "" };
+            let label = if i == 0 { r.label.as_str() } else { "" };
             let previous = if i == 0 {
                 r.previous
                     .iter()

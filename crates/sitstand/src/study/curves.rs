@@ -3,7 +3,7 @@
 //! about [`CURVE_FRAMES`] frames — recorded while the nominal study solves, so the report draws
 //! them without solving anything again.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::solve::{FrameVisit, Outcomes};
 use crate::muscle::Muscle;
@@ -25,7 +25,7 @@ pub fn curve_frames(frames: usize) -> Vec<usize> {
 }
 
 /// One movement's curves under one objective (N, per leg), at [`StudyCurves::frames`].
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MovementCurves {
     /// ‖Eq. 7‖.
     pub hjcf_n: Vec<f64>,
@@ -34,7 +34,7 @@ pub struct MovementCurves {
 }
 
 /// The curves of a study.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StudyCurves {
     /// Frame indices the curves sample.
     pub frames: Vec<usize>,

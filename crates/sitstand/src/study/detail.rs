@@ -1,6 +1,6 @@
 //! One movement in full, frame by frame: what `sitstand movement` and `sitstand analyze` write.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::prepare::{moment_peaks, prepare_frame, PreparedFrame};
 use super::solve::{MovementOutcome, MovementSolver, ObjectiveSet, Stop};
@@ -15,7 +15,7 @@ use crate::posture::{self, Rejection, SeatOffPosture};
 use crate::trajectory::{is_balanced, JointState, Movement};
 
 /// One frame, everything included (per leg, SI units).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FrameDetail {
     pub time_s: f64,
     pub angles_rad: JointAngles,
@@ -32,7 +32,6 @@ pub struct FrameDetail {
     pub hjcf_n: [f64; 2],
     pub hjcf_magnitude_n: f64,
     pub hip_muscle_directions: [[f64; 2]; 4],
-    #[serde(skip)]
     pub status: FrameStatus,
 }
 
@@ -43,7 +42,7 @@ impl FrameDetail {
 }
 
 /// A movement in full.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MovementDetail {
     pub posture: Option<SeatOffPosture>,
     pub normal: bool,

@@ -2,12 +2,12 @@
 //! normal movement (Fig. 6a, and Fig. 4's kinematics), and the movements of least and greatest
 //! peak hip contact force (Figs 6b, 6c).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::nominal::NominalStudy;
 
 /// Adopted-movement indices of the featured movements.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct FeaturedChoice {
     /// The normal movement solvable under every objective whose seat-off hip flexion is nearest
     /// the centre of the normal window (first in grid order on ties).

@@ -7,7 +7,7 @@
 //! The prepared frames (≈ 30 MB for the paper's grid) are not kept: every quantity drawn from them
 //! is computed here.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::compare::{compare, ComparisonRow};
 use super::curves::StudyCurves;
@@ -25,7 +25,7 @@ use crate::muscle::MuscleParameters;
 use crate::posture::SeatOffPosture;
 
 /// One adopted movement of the study.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MovementResult {
     /// Index of its seat-off posture in [`StudyResults::postures`].
     pub posture: usize,
@@ -39,14 +39,14 @@ pub struct MovementResult {
 }
 
 /// One featured movement: its adopted-movement index and, per objective, every frame.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FeaturedMovement {
     pub movement: usize,
     pub details: Vec<MovementDetail>,
 }
 
 /// The movements of Figs 4 and 6 (see [`FeaturedChoice`]).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FeaturedMovements {
     pub normal: Option<FeaturedMovement>,
     pub min_hjcf: Option<FeaturedMovement>,
@@ -76,7 +76,7 @@ pub struct FeaturedMovements {
 /// assert!(study.comparison.iter().any(|r| r.key == "movements_adopted"));
 /// # Ok::<(), api::Error>(())
 /// ```
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StudyResults {
     pub scenario: Scenario,
     pub body: BodyModel,

@@ -6,7 +6,7 @@
 
 use std::borrow::Borrow;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::prepare::PreparedFrame;
 use crate::config::{Objective, OptimisationConfig};
@@ -95,7 +95,7 @@ impl ObjectiveSet {
 }
 
 /// The worst unmet moment of a movement.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Shortfall {
     pub frame: u32,
     pub time_s: f64,
@@ -105,7 +105,7 @@ pub struct Shortfall {
 }
 
 /// What a movement gives under one objective and one parameter set.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct MovementOutcome {
     /// Every frame solved to optimality.
     pub feasible: bool,

@@ -7,7 +7,7 @@
 //! SDs are sample SDs. "Quadriceps" is peak vastus + peak rectus femoris; "extensor sum" is
 //! peak gluteus maximus + peak hamstrings + quadriceps (Table 2's sums add up exactly so).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::headline::{seat_off_hip_deg, Headline};
 use super::nominal::NominalStudy;
@@ -18,7 +18,7 @@ use crate::joint::Joint;
 use crate::muscle::Muscle;
 use crate::posture::Rejection;
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AnglesDeg {
     pub hip: f64,
     pub knee: f64,
@@ -26,7 +26,7 @@ pub struct AnglesDeg {
 }
 
 /// Table 2's static-component rows (N·m/kg).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Table2Static {
     pub min_peak_hip_extension_nm_per_kg: f64,
     pub min_peak_knee_extension_nm_per_kg: f64,
@@ -35,7 +35,7 @@ pub struct Table2Static {
 }
 
 /// Peak contact force against seat-off hip angle, with the contract's names.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HjcfFit {
     pub slope_n_per_kg_per_deg: f64,
     pub intercept_n_per_kg: f64,
@@ -44,7 +44,7 @@ pub struct HjcfFit {
 }
 
 /// One movement identified by its seat-off posture (Fig. 6).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MovementRef {
     pub hip_x_cm: f64,
     pub trunk_deg: f64,
@@ -55,7 +55,7 @@ pub struct MovementRef {
 }
 
 /// Mean peak muscle forces (N/kg).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ExtensorForces {
     pub gluteus_maximus: f64,
     pub hamstrings: f64,
@@ -66,14 +66,14 @@ pub struct ExtensorForces {
     pub n: usize,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AllAndNormal<T> {
     pub all: Option<T>,
     pub normal: Option<T>,
 }
 
 /// Frames without an optimal solution, each counted at the joint with its largest unmet moment.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct InfeasibleFrames {
     pub total: u64,
     pub hip: u64,
@@ -84,10 +84,10 @@ pub struct InfeasibleFrames {
 }
 
 /// The per-objective results.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ObjectiveSummary {
     pub objective: Objective,
-    pub symbol: &'static str,
+    pub symbol: String,
     pub movements_feasible: usize,
     pub movements_infeasible: usize,
     pub normal_movements_feasible: usize,
@@ -106,25 +106,25 @@ pub struct ObjectiveSummary {
 }
 
 /// `summary.json`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     pub postures_generated: usize,
     pub movements_adopted: usize,
     pub movements_normal: usize,
     /// Postures rejected for each reason (a posture may have several).
-    pub rejections: Vec<(&'static str, usize)>,
+    pub rejections: Vec<(String, usize)>,
     pub mean_seat_off_angles_deg: AnglesDeg,
     /// Over all normal movements (objective-independent), full dynamics.
     pub normal_peak_hip_extension_moment_nm_per_kg: Option<MeanSd>,
     pub table2_static: Table2Static,
-    pub objectives: std::collections::BTreeMap<&'static str, ObjectiveSummary>,
+    pub objectives: std::collections::BTreeMap<String, ObjectiveSummary>,
     pub provenance: Provenance,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Provenance {
-    pub program: &'static str,
-    pub version: &'static str,
+    pub program: String,
+    pub version: String,
     pub configuration_digest: String,
     pub muscle_table: String,
     pub muscle_table_digest: String,
@@ -163,7 +163,7 @@ impl Summary {
                 .iter()
                 .filter(|q| q.rejections.contains(r))
                 .count();
-            rejections.push((r.key(), count));
+            rejections.push((r.key().to_string(), count));
         }
 
         let objectives = study
@@ -171,7 +171,7 @@ impl Summary {
             .iter()
             .map(|o| {
                 (
-                    o.objective.key(),
+                    o.objective.key().to_string(),
                     objective_summary(study, o.objective, &o.movements),
                 )
             })
@@ -198,8 +198,8 @@ impl Summary {
             },
             objectives,
             provenance: Provenance {
-                program: "sitstand",
-                version: env!("CARGO_PKG_VERSION"),
+                program: "sitstand".to_string(),
+                version: env!("CARGO_PKG_VERSION").to_string(),
                 configuration_digest: p.scenario.digest(),
                 muscle_table: study.table_name.clone(),
                 muscle_table_digest: study.table_digest.clone(),
@@ -300,7 +300,7 @@ fn objective_summary(
     let refs = |ks: &[usize]| ks.iter().map(|&k| &outcomes[k]).collect::<Vec<_>>();
     ObjectiveSummary {
         objective,
-        symbol: objective.symbol(),
+        symbol: objective.symbol().to_string(),
         movements_feasible: headline.feasible,
         movements_infeasible: outcomes.len() - headline.feasible,
         normal_movements_feasible: headline.normal_feasible,

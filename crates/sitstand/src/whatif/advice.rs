@@ -3,7 +3,7 @@
 //! movement for comparison, what the search did). The search is [`super::advise()`]; the
 //! plain-language summary is [`Advice::summary_lines`] ([`super::summary`]).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::explain::Explanation;
 use super::keys::{self, HipOffsetRule};
@@ -12,7 +12,7 @@ use crate::muscle::Muscle;
 use crate::study::stats::{MeanSd, Spread};
 
 /// A set of muscles whose strength is scaled together.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum StrengthGroup {
     Muscle(Muscle),
@@ -56,7 +56,7 @@ impl StrengthGroup {
 }
 
 /// One person's constraints and the search settings. `None` keeps the scenario's value.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AdviceRequest {
     pub height_m: Option<f64>,
     pub mass_kg: Option<f64>,
@@ -121,7 +121,7 @@ impl AdviceRequest {
 }
 
 /// The inputs as the search used them.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Effective {
     pub height_m: f64,
     pub mass_kg: f64,
@@ -134,7 +134,7 @@ pub struct Effective {
 }
 
 /// Peak force over the random parameter sets, in N and body weights.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ForceInterval {
     pub trials: u32,
     pub feasible_trials: u32,
@@ -144,7 +144,7 @@ pub struct ForceInterval {
 }
 
 /// One movement as advice.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AdvisedMovement {
     pub hip_x_cm: f64,
     pub trunk_deg: f64,
@@ -169,7 +169,7 @@ pub struct AdvisedMovement {
 }
 
 /// What the search did.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SearchStats {
     pub coarse_hip_x_step_cm: f64,
     pub coarse_trunk_step_deg: f64,
@@ -186,7 +186,7 @@ pub struct SearchStats {
 }
 
 /// The answer.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Advice {
     pub effective: Effective,
     pub objective: Objective,

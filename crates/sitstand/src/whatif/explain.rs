@@ -9,7 +9,7 @@
 //! strength.
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::search::{Candidate, Evaluator};
 use crate::joint::Joint;
@@ -17,7 +17,7 @@ use crate::muscle::MuscleParameters;
 use crate::posture::Rejection;
 
 /// One constraint a movement must meet.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Constraint {
     Reach,
@@ -44,7 +44,7 @@ impl Constraint {
 }
 
 /// A constraint that, relaxed alone, would admit movements.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Blocker {
     pub constraint: Constraint,
     /// Postures rejected for this reason only (for strength: the adopted postures, none solvable).
@@ -56,12 +56,12 @@ pub struct Blocker {
 }
 
 /// Why nothing qualifies.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Explanation {
     pub postures: usize,
     pub adopted: usize,
     /// Postures failing each filter (a posture may fail several).
-    pub rejected_by: Vec<(&'static str, usize)>,
+    pub rejected_by: Vec<(String, usize)>,
     pub blockers: Vec<Blocker>,
     /// One plain-language paragraph.
     pub message: String,
@@ -145,11 +145,11 @@ pub fn explain(
     params: &MuscleParameters,
     candidates: &[Candidate],
 ) -> Explanation {
-    let rejected_by: Vec<(&'static str, usize)> = Rejection::ALL
+    let rejected_by: Vec<(String, usize)> = Rejection::ALL
         .iter()
         .map(|&r| {
             (
-                r.key(),
+                r.key().to_string(),
                 candidates
                     .iter()
                     .filter(|c| c.rejections.contains(r))
@@ -212,7 +212,7 @@ fn message(
     postures: usize,
     adopted: &[&Candidate],
     blockers: &[Blocker],
-    rejected_by: &[(&'static str, usize)],
+    rejected_by: &[(String, usize)],
 ) -> String {
     let mut m = format!("No movement qualifies among {postures} seat-off postures. ");
     if blockers.is_empty() {

@@ -4,7 +4,7 @@
 //! on top of the scenario's own parameters, strength scales included).
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::search::Evaluator;
 use crate::joint::JointAngles;
@@ -13,7 +13,7 @@ use crate::sensitivity::sampling::trial;
 use crate::study::stats::Spread;
 
 /// Peak contact force of one movement over random parameter sets.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MovementInterval {
     pub trials: u32,
     /// Trials in which every frame was solvable.

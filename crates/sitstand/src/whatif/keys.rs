@@ -15,7 +15,7 @@
 //! ([`HipOffsetRule::ScaleWithHeight`], the default). It does not scale with body mass (soft
 //! tissue thickness is not modelled). [`HipOffsetRule::Fixed`] holds it constant.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use toml::Value;
 
 use crate::config::{ConfigError, Scenario};
@@ -28,7 +28,7 @@ pub const SEAT_HEIGHT: &str = "chair.seat_height_m";
 pub const HIP_ABOVE_SEAT: &str = "chair.hip_above_seat_m";
 
 /// How the hip-above-seat offset follows a change of body height.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum HipOffsetRule {
     /// `hip_above_seat' = hip_above_seat · H' / H` (H = the base scenario's height).

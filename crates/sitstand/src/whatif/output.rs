@@ -3,8 +3,8 @@
 //! (the whole [`SweepResult`]).
 
 use super::sweep::{PointResult, SweepResult};
-use crate::csv_format::{csv_bytes, num};
 use crate::study::stats::Spread;
+use crate::table::{Cell, Table};
 
 const POINT_COLUMNS: [&str; 17] = [
     "seat_height_m",
@@ -63,12 +63,10 @@ pub fn header(keys: &[String]) -> Vec<String> {
     h
 }
 
-fn opt(v: Option<f64>) -> String {
-    v.map_or(String::new(), num)
-}
-
-fn point_cells(p: &PointResult) -> Vec<String> {
-    let mut r: Vec<String> = p.values.iter().map(|&v| num(v)).collect();
+fn point_cells(p: &PointResult) -> Vec<Cell> {
+    let opt = Cell::from;
+    let num = Cell::from;
+    let mut r: Vec<Cell> = p.values.iter().map(|&v| num(v)).collect();
     r.extend([
         num(p.seat_height_m),
         num(p.hip_above_seat_m),
@@ -76,9 +74,9 @@ fn point_cells(p: &PointResult) -> Vec<String> {
         num(p.body_height_m),
         num(p.body_mass_kg),
         num(p.movement_duration_s),
-        p.postures_generated.to_string(),
-        p.movements_adopted.to_string(),
-        p.movements_normal.to_string(),
+        Cell::from(p.postures_generated),
+        Cell::from(p.movements_adopted),
+        Cell::from(p.movements_normal),
         opt(p.normal_peak_hip_extension_moment_nm_per_kg.map(|m| m.mean)),
         opt(p.normal_peak_hip_extension_moment_nm_per_kg.map(|m| m.sd)),
         opt(p.normal_hip_extension_impulse_nms_per_kg.map(|m| m.mean)),
@@ -94,6 +92,12 @@ fn point_cells(p: &PointResult) -> Vec<String> {
 
 /// `sweep.csv`.
 pub fn sweep_csv(result: &SweepResult) -> Vec<u8> {
+    sweep_table(result).to_csv()
+}
+
+/// The table of `sweep.csv`.
+pub fn sweep_table(result: &SweepResult) -> Table {
+    let opt = Cell::from;
     let keys: Vec<String> = result.parameters.iter().map(|p| p.key.clone()).collect();
     let mut rows = Vec::new();
     for p in &result.points {
@@ -102,9 +106,9 @@ pub fn sweep_csv(result: &SweepResult) -> Vec<u8> {
             let fit = o.fit_peak_hjcf_vs_seat_off_hip;
             let min = o.min_peak_hjcf;
             r.extend([
-                o.objective.key().to_string(),
-                o.movements_feasible.to_string(),
-                o.normal_movements_feasible.to_string(),
+                Cell::from(o.objective.key()),
+                Cell::from(o.movements_feasible),
+                Cell::from(o.normal_movements_feasible),
                 opt(o.normal_peak_hjcf_n_per_kg.map(|m| m.mean)),
                 opt(o.normal_peak_hjcf_n_per_kg.map(|m| m.sd)),
                 opt(min.map(|m| m.peak_hjcf_n_per_kg)),
@@ -114,7 +118,7 @@ pub fn sweep_csv(result: &SweepResult) -> Vec<u8> {
                 opt(fit.map(|f| f.slope)),
                 opt(fit.map(|f| f.intercept)),
                 opt(fit.map(|f| f.r_squared)),
-                o.intervals.map_or(String::new(), |i| i.trials.to_string()),
+                Cell::from(o.intervals.map(|i| i.trials)),
             ]);
             let spreads: [Option<Spread>; 5] = match &o.intervals {
                 Some(i) => [
@@ -134,5 +138,5 @@ pub fn sweep_csv(result: &SweepResult) -> Vec<u8> {
             rows.push(r);
         }
     }
-    csv_bytes(&header(&keys), rows)
+    Table::from_rows(header(&keys), rows)
 }

@@ -15,7 +15,7 @@
 
 use std::collections::{BTreeSet, HashSet};
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::search::{best, Candidate, Evaluator, Lattice, Rejecting};
 use crate::muscle::MuscleParameters;
@@ -26,7 +26,7 @@ pub const SEEDS: usize = 8;
 pub const MAX_ROUNDS: usize = 20;
 
 /// What the fine stage did.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Refinement {
     /// The best qualifying candidate over the coarse and the fine points.
     pub best: Option<Candidate>,

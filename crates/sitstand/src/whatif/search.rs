@@ -16,7 +16,7 @@
 //! order, so results do not depend on the thread count.
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::body::BodyModel;
 use crate::config::{Objective, PostureConfig, Scenario};
@@ -30,7 +30,7 @@ use crate::study::solve::{MovementOutcome, MovementSolver, ObjectiveSet, Stop};
 use crate::trajectory::{is_balanced, Movement};
 
 /// One seat-off posture of a search and what became of it.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Candidate {
     /// Hip joint behind the ankle joint at seat-off, cm.
     pub hip_x_cm: f64,
@@ -87,7 +87,7 @@ pub fn best<'a>(candidates: impl IntoIterator<Item = &'a Candidate>) -> Option<&
 }
 
 /// A rectangular posture lattice: hip x_p = min + i·step (i < n), trunk φ = min + j·step.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Lattice {
     pub hip_x_min_cm: f64,
     pub hip_x_step_cm: f64,
@@ -157,7 +157,7 @@ impl Lattice {
 }
 
 /// Which filters a posture is tested against.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Rejecting {
     /// Every filter, so that [`Candidate::rejections`] lists all reasons (for explanations).

@@ -17,7 +17,7 @@
 
 use std::sync::atomic::AtomicBool;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use super::keys::{self, HipOffsetRule};
@@ -39,7 +39,7 @@ pub const MAX_PARAMETERS: usize = 2;
 pub const MAX_POINTS: usize = 2000;
 
 /// One swept value: `key` from `from` to `to` (inclusive) in steps of `step`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepParameter {
     pub key: String,
     pub from: f64,
@@ -260,7 +260,7 @@ impl SweepPlan {
 }
 
 /// The Fig. 6b movement of a point: the solvable movement of least peak HJCF.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MinMovement {
     pub hip_x_cm: f64,
     pub trunk_deg: f64,
@@ -269,7 +269,7 @@ pub struct MinMovement {
 }
 
 /// Spreads over the random parameter sets of a point (see [`Spread`]: min, p05, median, p95, max).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PointIntervals {
     pub trials: u32,
     pub movements_feasible: Option<Spread>,
@@ -280,7 +280,7 @@ pub struct PointIntervals {
 }
 
 /// The headline quantities of one objective at one point.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ObjectivePoint {
     pub objective: Objective,
     pub movements_feasible: usize,
@@ -294,7 +294,7 @@ pub struct ObjectivePoint {
 }
 
 /// Everything reported at one point.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PointResult {
     /// One value per swept parameter.
     pub values: Vec<f64>,
@@ -322,7 +322,7 @@ pub struct PointResult {
 }
 
 /// A finished sweep.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepResult {
     pub parameters: Vec<SweepParameter>,
     pub hip_offset: HipOffsetRule,
