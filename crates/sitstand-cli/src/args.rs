@@ -34,6 +34,12 @@ pub enum Command {
     /// The movement of least hip contact force for one person's body, seat, hip-flexion range
     /// and strength, in plain language (writes advice.json and figures).
     Advise(AdviseArgs),
+    /// Merge the shards of a sensitivity run (`sensitivity --trials-range`) into exactly the
+    /// single run's files: sensitivity.json, trials.csv, movements_uncertainty.csv.
+    MergeSensitivity(MergeArgs),
+    /// Merge the shards of a sweep's trials (`sweep --trials N --trials-range`) into exactly the
+    /// single sweep's files.
+    MergeSweep(MergeArgs),
     /// Print the embedded default scenario (every parameter, documented).
     Config {
         /// Print the effective scenario after applying this file instead.
@@ -101,6 +107,26 @@ pub struct ObjectiveArgs {
     pub objective: ObjectiveArg,
 }
 
+/// `--trials-range START..STOP`.
+#[derive(Debug, Args)]
+pub struct TrialsRangeArg {
+    /// Only trials START..STOP of the run (a shard; 0-based, STOP excluded): writes
+    /// sensitivity_shard.json (sweep_shard.json for a sweep) for `sitstand merge-sensitivity`
+    /// (`merge-sweep`), which gives exactly the single run's files.
+    #[arg(long, value_name = "START..STOP")]
+    pub trials_range: Option<String>,
+}
+
+/// `sitstand merge-sensitivity` and `merge-sweep`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shards' output directories (or their shard files), in any order.
+    #[arg(value_name = "DIR", required = true)]
+    pub shards: Vec<PathBuf>,
+    #[command(flatten)]
+    pub out: ResultsOutArg,
+}
+
 /// `--quiet`.
 #[derive(Debug, Args)]
 pub struct QuietArg {
@@ -162,6 +188,8 @@ pub struct SensitivityArgs {
     #[arg(long)]
     pub seed: Option<u64>,
     #[command(flatten)]
+    pub shard: TrialsRangeArg,
+    #[command(flatten)]
     pub threads: ThreadsArg,
     #[command(flatten)]
     pub out: ResultsOutArg,
@@ -198,6 +226,8 @@ pub struct SweepArgs {
     /// Random parameter sets per value (as in `sitstand sensitivity`), for intervals.
     #[arg(long)]
     pub trials: Option<u32>,
+    #[command(flatten)]
+    pub shard: TrialsRangeArg,
     #[command(flatten)]
     pub config: ConfigArg,
     #[command(flatten)]

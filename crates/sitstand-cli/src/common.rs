@@ -43,6 +43,7 @@ impl Failure {
 fn flag(argument: &str) -> String {
     match argument {
         "objectives" => "--objective".into(),
+        "shards" => "shards".into(),
         a => format!("--{}", a.replace('_', "-")),
     }
 }
@@ -86,6 +87,15 @@ pub type Result<T> = std::result::Result<T, Failure>;
 /// The scenario: the embedded default, overridden by `--config FILE` when given.
 pub fn load_scenario(config: Option<&Path>) -> Result<Scenario> {
     Ok(api::load_scenario(config)?)
+}
+
+/// `--trials-range START..STOP`, parsed.
+pub fn trials_range(arg: Option<&str>) -> Result<Option<api::TrialsRange>> {
+    arg.map(|s| {
+        s.parse()
+            .map_err(|e| Failure::Input(format!("--trials-range: {e}")))
+    })
+    .transpose()
 }
 
 /// Sets the worker-thread count (absent = rayon's default: one per core).

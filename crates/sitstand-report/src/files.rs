@@ -5,10 +5,12 @@
 
 use sitstand::api::{
     AdviceResults, MotionAnalysis, MovementResults, OpenSimExport, OutputSet, SavedSensitivity,
-    SensitivityResults, StudyResults, SweepResult,
+    SensitivityResults, SensitivityShard, StudyResults, SweepResult, SweepShard,
 };
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 use sitstand::sensitivity::results::{SENSITIVITY_JSON, TRIALS_CSV, UNCERTAINTY_CSV};
+use sitstand::sensitivity::shard::SHARD_JSON;
+use sitstand::whatif::sweep_shard::SWEEP_SHARD_JSON;
 
 use crate::{figure_files, movement_files, study_files, OutputFile, ReportError};
 
@@ -94,6 +96,21 @@ pub fn sensitivity(results: &SensitivityResults) -> OutputSet {
     files.add_json(SENSITIVITY_JSON, &results.summary);
     files.add(TRIALS_CSV, results.trials_csv());
     files.add(UNCERTAINTY_CSV, results.movements_csv());
+    files
+}
+
+/// `sitstand sensitivity --trials-range`: `sensitivity_shard.json` (merged by
+/// `sitstand merge-sensitivity` into what [`sensitivity`] writes).
+pub fn sensitivity_shard(shard: &SensitivityShard) -> OutputSet {
+    let mut files = OutputSet::new();
+    files.add(SHARD_JSON, shard.to_json());
+    files
+}
+
+/// `sitstand sweep --trials-range`: `sweep_shard.json` (merged by `sitstand merge-sweep`).
+pub fn sweep_shard(shard: &SweepShard) -> OutputSet {
+    let mut files = OutputSet::new();
+    files.add(SWEEP_SHARD_JSON, shard.to_json());
     files
 }
 

@@ -189,11 +189,16 @@ pub fn movement_files(
     body: &BodyModel,
     details: &[MovementDetail],
 ) -> Result<Vec<OutputFile>, ReportError> {
+    figure_files(&movement_figures(body, details))
+}
+
+/// The figures of one movement: `fig4_kinematics` and `fig6_movement` (none without details).
+pub fn movement_figures(body: &BodyModel, details: &[MovementDetail]) -> Vec<Figure> {
     let Some(d) = details.first() else {
-        return Ok(Vec::new());
+        return Vec::new();
     };
     let what = describe(d);
-    let figs = vec![
+    vec![
         figures::fig4::figure(d, "fig4_kinematics", &format!("the movement ({what})")),
         figures::fig6::figure(
             body,
@@ -202,6 +207,5 @@ pub fn movement_files(
             "Fig. 6",
             &format!("Movement ({what})"),
         ),
-    ];
-    figure_files(&figs)
+    ]
 }

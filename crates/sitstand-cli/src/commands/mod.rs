@@ -5,6 +5,7 @@ mod advise;
 mod analyze;
 mod config;
 mod export_opensim;
+mod merge;
 mod movement;
 mod muscles;
 mod print;
@@ -26,6 +27,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Analyze(a) => analyze::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Advise(a) => advise::run(a),
+        Command::MergeSensitivity(a) => merge::sensitivity(a),
+        Command::MergeSweep(a) => merge::sweep(a),
         Command::Config { config } => config::run(config.as_deref()),
         Command::Muscles { config, json } => muscles::run(config.config.as_deref(), json),
     }

@@ -7,7 +7,7 @@ use sitstand::api::{self, Control, SensitivityRequest, Spread};
 use crate::args::SensitivityArgs;
 use crate::common::{
     bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
-    set_threads, Result,
+    set_threads, trials_range, Result,
 };
 
 pub fn run(a: SensitivityArgs) -> Result<()> {
@@ -16,11 +16,34 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
         trials: a.trials,
         seed: a.seed,
     };
+    let range = trials_range(a.shard.trials_range.as_deref())?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let started = Instant::now();
     let bar = progress_bar("trials", a.quiet.quiet);
     let progress = bar_progress(&bar);
+    if let Some(range) = range {
+        let outcome = api::run_sensitivity_shard(
+            &scenario,
+            &request,
+            range,
+            &Control::default()
+                .with_cancel(&cancel)
+                .with_progress(&progress),
+        );
+        bar.finish_and_clear();
+        let shard = outcome?;
+        let files = sitstand_report::files::sensitivity_shard(&shard);
+        check_interrupt(&cancel)?;
+        commit(&files, &a.out.out)?;
+        println!(
+            "sitstand sensitivity — trials {range} of {} (seed {}); merge the shards with `sitstand merge-sensitivity`",
+            shard.trials,
+            request.seed.unwrap_or(scenario.sensitivity.seed)
+        );
+        eprintln!("{} trials in {:.2} s", range.len(), started.elapsed().as_secs_f64());
+        return Ok(());
+    }
     let outcome = api::run_sensitivity(
         &scenario,
         &request,
@@ -34,7 +57,13 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
     let files = sitstand_report::files::sensitivity(&results);
     check_interrupt(&cancel)?;
     commit(&files, &a.out.out)?;
+    print_summary(&results);
+    eprintln!("{} trials in {:.2} s", results.summary.trials, elapsed.as_secs_f64());
+    Ok(())
+}
 
+/// The printed summary of a sensitivity run (also after a merge).
+pub fn print_summary(results: &api::SensitivityResults) {
     let summary = &results.summary;
     let trials = summary.trials;
     println!(
@@ -64,8 +93,6 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
             100.0 * s.finding2_fraction,
         );
     }
-    eprintln!("{} trials in {:.2} s", trials, elapsed.as_secs_f64());
-    Ok(())
 }
 
 /// The configuration name of an enum value (as written in TOML).

@@ -7,7 +7,7 @@ use sitstand::api::{self, Control, HipOffsetRule, Spread, SweepRequest, SweepRes
 use crate::args::SweepArgs;
 use crate::common::{
     bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
-    set_threads, Result,
+    set_threads, trials_range, Result,
 };
 
 pub fn run(a: SweepArgs) -> Result<()> {
@@ -21,11 +21,34 @@ pub fn run(a: SweepArgs) -> Result<()> {
             HipOffsetRule::ScaleWithHeight
         },
     };
+    let range = trials_range(a.shard.trials_range.as_deref())?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let bar = progress_bar("points", a.quiet.quiet);
     let progress = bar_progress(&bar);
     let started = Instant::now();
+    if let Some(range) = range {
+        let outcome = api::run_sweep_shard(
+            &base,
+            &request,
+            range,
+            &Control::default()
+                .with_cancel(&cancel)
+                .with_progress(&progress),
+        );
+        bar.finish_and_clear();
+        let shard = outcome?;
+        let files = sitstand_report::files::sweep_shard(&shard);
+        check_interrupt(&cancel)?;
+        commit(&files, &a.out.out)?;
+        println!(
+            "sitstand sweep — trials {range} of {} at {} points; merge the shards with `sitstand merge-sweep`",
+            request.trials.unwrap_or(0),
+            shard.result.points.len()
+        );
+        eprintln!("in {:.2} s", started.elapsed().as_secs_f64());
+        return Ok(());
+    }
     let outcome = api::run_sweep(
         &base,
         &request,
@@ -56,7 +79,7 @@ fn opt(v: Option<f64>, decimals: usize) -> String {
 }
 
 /// The printed table: one line per point and objective.
-fn table_text(r: &SweepResult) -> String {
+pub fn table_text(r: &SweepResult) -> String {
     let keys: Vec<&str> = r.parameters.iter().map(|p| p.key.as_str()).collect();
     let mut out = format!(
         "sitstand sweep — {}{}\n(normal HJCF: mean peak over the solvable normal movements; M_hip: mean peak hip extension moment of the normal movements, N·m/kg; min M_hip: least over all adopted; impulse: ∫M_hip dt of the normal movements, N·m·s/kg)\n",

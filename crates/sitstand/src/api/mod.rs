@@ -64,7 +64,7 @@ pub use sensitivity::{
 pub use study::{
     load_scenario, muscle_report, run_study, saved_sensitivity_for, SensitivityLookup,
 };
-pub use sweep::{run_sweep, SweepRequest};
+pub use sweep::{merge_sweep, run_sweep, run_sweep_shard, SweepRequest};
 
 // The scenario and the objectives.
 
@@ -566,6 +566,21 @@ pub use crate::whatif::sweep::PointResult;
 /// ```
 pub use crate::whatif::sweep::SweepResult;
 
+/// A shard of a sweep's trials (`sweep_shard.json`): see [`run_sweep_shard`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest, SweepShard, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let mut request = SweepRequest::new(&["body.mass_kg=70"]);
+/// request.trials = Some(1);
+/// let shard = api::run_sweep_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &Control::default())?;
+/// let text = String::from_utf8(shard.to_json()).unwrap();
+/// assert_eq!(SweepShard::parse(&text, "s.json").unwrap(), shard);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::sweep_shard::SweepShard;
+
 /// How `chair.hip_above_seat_m` follows `body.height_m` in sweeps and advice.
 ///
 /// ```
@@ -579,6 +594,122 @@ pub use crate::whatif::sweep::SweepResult;
 /// # Ok::<(), sitstand::api::ConfigError>(())
 /// ```
 pub use crate::whatif::HipOffsetRule;
+
+// Tables: what each CSV file holds, as typed columns (the Python package's DataFrames).
+
+/// A table of typed columns, as one CSV file holds it ([`Table::to_csv`] writes the file).
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario, Values};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// let frames = api::frames_table(m.first());
+/// assert_eq!(frames.rows(), 156);
+/// let Values::Float(t) = &frames.column("time_s").unwrap().values else { panic!() };
+/// assert_eq!(t[1], 0.01);
+/// assert!(String::from_utf8(frames.to_csv()).unwrap().starts_with("time_s,hip_flexion_deg,"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::table::Table;
+
+/// One cell of a [`Table`] row, typed (a missing value is an empty CSV cell).
+///
+/// ```
+/// assert_eq!(sitstand::api::Cell::from(Some(2.5)).text(), "2.5");
+/// ```
+pub use crate::table::Cell;
+
+/// One named column of a [`Table`].
+///
+/// ```
+/// use sitstand::api::{Cell, Table};
+///
+/// let t = Table::from_rows(vec!["n".into()], vec![vec![Cell::from(3usize)]]);
+/// assert_eq!(t.columns[0].name, "n");
+/// ```
+pub use crate::table::Column;
+
+/// The values of a [`Column`]: numbers (NaN missing), counts and booleans (`None` missing),
+/// or text as category codes (−1 missing).
+///
+/// ```
+/// use sitstand::api::{Cell, Table, Values};
+///
+/// let t = Table::from_rows(vec!["j".into()], vec![vec![Cell::from("hip")], vec![Cell::NO_TEXT]]);
+/// assert_eq!(t.columns[0].values, Values::Category { codes: vec![0, -1], categories: vec!["hip".into()] });
+/// ```
+pub use crate::table::Values;
+
+/// `movement.json` of one movement (forces and moments per kg of `mass_kg`; `source` added
+/// under its key).
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// let v = api::movement_json(m.first(), m.body.mass_kg, None);
+/// assert_eq!(v["objective"], "activation_squared");
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::movement_json;
+
+/// `body.json`: every segment parameter of a body as used.
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// assert!(api::body_json(&m.scenario, &m.body)["body"].is_object());
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::body_json;
+
+/// `frames.csv` of one movement as a [`Table`] (see [`Table`]'s example).
+pub use crate::output::frames_table;
+
+/// `movements.csv` of a study as a [`Table`]: one row per generated posture.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let t = api::movements_table(&study);
+/// assert_eq!(t.rows(), study.postures.len());
+/// assert_eq!(t.to_csv(), sitstand::output::movements_csv(&study));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::movements_table;
+
+/// `trials.csv` of a sensitivity run as a [`Table`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sensitivity(&small, &SensitivityRequest { trials: Some(2), seed: None }, &Control::default())?;
+/// assert_eq!(api::trials_table(&r.trials).rows(), 4);
+/// assert_eq!(api::uncertainty_table(&r.movements).rows(), r.movements.len());
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::results::trials_table;
+
+/// `movements_uncertainty.csv` of a sensitivity run as a [`Table`] (see [`trials_table`]).
+pub use crate::sensitivity::results::uncertainty_table;
+
+/// `sweep.csv` as a [`Table`]: one row per point and objective.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sweep(&small, &SweepRequest::new(&["body.mass_kg=60:80:20"]), &Control::default())?;
+/// let t = api::sweep_table(&r);
+/// assert_eq!(t.rows(), 2 * 2); // points × objectives
+/// assert_eq!(t.names()[0], "body.mass_kg");
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::output::sweep_table;
 
 use crate::muscle::table::MuscleTable;
 

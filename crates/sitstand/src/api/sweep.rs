@@ -5,7 +5,9 @@ use serde::{Deserialize, Serialize};
 use super::{inputs, with_trials, Error};
 use crate::config::Scenario;
 use crate::control::Control;
+use crate::sensitivity::shard::TrialsRange;
 use crate::whatif::sweep::{self, SweepPlan, SweepResult};
+use crate::whatif::sweep_shard::{self, SweepShard};
 use crate::whatif::HipOffsetRule;
 
 /// What to sweep.
@@ -81,4 +83,77 @@ pub fn run_sweep(
         request.trials,
         control,
     )?)
+}
+
+/// The trials `range` of a sweep with `request.trials` trials, at every point, to be merged with
+/// the other shards by [`merge_sweep`]. Each shard also computes the points' nominal values.
+/// Progress counts points.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let mut request = SweepRequest::new(&["movement.duration_s=1.5:2:0.5"]);
+/// request.trials = Some(3);
+/// let c = Control::default();
+/// let shard = |a, b| api::run_sweep_shard(&small, &request, TrialsRange::new(a, b).unwrap(), &c);
+/// let parts = [shard(0, 2)?, shard(2, 3)?];
+/// assert_eq!(api::merge_sweep(&parts)?, api::run_sweep(&small, &request, &c)?);
+/// // A sweep without trials has no shards.
+/// request.trials = None;
+/// assert_eq!(shard(0, 1).unwrap_err().argument(), Some("trials_range"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn run_sweep_shard(
+    scenario: &Scenario,
+    request: &SweepRequest,
+    range: TrialsRange,
+    control: &Control,
+) -> Result<SweepShard, Error> {
+    let range_error = |message: String| Error::Argument {
+        argument: "trials_range",
+        message,
+    };
+    let trials = request
+        .trials
+        .ok_or_else(|| range_error("a sweep's shards divide its trials; give trials".into()))?;
+    with_trials(scenario, trials)?;
+    range.check(trials).map_err(range_error)?;
+    let plan = SweepPlan::new(scenario, &request.parameters, request.hip_offset)?;
+    let table = inputs(scenario)?;
+    Ok(sweep_shard::run_shard(
+        &plan, &table, trials, range, control,
+    )?)
+}
+
+/// The sweep from its shards (any order): exactly what [`run_sweep`] gives for the whole sweep
+/// (byte-identical files). The shards must be of one sweep and cover its trials without a gap or
+/// an overlap.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let mut request = SweepRequest::new(&["body.mass_kg=70"]);
+/// request.trials = Some(2);
+/// let shard = api::run_sweep_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &Control::default())?;
+/// let e = api::merge_sweep(&[shard]).unwrap_err();
+/// assert!(e.to_string().contains("trials 1..2 are in no shard"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn merge_sweep(shards: &[SweepShard]) -> Result<SweepResult, Error> {
+    let first_version = shards.first().map(|s| s.version.clone());
+    if let Some(v) = first_version.filter(|v| v != env!("CARGO_PKG_VERSION")) {
+        return Err(Error::Argument {
+            argument: "shards",
+            message: format!(
+                "the shards were computed by sitstand {v}, this is {}",
+                env!("CARGO_PKG_VERSION")
+            ),
+        });
+    }
+    sweep_shard::merge(shards).map_err(|message| Error::Argument {
+        argument: "shards",
+        message,
+    })
 }

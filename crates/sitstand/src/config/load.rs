@@ -95,6 +95,63 @@ impl Scenario {
         Scenario::from_table(table, &format!("<scenario with {key} = {value}>"))
     }
 
+    /// Returns a copy with the value at a dotted key replaced by `literal`, a TOML value
+    /// (`"stress_squared"`, `["activation_squared"]`, `true`, `0.45`) of the key's type, validated
+    /// as a whole (numbers may also go through [`Scenario::with_number`]). Used by the Python
+    /// package's `Scenario.with_`.
+    ///
+    /// ```
+    /// use sitstand::api::Scenario;
+    ///
+    /// let s = Scenario::paper_default();
+    /// let j2 = s.with_toml_value("optimisation.objectives", r#"["stress_squared"]"#)?;
+    /// assert_eq!(j2.optimisation.objectives.len(), 1);
+    /// let e = s.with_toml_value("optimisation.objectives", "3").unwrap_err();
+    /// assert!(e.to_string().contains("optimisation.objectives"));
+    /// assert!(s.with_toml_value("chair.no_such_key", "1").is_err());
+    /// # Ok::<(), sitstand::api::ConfigError>(())
+    /// ```
+    pub fn with_toml_value(&self, key: &str, literal: &str) -> Result<Scenario, ConfigError> {
+        let parsed: Table = format!("value = {literal}")
+            .parse()
+            .map_err(|e: toml::de::Error| ConfigError::Parse {
+                source_name: format!("the value of {key}"),
+                message: e.to_string(),
+            })?;
+        let value = parsed.get("value").cloned().unwrap_or(Value::Boolean(false));
+        if let Value::Integer(i) = value {
+            return self.with_number(key, i as f64);
+        }
+        if let Value::Float(f) = value {
+            return self.with_number(key, f);
+        }
+        let mut table = self.to_table();
+        let mut parts = key.split('.').peekable();
+        let mut here = &mut table;
+        loop {
+            let part = parts.next().unwrap_or_default();
+            let Some(slot) = here.get_mut(part) else {
+                return Err(unknown_key(key));
+            };
+            if parts.peek().is_none() {
+                if slot.type_str() != value.type_str() {
+                    return Err(ConfigError::TypeMismatch {
+                        key: key.to_string(),
+                        expected: slot.type_str().to_string(),
+                        found: literal.to_string(),
+                    });
+                }
+                *slot = value;
+                break;
+            }
+            here = match slot {
+                Value::Table(t) => t,
+                _ => return Err(unknown_key(key)),
+            };
+        }
+        Scenario::from_table(table, &format!("<scenario with {key} = {literal}>"))
+    }
+
     /// Reads the numeric value at a dotted key.
     pub fn number(&self, key: &str) -> Result<f64, ConfigError> {
         let table = self.to_table();

@@ -5,7 +5,8 @@
 //! - [`keys`]: which values can change, and how seat height maps to the seat-off hip height.
 //! - [`sweep`]: a full [`crate::study::PreparedStudy`] per value, summarised by
 //!   [`crate::study::headline::Headline`], with intervals over the sensitivity analysis's random
-//!   parameter sets; [`output`] writes `sweep.csv` and `sweep.json`.
+//!   parameter sets; [`output`] writes `sweep.csv` and `sweep.json`; [`sweep_shard`]: the trials
+//!   of a sweep in shards, merged into exactly the single run.
 //! - [`search`]: movements evaluated one by one without storing frames (allocation-free,
 //!   parallel, deterministic), the engine of [`advise()`] and of fine grids; [`refine`]: the
 //!   coarse-to-fine search; [`interval`]: one movement under random parameter sets;
@@ -22,6 +23,7 @@ pub mod refine;
 pub mod search;
 pub mod summary;
 pub mod sweep;
+pub mod sweep_shard;
 
 pub use advise::{advise, Advice, AdviceRequest, StrengthGroup};
 pub use keys::HipOffsetRule;

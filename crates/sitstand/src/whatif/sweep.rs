@@ -26,7 +26,7 @@ use crate::control::Control;
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
 use crate::sensitivity::run::TrialMetrics;
-use crate::sensitivity::{self, Cancelled, SensitivityRun};
+use crate::sensitivity::{self, Cancelled};
 use crate::study::headline::{seat_off_hip_deg, Headline};
 use crate::study::nominal::{column, solve_all};
 use crate::study::solve::{MovementOutcome, ObjectiveSet, Stop};
@@ -369,13 +369,13 @@ fn objective_point(
     }
 }
 
-/// The intervals of one objective (index `o` of the run) over a sensitivity run's trials.
-fn intervals(run: &SensitivityRun, o: usize) -> PointIntervals {
+/// The intervals of one objective (index `o`) over the trials' metrics (`[trial][objective]`).
+pub(crate) fn intervals(trials: u32, metrics: &[Vec<TrialMetrics>], o: usize) -> PointIntervals {
     let spread = |f: &dyn Fn(&TrialMetrics) -> Option<f64>| {
-        Spread::of(run.records.iter().filter_map(|r| f(&r.metrics[o])))
+        Spread::of(metrics.iter().filter_map(|m| f(&m[o])))
     };
     PointIntervals {
-        trials: run.trials,
+        trials,
         movements_feasible: spread(&|t| Some(t.optimal_movements as f64)),
         normal_peak_hjcf_n_per_kg: spread(&|t| t.normal_mean_peak_hjcf_n_per_kg),
         min_peak_hjcf_n_per_kg: spread(&|t| t.min_peak_hjcf_n_per_kg),
@@ -391,6 +391,24 @@ pub fn run_point(
     trials: Option<u32>,
     control: &Control,
 ) -> Result<PointResult, Cancelled> {
+    let (mut result, metrics) = run_point_trials(point, table, trials.map(|n| 0..n), control)?;
+    if let (Some(n), Some(m)) = (trials, metrics) {
+        for (o, p) in result.objectives.iter_mut().enumerate() {
+            p.intervals = Some(intervals(n, &m, o));
+        }
+    }
+    Ok(result)
+}
+
+/// One point without its intervals, and the metrics (`[trial][objective]`) of the trials
+/// `range` when given: the trials of `sitstand sensitivity` for the point's scenario (same
+/// draws), every objective in one pass.
+pub(crate) fn run_point_trials(
+    point: &PlannedPoint,
+    table: &MuscleTable,
+    range: Option<std::ops::Range<u32>>,
+    control: &Control,
+) -> Result<(PointResult, Option<Vec<Vec<TrialMetrics>>>), Cancelled> {
     let s = &point.scenario;
     let prepared = PreparedStudy::new_controlled(s, table, control)?;
     let mass = prepared.body.mass_kg;
@@ -398,16 +416,15 @@ pub fn run_point(
     let normal: Vec<usize> = (0..prepared.movements())
         .filter(|&k| prepared.normal[k])
         .collect();
-    // The trials of `sitstand sensitivity` for this point's scenario (same draws), both
-    // objectives in one pass.
-    let run = match trials {
+    let metrics = match range {
         None => None,
-        Some(n) => Some(sensitivity::run::run_controlled(
-            &prepared,
-            &nominal,
-            n,
-            &control.without_progress(),
-        )?),
+        Some(r) => Some(
+            sensitivity::run::run_shard(&prepared, &nominal, r, &control.without_progress())?
+                .records
+                .into_iter()
+                .map(|r| r.metrics)
+                .collect::<Vec<_>>(),
+        ),
     };
     control.check()?;
     let set =
@@ -416,11 +433,9 @@ pub fn run_point(
     let mut objectives = Vec::new();
     for (o, &objective) in set.as_slice().iter().enumerate() {
         let outcomes = column(&solved, o);
-        let mut point = objective_point(&prepared, objective, &outcomes);
-        point.intervals = run.as_ref().map(|r| intervals(r, o));
-        objectives.push(point);
+        objectives.push(objective_point(&prepared, objective, &outcomes));
     }
-    Ok(PointResult {
+    let result = PointResult {
         values: point.values.clone(),
         seat_height_m: s.chair.seat_height_m,
         hip_above_seat_m: s.chair.hip_above_seat_m,
@@ -448,7 +463,8 @@ pub fn run_point(
             .map(|k| prepared.peaks(k).dynamic_nm[0] / mass)
             .reduce(f64::min),
         objectives,
-    })
+    };
+    Ok((result, metrics))
 }
 
 /// Runs every point in order; `progress` gets the number of points done.

@@ -1,0 +1,30 @@
+//! `sitstand merge-sensitivity DIR…` and `merge-sweep DIR…`: shards into the single run's files.
+
+use sitstand::api::{self, Control, SensitivityShard, SweepShard};
+
+use crate::args::MergeArgs;
+use crate::common::{commit, Failure, Result};
+
+pub fn sensitivity(a: MergeArgs) -> Result<()> {
+    let shards = a
+        .shards
+        .iter()
+        .map(|p| SensitivityShard::read(p).map_err(Failure::Input))
+        .collect::<Result<Vec<_>>>()?;
+    let results = api::merge_sensitivity(&shards, &Control::default())?;
+    commit(&sitstand_report::files::sensitivity(&results), &a.out.out)?;
+    super::sensitivity::print_summary(&results);
+    Ok(())
+}
+
+pub fn sweep(a: MergeArgs) -> Result<()> {
+    let shards = a
+        .shards
+        .iter()
+        .map(|p| SweepShard::read(p).map_err(Failure::Input))
+        .collect::<Result<Vec<_>>>()?;
+    let result = api::merge_sweep(&shards)?;
+    commit(&sitstand_report::files::sweep(&result)?, &a.out.out)?;
+    print!("{}", super::sweep::table_text(&result));
+    Ok(())
+}

@@ -1,0 +1,253 @@
+//! `sitstand._native`: the Python package's native module, a thin shell over the library's front
+//! door (`sitstand::api`) and its file sets (`sitstand_report::files`). Each function builds the
+//! front door's request from its arguments, runs the call with the GIL released (Ctrl-C cancels
+//! it, a progress callback sees `(done, total)`: see [`run`]) and returns a result handle; the
+//! pure-Python layer (`python/sitstand`) turns handles into DataFrames and dictionaries.
+
+mod errors;
+mod results;
+mod run;
+mod scenario;
+mod tables;
+
+use std::sync::Arc;
+
+use pyo3::prelude::*;
+use sitstand::api::{
+    self, AdviceRequest, HipOffsetRule, MovementRequest, Objective, SensitivityRequest,
+    StrengthGroup, SweepRequest, TrialsRange,
+};
+
+use errors::{argument, to_py};
+use results::*;
+use run::run_long;
+use scenario::{or_default, PyScenario};
+
+fn objective(name: &str) -> PyResult<Objective> {
+    match name {
+        "activation_squared" | "J1" => Ok(Objective::ActivationSquared),
+        "stress_squared" | "J2" => Ok(Objective::StressSquared),
+        _ => Err(argument(
+            "objective",
+            format!("'{name}' is not an objective; allowed: activation_squared (J1), stress_squared (J2)"),
+        )),
+    }
+}
+
+fn range(r: Option<(i64, i64)>) -> PyResult<Option<TrialsRange>> {
+    r.map(|(a, b)| {
+        let (a, b) = (
+            u32::try_from(a).map_err(|_| argument("trials_range", format!("start {a} is not a trial index")))?,
+            u32::try_from(b).map_err(|_| argument("trials_range", format!("stop {b} is not a trial index")))?,
+        );
+        TrialsRange::new(a, b).map_err(|e| argument("trials_range", e))
+    })
+    .transpose()
+}
+
+/// The paper's whole study.
+#[pyfunction]
+#[pyo3(signature = (scenario=None, progress=None))]
+fn reproduce(
+    py: Python<'_>,
+    scenario: Option<&PyScenario>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<StudyHandle> {
+    let s = or_default(scenario);
+    let r = run_long(py, progress, |c| api::run_study(&s, c))?;
+    Ok(StudyHandle { inner: Arc::new(r) })
+}
+
+/// One movement frame by frame under each objective.
+#[pyfunction]
+#[pyo3(signature = (hip_x_cm, trunk_deg, objectives, scenario=None))]
+fn movement(
+    py: Python<'_>,
+    hip_x_cm: f64,
+    trunk_deg: f64,
+    objectives: Vec<String>,
+    scenario: Option<&PyScenario>,
+) -> PyResult<MovementHandle> {
+    let s = or_default(scenario);
+    let request = MovementRequest {
+        hip_x_cm,
+        trunk_deg,
+        objectives: objectives.iter().map(|o| objective(o)).collect::<PyResult<_>>()?,
+    };
+    let r = py.detach(|| api::run_movement(&s, &request)).map_err(to_py)?;
+    Ok(MovementHandle { inner: Arc::new(r) })
+}
+
+/// A sensitivity run, or the shard `trials_range` of one.
+#[pyfunction]
+#[pyo3(signature = (trials=None, seed=None, scenario=None, trials_range=None, progress=None))]
+fn sensitivity(
+    py: Python<'_>,
+    trials: Option<u32>,
+    seed: Option<u64>,
+    scenario: Option<&PyScenario>,
+    trials_range: Option<(i64, i64)>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
+    let s = or_default(scenario);
+    let request = SensitivityRequest { trials, seed };
+    match range(trials_range)? {
+        Some(r) => {
+            let shard = run_long(py, progress, |c| api::run_sensitivity_shard(&s, &request, r, c))?;
+            Ok(Py::new(py, SensitivityShardHandle { inner: Arc::new(shard) })?.into_any())
+        }
+        None => {
+            let run = run_long(py, progress, |c| api::run_sensitivity(&s, &request, c))?;
+            Ok(Py::new(py, SensitivityHandle { inner: Arc::new(run) })?.into_any())
+        }
+    }
+}
+
+/// The sensitivity run of its shards.
+#[pyfunction]
+fn merge_sensitivity(
+    py: Python<'_>,
+    shards: Vec<PyRef<'_, SensitivityShardHandle>>,
+) -> PyResult<SensitivityHandle> {
+    let parts: Vec<api::SensitivityShard> = shards.iter().map(|s| (*s.inner).clone()).collect();
+    let r = run_long(py, None, |c| api::merge_sensitivity(&parts, c))?;
+    Ok(SensitivityHandle { inner: Arc::new(r) })
+}
+
+/// A sweep, or the shard `trials_range` of one with trials.
+#[pyfunction]
+#[pyo3(signature = (parameters, trials=None, fixed_hip_offset=false, scenario=None, trials_range=None, progress=None))]
+fn sweep(
+    py: Python<'_>,
+    parameters: Vec<String>,
+    trials: Option<u32>,
+    fixed_hip_offset: bool,
+    scenario: Option<&PyScenario>,
+    trials_range: Option<(i64, i64)>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
+    let s = or_default(scenario);
+    let request = SweepRequest {
+        parameters,
+        trials,
+        hip_offset: if fixed_hip_offset {
+            HipOffsetRule::Fixed
+        } else {
+            HipOffsetRule::ScaleWithHeight
+        },
+    };
+    match range(trials_range)? {
+        Some(r) => {
+            let shard = run_long(py, progress, |c| api::run_sweep_shard(&s, &request, r, c))?;
+            Ok(Py::new(py, SweepShardHandle { inner: Arc::new(shard) })?.into_any())
+        }
+        None => {
+            let result = run_long(py, progress, |c| api::run_sweep(&s, &request, c))?;
+            Ok(Py::new(py, SweepHandle { inner: Arc::new(result) })?.into_any())
+        }
+    }
+}
+
+/// The sweep of its shards.
+#[pyfunction]
+fn merge_sweep(shards: Vec<PyRef<'_, SweepShardHandle>>) -> PyResult<SweepHandle> {
+    let parts: Vec<api::SweepShard> = shards.iter().map(|s| (*s.inner).clone()).collect();
+    let r = api::merge_sweep(&parts).map_err(to_py)?;
+    Ok(SweepHandle { inner: Arc::new(r) })
+}
+
+/// The movement of least hip contact force for one person.
+#[pyfunction]
+#[pyo3(signature = (height_m=None, mass_kg=None, seat_height_m=None, max_hip_flexion_deg=None,
+    strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=0.25,
+    fine_step_deg=0.25, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn advise(
+    py: Python<'_>,
+    height_m: Option<f64>,
+    mass_kg: Option<f64>,
+    seat_height_m: Option<f64>,
+    max_hip_flexion_deg: Option<f64>,
+    strength: Vec<(String, f64)>,
+    objective: &str,
+    trials: Option<u32>,
+    fine_step_cm: f64,
+    fine_step_deg: f64,
+    exhaustive: bool,
+    fixed_hip_offset: bool,
+    scenario: Option<&PyScenario>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<AdviceHandle> {
+    let s = or_default(scenario);
+    let strength = strength
+        .into_iter()
+        .map(|(name, scale)| {
+            StrengthGroup::parse(&name).map(|g| (g, scale)).ok_or_else(|| {
+                argument(
+                    "strength",
+                    format!(
+                        "unknown group '{name}'; allowed: {}",
+                        StrengthGroup::names().join(", ")
+                    ),
+                )
+            })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let request = AdviceRequest {
+        height_m,
+        mass_kg,
+        seat_height_m,
+        max_hip_flexion_deg,
+        strength,
+        objective: self::objective(objective)?,
+        trials,
+        fine_step_cm,
+        fine_step_deg,
+        exhaustive,
+        hip_offset: if fixed_hip_offset {
+            HipOffsetRule::Fixed
+        } else {
+            HipOffsetRule::ScaleWithHeight
+        },
+    };
+    let r = run_long(py, progress, |c| api::advise(&s, &request, c))?;
+    Ok(AdviceHandle { inner: Arc::new(r) })
+}
+
+/// The muscle table in use, as `sitstand muscles --json` prints it, and as its text.
+#[pyfunction]
+#[pyo3(signature = (scenario=None))]
+fn muscles(scenario: Option<&PyScenario>) -> PyResult<(String, String)> {
+    let r = api::muscle_report(&or_default(scenario)).map_err(to_py)?;
+    Ok((
+        serde_json::to_string_pretty(&r).expect("the muscle report serialises"),
+        r.to_string(),
+    ))
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("DEFAULT_TOML", api::DEFAULT_TOML)?;
+    m.add("InputError", py.get_type::<errors::InputError>())?;
+    m.add("ConfigError", py.get_type::<errors::ConfigError>())?;
+    m.add("ArgumentError", py.get_type::<errors::ArgumentError>())?;
+    m.add_class::<PyScenario>()?;
+    m.add_class::<StudyHandle>()?;
+    m.add_class::<MovementHandle>()?;
+    m.add_class::<SensitivityHandle>()?;
+    m.add_class::<SensitivityShardHandle>()?;
+    m.add_class::<SweepHandle>()?;
+    m.add_class::<SweepShardHandle>()?;
+    m.add_class::<AdviceHandle>()?;
+    m.add_function(wrap_pyfunction!(reproduce, m)?)?;
+    m.add_function(wrap_pyfunction!(movement, m)?)?;
+    m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(merge_sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(merge_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(advise, m)?)?;
+    m.add_function(wrap_pyfunction!(muscles, m)?)?;
+    Ok(())
+}

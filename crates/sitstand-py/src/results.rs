@@ -1,0 +1,427 @@
+//! Result handles: the front door's typed results held by Python objects. Each hands out its
+//! parts as JSON text (dictionaries), its tables as columns ([`crate::tables`]), its figures as
+//! SVG text, writes the command's files through `sitstand_report::files` (the CLI's bytes), and
+//! pickles as MessagePack of the results themselves (for Dask and multiprocessing).
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyList, PyTuple};
+use serde::{de::DeserializeOwned, Serialize};
+use sitstand::api::{
+    self, AdviceResults, MovementDetail, MovementResults, OutputSet, SavedSensitivity,
+    SensitivityResults, SensitivityShard, StudyResults, SweepResult, SweepShard,
+};
+use sitstand_report::files;
+
+use crate::errors;
+use crate::scenario::PyScenario;
+use crate::tables::columns;
+
+pub fn json<T: Serialize>(value: &T) -> String {
+    serde_json::to_string(value).expect("results serialise to JSON")
+}
+
+fn encode<T: Serialize>(value: &T) -> Vec<u8> {
+    rmp_serde::to_vec_named(value).expect("results serialise to MessagePack")
+}
+
+fn decode<T: DeserializeOwned>(bytes: &[u8], what: &str) -> PyResult<T> {
+    rmp_serde::from_slice(bytes)
+        .map_err(|e| PyValueError::new_err(format!("not a pickled sitstand {what}: {e}")))
+}
+
+/// Builds (without the GIL) and commits a file set under `dir`.
+fn write(
+    py: Python<'_>,
+    dir: PathBuf,
+    build: impl FnOnce() -> Result<OutputSet, sitstand_report::ReportError> + Send,
+) -> PyResult<Vec<String>> {
+    let built = py.detach(build).map_err(errors::report)?;
+    py.detach(|| built.commit(&dir))
+        .map_err(|e| errors::io(&dir, e))?;
+    Ok(built.paths().map(|p| p.display().to_string()).collect())
+}
+
+fn svgs(figs: Vec<sitstand_report::Figure>) -> BTreeMap<String, String> {
+    figs.into_iter().map(|f| (f.name, f.svg)).collect()
+}
+
+/// `(class, (state,))`: how a handle pickles.
+fn reduce<'py, T: pyo3::PyTypeInfo>(py: Python<'py>, state: Vec<u8>) -> PyResult<Bound<'py, PyTuple>> {
+    let cls = py.get_type::<T>();
+    let restore = cls.getattr("_from_state")?;
+    (restore, (PyBytes::new(py, &state),)).into_pyobject(py)
+}
+
+fn detail_columns<'py>(py: Python<'py>, d: &MovementDetail) -> PyResult<Bound<'py, PyList>> {
+    columns(py, api::frames_table(d))
+}
+
+/// A finished study (`sitstand reproduce`).
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct StudyHandle {
+    pub inner: Arc<StudyResults>,
+}
+
+#[pymethods]
+impl StudyHandle {
+    fn summary_json(&self) -> String {
+        json(&self.inner.summary)
+    }
+    fn comparison_json(&self) -> String {
+        json(&self.inner.comparison)
+    }
+    fn body_json(&self) -> String {
+        json(&self.inner.body)
+    }
+    /// `movements.csv` as columns.
+    fn movements<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        columns(py, api::movements_table(&self.inner))
+    }
+    /// The featured movements present (`normal`, `min_hjcf`, `max_hjcf`).
+    fn featured_names(&self) -> Vec<&'static str> {
+        let f = &self.inner.featured;
+        [
+            ("normal", &f.normal),
+            ("min_hjcf", &f.min_hjcf),
+            ("max_hjcf", &f.max_hjcf),
+        ]
+        .into_iter()
+        .filter(|(_, m)| m.is_some())
+        .map(|(n, _)| n)
+        .collect()
+    }
+    /// Frames of a featured movement under the study's objective `objective` (index).
+    fn featured<'py>(
+        &self,
+        py: Python<'py>,
+        name: &str,
+        objective: usize,
+    ) -> PyResult<Bound<'py, PyList>> {
+        let f = &self.inner.featured;
+        let m = match name {
+            "normal" => &f.normal,
+            "min_hjcf" => &f.min_hjcf,
+            "max_hjcf" => &f.max_hjcf,
+            _ => {
+                return Err(errors::argument(
+                    "name",
+                    format!("'{name}' is not a featured movement; allowed: normal, min_hjcf, max_hjcf"),
+                ))
+            }
+        };
+        let d = m
+            .as_ref()
+            .and_then(|m| m.details.get(objective))
+            .ok_or_else(|| errors::argument("name", format!("the study has no '{name}' movement")))?;
+        detail_columns(py, d)
+    }
+    fn objectives(&self) -> Vec<&'static str> {
+        self.inner.objectives.iter().map(|o| o.key()).collect()
+    }
+    fn scenario(&self) -> PyScenario {
+        PyScenario {
+            inner: self.inner.scenario.clone(),
+        }
+    }
+    /// Every figure of the report, name → SVG (with a sensitivity run's intervals when given).
+    #[pyo3(signature = (sensitivity=None))]
+    fn figures(
+        &self,
+        py: Python<'_>,
+        sensitivity: Option<&SensitivityHandle>,
+    ) -> BTreeMap<String, String> {
+        let saved = sensitivity.map(|s| SavedSensitivity::from(&*s.inner));
+        let study = self.inner.clone();
+        py.detach(|| svgs(sitstand_report::study_figures(&study, saved.as_ref())))
+    }
+    /// Writes `sitstand reproduce`'s files under `dir`; the intervals of `sensitivity`, or else
+    /// (as the command line does) of a sensitivity run of the same study found in `dir`. Returns
+    /// (files, warning).
+    #[pyo3(signature = (dir, sensitivity=None))]
+    fn write(
+        &self,
+        py: Python<'_>,
+        dir: PathBuf,
+        sensitivity: Option<&SensitivityHandle>,
+    ) -> PyResult<(Vec<String>, Option<String>)> {
+        let (saved, warning) = match sensitivity {
+            Some(s) => (Some(SavedSensitivity::from(&*s.inner)), None),
+            None => {
+                let found = api::saved_sensitivity_for(&dir, &self.inner.scenario);
+                (found.sensitivity, found.warning)
+            }
+        };
+        let study = self.inner.clone();
+        let paths = write(py, dir, move || files::reproduce(&study, saved.as_ref()))?;
+        Ok((paths, warning))
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        reduce::<Self>(py, encode(&*self.inner))
+    }
+    #[staticmethod]
+    fn _from_state(state: &[u8]) -> PyResult<Self> {
+        Ok(StudyHandle {
+            inner: Arc::new(decode(state, "study")?),
+        })
+    }
+}
+
+/// One movement frame by frame (`sitstand movement`).
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct MovementHandle {
+    pub inner: Arc<MovementResults>,
+}
+
+#[pymethods]
+impl MovementHandle {
+    /// `movement.json` of the detail `i` (request order).
+    fn info_json(&self, i: usize) -> PyResult<String> {
+        let d = self.detail(i)?;
+        Ok(json(&api::movement_json(
+            d,
+            self.inner.body.mass_kg,
+            None,
+        )))
+    }
+    fn frames<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyList>> {
+        detail_columns(py, self.detail(i)?)
+    }
+    fn objectives(&self) -> Vec<&'static str> {
+        self.inner.details.iter().map(|d| d.objective.key()).collect()
+    }
+    fn body_json(&self) -> String {
+        json(&api::body_json(&self.inner.scenario, &self.inner.body))
+    }
+    fn figures(&self, py: Python<'_>) -> BTreeMap<String, String> {
+        let m = self.inner.clone();
+        py.detach(|| svgs(sitstand_report::movement_figures(&m.body, &m.details[..1])))
+    }
+    /// Writes `sitstand movement`'s files under `dir` (for the first objective).
+    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+        let m = self.inner.clone();
+        write(py, dir, move || files::movement(&m))
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        reduce::<Self>(py, encode(&*self.inner))
+    }
+    #[staticmethod]
+    fn _from_state(state: &[u8]) -> PyResult<Self> {
+        Ok(MovementHandle {
+            inner: Arc::new(decode(state, "movement")?),
+        })
+    }
+}
+
+impl MovementHandle {
+    fn detail(&self, i: usize) -> PyResult<&MovementDetail> {
+        self.inner
+            .details
+            .get(i)
+            .ok_or_else(|| errors::argument("i", format!("{i} is beyond the objectives")))
+    }
+}
+
+/// A sensitivity run (`sitstand sensitivity`).
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct SensitivityHandle {
+    pub inner: Arc<SensitivityResults>,
+}
+
+#[pymethods]
+impl SensitivityHandle {
+    fn summary_json(&self) -> String {
+        json(&self.inner.summary)
+    }
+    fn trials<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        columns(py, api::trials_table(&self.inner.trials))
+    }
+    fn movements<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        columns(py, api::uncertainty_table(&self.inner.movements))
+    }
+    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+        let r = self.inner.clone();
+        write(py, dir, move || Ok(files::sensitivity(&r)))
+    }
+    fn __eq__(&self, other: &Self) -> bool {
+        self.inner == other.inner
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        reduce::<Self>(py, encode(&*self.inner))
+    }
+    #[staticmethod]
+    fn _from_state(state: &[u8]) -> PyResult<Self> {
+        Ok(SensitivityHandle {
+            inner: Arc::new(decode(state, "sensitivity run")?),
+        })
+    }
+}
+
+/// The trials `start..stop` of a sensitivity run.
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct SensitivityShardHandle {
+    pub inner: Arc<SensitivityShard>,
+}
+
+#[pymethods]
+impl SensitivityShardHandle {
+    #[getter]
+    fn range(&self) -> (u32, u32) {
+        (self.inner.range.start, self.inner.range.stop)
+    }
+    #[getter]
+    fn trials(&self) -> u32 {
+        self.inner.trials
+    }
+    /// Writes `sensitivity_shard.json` under `dir` (what `sitstand sensitivity --trials-range`
+    /// writes).
+    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+        let s = self.inner.clone();
+        write(py, dir, move || Ok(files::sensitivity_shard(&s)))
+    }
+    /// Reads a shard file (or a directory holding `sensitivity_shard.json`).
+    #[staticmethod]
+    fn read(path: PathBuf) -> PyResult<Self> {
+        Ok(SensitivityShardHandle {
+            inner: Arc::new(SensitivityShard::read(&path).map_err(crate::errors::InputError::new_err)?),
+        })
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        reduce::<Self>(py, encode(&*self.inner))
+    }
+    #[staticmethod]
+    fn _from_state(state: &[u8]) -> PyResult<Self> {
+        Ok(SensitivityShardHandle {
+            inner: Arc::new(decode(state, "sensitivity shard")?),
+        })
+    }
+}
+
+/// A sweep (`sitstand sweep`).
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct SweepHandle {
+    pub inner: Arc<SweepResult>,
+}
+
+#[pymethods]
+impl SweepHandle {
+    fn result_json(&self) -> String {
+        json(&*self.inner)
+    }
+    fn table<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        columns(py, api::sweep_table(&self.inner))
+    }
+    fn figures(&self, py: Python<'_>) -> BTreeMap<String, String> {
+        let r = self.inner.clone();
+        py.detach(|| svgs(sitstand_report::figures::sweep::sweep_figures(&r)))
+    }
+    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+        let r = self.inner.clone();
+        write(py, dir, move || files::sweep(&r))
+    }
+    fn __eq__(&self, other: &Self) -> bool {
+        self.inner == other.inner
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        reduce::<Self>(py, encode(&*self.inner))
+    }
+    #[staticmethod]
+    fn _from_state(state: &[u8]) -> PyResult<Self> {
+        Ok(SweepHandle {
+            inner: Arc::new(decode(state, "sweep")?),
+        })
+    }
+}
+
+/// The trials `start..stop` of a sweep with trials.
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct SweepShardHandle {
+    pub inner: Arc<SweepShard>,
+}
+
+#[pymethods]
+impl SweepShardHandle {
+    #[getter]
+    fn range(&self) -> (u32, u32) {
+        (self.inner.range.start, self.inner.range.stop)
+    }
+    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+        let s = self.inner.clone();
+        write(py, dir, move || Ok(files::sweep_shard(&s)))
+    }
+    #[staticmethod]
+    fn read(path: PathBuf) -> PyResult<Self> {
+        Ok(SweepShardHandle {
+            inner: Arc::new(SweepShard::read(&path).map_err(crate::errors::InputError::new_err)?),
+        })
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        reduce::<Self>(py, encode(&*self.inner))
+    }
+    #[staticmethod]
+    fn _from_state(state: &[u8]) -> PyResult<Self> {
+        Ok(SweepShardHandle {
+            inner: Arc::new(decode(state, "sweep shard")?),
+        })
+    }
+}
+
+/// An advice (`sitstand advise`).
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct AdviceHandle {
+    pub inner: Arc<AdviceResults>,
+}
+
+#[pymethods]
+impl AdviceHandle {
+    fn advice_json(&self) -> String {
+        json(&self.inner.advice)
+    }
+    /// Frames of the `advised` or `typical` movement (`None` when there is none).
+    fn frames<'py>(&self, py: Python<'py>, which: &str) -> PyResult<Option<Bound<'py, PyList>>> {
+        let d = match which {
+            "advised" => &self.inner.advised,
+            "typical" => &self.inner.typical,
+            _ => {
+                return Err(errors::argument(
+                    "which",
+                    format!("'{which}'; allowed: advised, typical"),
+                ))
+            }
+        };
+        d.as_ref().map(|d| detail_columns(py, d)).transpose()
+    }
+    fn scenario(&self) -> PyScenario {
+        PyScenario {
+            inner: self.inner.scenario.clone(),
+        }
+    }
+    fn figures(&self, py: Python<'_>) -> BTreeMap<String, String> {
+        let r = self.inner.clone();
+        py.detach(|| {
+            svgs(sitstand_report::figures::advice::advice_figures(
+                &r.body,
+                &r.advice,
+                r.advised.as_ref(),
+                r.typical.as_ref(),
+            ))
+        })
+    }
+    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+        let r = self.inner.clone();
+        write(py, dir, move || files::advise(&r))
+    }
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        reduce::<Self>(py, encode(&*self.inner))
+    }
+    #[staticmethod]
+    fn _from_state(state: &[u8]) -> PyResult<Self> {
+        Ok(AdviceHandle {
+            inner: Arc::new(decode(state, "advice")?),
+        })
+    }
+}
