@@ -1,0 +1,73 @@
+"""sitstand: musculoskeletal simulation of the sit-to-stand movement (Inai et al. 2018, and
+beyond), from Python.
+
+One call per command of the ``sitstand`` command line, results as pandas DataFrames (numpy
+arrays inside), dictionaries, SVG figures and the command line's files (byte-identical)::
+
+    import sitstand
+    study = sitstand.reproduce()
+    study.summary["movements_adopted"]      # 716
+    study.movements                         # movements.csv as a DataFrame
+    frames = sitstand.movement(14, 11)      # frames.csv of one movement
+
+Long calls run without the GIL, stop on Ctrl-C (``KeyboardInterrupt``) and take
+``progress=`` (a callable ``(done, total)`` or a ``tqdm`` bar). Bad input raises
+``sitstand.InputError`` (a ``ValueError``; ``ConfigError`` for a scenario, ``ArgumentError`` for
+an argument) with the command line's message. See docs/python.md.
+"""
+
+from ._native import (
+    DEFAULT_TOML,
+    ArgumentError,
+    ConfigError,
+    InputError,
+    Scenario,
+    __version__,
+)
+from ._api import (
+    advise,
+    merge_sensitivity,
+    merge_sweep,
+    movement,
+    movement_results,
+    muscles,
+    reproduce,
+    sensitivity,
+    sweep,
+)
+from ._results import (
+    Advice,
+    Movement,
+    Muscles,
+    Sensitivity,
+    SensitivityShard,
+    Study,
+    Sweep,
+    SweepShard,
+)
+
+__all__ = [
+    "DEFAULT_TOML",
+    "Advice",
+    "ArgumentError",
+    "ConfigError",
+    "InputError",
+    "Movement",
+    "Muscles",
+    "Scenario",
+    "Sensitivity",
+    "SensitivityShard",
+    "Study",
+    "Sweep",
+    "SweepShard",
+    "__version__",
+    "advise",
+    "merge_sensitivity",
+    "merge_sweep",
+    "movement",
+    "movement_results",
+    "muscles",
+    "reproduce",
+    "sensitivity",
+    "sweep",
+]

@@ -1,0 +1,205 @@
+"""sitstand's calls, one per command of the command line."""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
+
+import pandas as pd
+
+from . import _native
+from ._native import ArgumentError, Scenario
+from ._progress import callback
+from ._results import (
+    Advice,
+    Movement,
+    Muscles,
+    Sensitivity,
+    SensitivityShard,
+    Study,
+    Sweep,
+    SweepShard,
+)
+
+Progress = Any  # a callable (done, total) or a tqdm bar
+
+
+def reproduce(scenario: Optional[Scenario] = None, progress: Progress = None) -> Study:
+    """The paper's whole study for ``scenario`` (default: the paper's), as ``sitstand
+    reproduce`` runs it: the seat-off grid and its filters, every adopted movement under every
+    configured objective, the paper's quantities and the comparison with its numbers.
+
+    Runs without the GIL; Ctrl-C cancels it (``KeyboardInterrupt``); ``progress`` (a callable
+    ``(done, total)`` or a ``tqdm`` bar) counts movements, prepared then solved."""
+    return Study(_native.reproduce(scenario, callback(progress)))
+
+
+def _objectives(objective: Union[str, Sequence[str]]) -> List[str]:
+    return [objective] if isinstance(objective, str) else list(objective)
+
+
+def movement_results(
+    hip_x_cm: float,
+    trunk_deg: float,
+    objective: Union[str, Sequence[str]] = "activation_squared",
+    scenario: Optional[Scenario] = None,
+) -> Movement:
+    """One movement in full (``sitstand movement``): from the seat-off posture with the hip
+    ``hip_x_cm`` behind the ankle (cm, allowed [-100, 200]) and the trunk ``trunk_deg`` forward
+    of vertical (deg, allowed [-90, 120]), under ``objective`` (``activation_squared``/``J1``,
+    ``stress_squared``/``J2``, or a list of both: solved in one pass)."""
+    return Movement(_native.movement(float(hip_x_cm), float(trunk_deg), _objectives(objective), scenario))
+
+
+def movement(
+    hip_x_cm: float,
+    trunk_deg: float,
+    objective: Union[str, Sequence[str]] = "activation_squared",
+    scenario: Optional[Scenario] = None,
+) -> pd.DataFrame:
+    """The frames of one movement (``frames.csv``; columns: :attr:`Movement.frames`), with
+    ``movement.json`` in ``.attrs["movement"]``. See :func:`movement_results` for the
+    arguments and for the figures and files."""
+    m = movement_results(hip_x_cm, trunk_deg, objective, scenario)
+    frames = m.frames
+    frames.attrs["movement"] = m.info
+    return frames
+
+
+def _range(trials_range: Optional[Tuple[int, int]]) -> Optional[Tuple[int, int]]:
+    if trials_range is None:
+        return None
+    try:
+        start, stop = trials_range
+        return int(start), int(stop)
+    except (TypeError, ValueError):
+        raise ArgumentError(f"trials_range: {trials_range!r} is not (start, stop)") from None
+
+
+def sensitivity(
+    trials: Optional[int] = None,
+    seed: Optional[int] = None,
+    scenario: Optional[Scenario] = None,
+    trials_range: Optional[Tuple[int, int]] = None,
+    progress: Progress = None,
+) -> Union[Sensitivity, SensitivityShard]:
+    """The sensitivity analysis (``sitstand sensitivity``): ``trials`` random parameter sets
+    (default: the scenario's, 10 as in the paper) from ``seed`` through the whole study.
+
+    With ``trials_range=(start, stop)``, only those trials (a shard; 0-based, ``stop``
+    excluded) of the ``trials``-trial run: a :class:`SensitivityShard` for
+    :func:`merge_sensitivity`, which gives exactly the single run. Progress counts trials."""
+    out = _native.sensitivity(trials, seed, scenario, _range(trials_range), callback(progress))
+    if isinstance(out, _native.SensitivityShardHandle):
+        return SensitivityShard(out)
+    return Sensitivity(out)
+
+
+def _shards(parts: Iterable[Any], cls: type, native: Any) -> List[Any]:
+    out = []
+    for p in parts:
+        if isinstance(p, cls):
+            out.append(p._h)
+        elif isinstance(p, (str, os.PathLike)):
+            out.append(native.read(os.fspath(p)))
+        else:
+            raise ArgumentError(f"shards: {p!r} is not a {cls.__name__} or a path")
+    return out
+
+
+def merge_sensitivity(parts: Iterable[Union[SensitivityShard, str, "os.PathLike[str]"]]) -> Sensitivity:
+    """The sensitivity run of its shards (any order; shards, shard files, or directories holding
+    ``sensitivity_shard.json``): exactly :func:`sensitivity`'s result for the whole run, files
+    byte-identical. Shards of different runs, gaps and overlaps raise ``ArgumentError``."""
+    handles = _shards(parts, SensitivityShard, _native.SensitivityShardHandle)
+    return Sensitivity(_native.merge_sensitivity(handles))
+
+
+def _parameter(key: str, value: Any) -> str:
+    if isinstance(value, str):
+        return f"{key}={value}"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return f"{key}={float(value)!r}"
+    try:
+        start, stop, step = value
+    except (TypeError, ValueError):
+        raise ArgumentError(
+            f"sweep: {key}={value!r}: expected (FROM, TO, STEP), a number or 'FROM:TO:STEP'"
+        ) from None
+    return f"{key}={float(start)!r}:{float(stop)!r}:{float(step)!r}"
+
+
+def sweep(
+    parameters: Union[Mapping[str, Any], Sequence[str]],
+    trials: Optional[int] = None,
+    scenario: Optional[Scenario] = None,
+    fixed_hip_offset: bool = False,
+    trials_range: Optional[Tuple[int, int]] = None,
+    progress: Progress = None,
+) -> Union[Sweep, SweepShard]:
+    """The whole study at each value of one or two configuration values (``sitstand sweep``):
+    ``{"chair.seat_height_m": (0.35, 0.55, 0.05)}`` (FROM, TO, STEP, inclusive), a single
+    number, ``"FROM:TO:STEP"``, or ``["NAME=FROM:TO:STEP", …]`` as on the command line; two keys
+    give a grid (the first outermost). ``trials``: random parameter sets per point, for
+    intervals; ``trials_range=(start, stop)`` computes only those (a :class:`SweepShard` for
+    :func:`merge_sweep`). ``fixed_hip_offset`` keeps ``chair.hip_above_seat_m`` when
+    ``body.height_m`` changes. Progress counts points."""
+    if isinstance(parameters, Mapping):
+        specs = [_parameter(k, v) for k, v in parameters.items()]
+    else:
+        specs = [str(p) for p in parameters]
+    out = _native.sweep(specs, trials, fixed_hip_offset, scenario, _range(trials_range), callback(progress))
+    if isinstance(out, _native.SweepShardHandle):
+        return SweepShard(out)
+    return Sweep(out)
+
+
+def merge_sweep(parts: Iterable[Union[SweepShard, str, "os.PathLike[str]"]]) -> Sweep:
+    """The sweep of its shards (any order): exactly :func:`sweep`'s result with all its trials."""
+    return Sweep(_native.merge_sweep(_shards(parts, SweepShard, _native.SweepShardHandle)))
+
+
+def advise(
+    height_m: Optional[float] = None,
+    mass_kg: Optional[float] = None,
+    seat_height_m: Optional[float] = None,
+    max_hip_flexion_deg: Optional[float] = None,
+    strength: Optional[Mapping[str, float]] = None,
+    objective: str = "activation_squared",
+    trials: Optional[int] = None,
+    fine_step_cm: float = 0.25,
+    fine_step_deg: float = 0.25,
+    exhaustive: bool = False,
+    fixed_hip_offset: bool = False,
+    scenario: Optional[Scenario] = None,
+    progress: Progress = None,
+) -> Advice:
+    """The movement of least hip contact force one person can perform (``sitstand advise``):
+    body height (m) and mass (kg), seat height (m), the most hip flexion they reach (deg), and
+    ``strength`` scales by group (``{"hip_extensors": 0.6}``; groups: all, hip_extensors,
+    knee_extensors, plantarflexors, or one muscle). ``trials``: random parameter sets for the
+    interval of the peak force; ``fine_step_cm``/``fine_step_deg``: the fine search's steps.
+    Progress counts the search's stages."""
+    pairs = [(str(k), float(v)) for k, v in (strength or {}).items()]
+    return Advice(
+        _native.advise(
+            height_m,
+            mass_kg,
+            seat_height_m,
+            max_hip_flexion_deg,
+            pairs,
+            objective,
+            trials,
+            fine_step_cm,
+            fine_step_deg,
+            exhaustive,
+            fixed_hip_offset,
+            scenario,
+            callback(progress),
+        )
+    )
+
+
+def muscles(scenario: Optional[Scenario] = None) -> Muscles:
+    """The muscle table in use beside the paper's Table 1 (``sitstand muscles``)."""
+    return Muscles(*_native.muscles(scenario))
