@@ -4,6 +4,7 @@
 #
 #   SITSTAND_SKIP_OPENSIM=1   skip the OpenSim stage (e.g. offline: it needs PyPI once)
 #   SITSTAND_SKIP_BROWSER=1   skip the headless-Chromium stage
+#   SITSTAND_SKIP_PYTHON=1    skip the Python package's stage (e.g. offline: it needs PyPI once)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,6 +37,14 @@ browser() {
 }
 if [[ "${SITSTAND_SKIP_BROWSER:-0}" != 1 ]]; then
   stage "report in headless Chromium (tests/browser)" browser
+fi
+
+# The Python package (docs/python.md): the wheel built with maturin, installed into a fresh
+# virtual environment, its pytest suite against the CLI's outputs (with the Dask shard identity).
+# Creates .venv-py (maturin, pytest, pandas, numpy, dask[distributed], matplotlib, tqdm from
+# PyPI) when missing.
+if [[ "${SITSTAND_SKIP_PYTHON:-0}" != 1 ]]; then
+  stage "Python package (wheel, fresh venv, pytest: tests/python)" tests/python/run.sh
 fi
 
 # OpenSim interoperability (docs/opensim.md): OpenSim 4.6 loads sitstand's exports and its
