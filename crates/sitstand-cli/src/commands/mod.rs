@@ -9,8 +9,6 @@ mod merge;
 mod movement;
 mod muscles;
 mod print;
-mod recording_files;
-mod recordings_page;
 mod reproduce;
 mod sensitivity;
 mod sweep;
