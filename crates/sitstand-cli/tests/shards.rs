@@ -30,7 +30,12 @@ fn ok(dir: &Path, args: &[&str]) {
 fn refused(dir: &Path, args: &[&str], expected: &str) {
     let o = run(dir, args);
     let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "sitstand {}: {err}", args.join(" "));
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "sitstand {}: {err}",
+        args.join(" ")
+    );
     assert!(err.contains(expected), "sitstand {}: {err}", args.join(" "));
 }
 
@@ -57,15 +62,33 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
     std::fs::write(d.join("small.toml"), SMALL).unwrap();
-    let common = ["--config", "small.toml", "--trials", "37", "--seed", "5", "--quiet"];
+    let common = [
+        "--config",
+        "small.toml",
+        "--trials",
+        "37",
+        "--seed",
+        "5",
+        "--quiet",
+    ];
     fn with<'a>(common: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
         [common, extra].concat()
     }
     let with = |extra: &[&'static str]| with(&common, extra);
-    ok(d, &[&["sensitivity"][..], &with(&["--out", "single"])].concat());
+    ok(
+        d,
+        &[&["sensitivity"][..], &with(&["--out", "single"])].concat(),
+    );
     // Uneven shards, not at chunk boundaries, one of a single trial.
     for (range, out) in [("0..10", "s0"), ("10..11", "s1"), ("11..37", "s2")] {
-        ok(d, &[&["sensitivity"][..], &with(&["--trials-range", range, "--out", out])].concat());
+        ok(
+            d,
+            &[
+                &["sensitivity"][..],
+                &with(&["--trials-range", range, "--out", out]),
+            ]
+            .concat(),
+        );
         assert_eq!(
             files(&d.join(out)).keys().collect::<Vec<_>>(),
             ["sensitivity_shard.json"]
@@ -74,26 +97,58 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
     // In any order, directories or shard files.
     ok(
         d,
-        &["merge-sensitivity", "s2", "s0/sensitivity_shard.json", "s1", "--out", "merged"],
+        &[
+            "merge-sensitivity",
+            "s2",
+            "s0/sensitivity_shard.json",
+            "s1",
+            "--out",
+            "merged",
+        ],
     );
     let (single, merged) = (files(&d.join("single")), files(&d.join("merged")));
-    assert_eq!(single.keys().collect::<Vec<_>>(), merged.keys().collect::<Vec<_>>());
+    assert_eq!(
+        single.keys().collect::<Vec<_>>(),
+        merged.keys().collect::<Vec<_>>()
+    );
     for (name, bytes) in &single {
         assert!(&merged[name] == bytes, "{name} differs after the merge");
     }
 
-    refused(d, &["merge-sensitivity", "s0", "s2", "--out", "gap"], "trials 10..11 are in no shard");
     refused(
         d,
-        &["merge-sensitivity", "s0", "s1", "s1", "s2", "--out", "twice"],
+        &["merge-sensitivity", "s0", "s2", "--out", "gap"],
+        "trials 10..11 are in no shard",
+    );
+    refused(
+        d,
+        &[
+            "merge-sensitivity",
+            "s0",
+            "s1",
+            "s1",
+            "s2",
+            "--out",
+            "twice",
+        ],
         "trials 10..11 are in more than one shard",
     );
     // A shard of another seed is of another run.
     ok(
         d,
         &[
-            "sensitivity", "--config", "small.toml", "--trials", "37", "--seed", "6", "--quiet",
-            "--trials-range", "10..11", "--out", "other",
+            "sensitivity",
+            "--config",
+            "small.toml",
+            "--trials",
+            "37",
+            "--seed",
+            "6",
+            "--quiet",
+            "--trials-range",
+            "10..11",
+            "--out",
+            "other",
         ],
     );
     refused(
@@ -103,15 +158,27 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
     );
     refused(
         d,
-        &[&["sensitivity"][..], &with(&["--trials-range", "30..40", "--out", "x"])].concat(),
+        &[
+            &["sensitivity"][..],
+            &with(&["--trials-range", "30..40", "--out", "x"]),
+        ]
+        .concat(),
         "--trials-range: 30..40 reaches beyond the run's 37 trials",
     );
     refused(
         d,
-        &[&["sensitivity"][..], &with(&["--trials-range", "5", "--out", "x"])].concat(),
+        &[
+            &["sensitivity"][..],
+            &with(&["--trials-range", "5", "--out", "x"]),
+        ]
+        .concat(),
         "--trials-range: '5' is not START..STOP",
     );
-    refused(d, &["merge-sensitivity", "nowhere", "--out", "x"], "cannot read shard");
+    refused(
+        d,
+        &["merge-sensitivity", "nowhere", "--out", "x"],
+        "cannot read shard",
+    );
     for bad in ["gap", "twice", "mixed", "x"] {
         assert!(!d.join(bad).exists(), "{bad} written");
     }
@@ -125,8 +192,14 @@ fn merged_sweep_shards_are_the_single_sweep_byte_for_byte() {
     let args = |extra: &[&'static str]| -> Vec<&'static str> {
         [
             &[
-                "sweep", "--config", "small.toml", "--param", "chair.seat_height_m=0.40:0.45:0.05",
-                "--trials", "9", "--quiet",
+                "sweep",
+                "--config",
+                "small.toml",
+                "--param",
+                "chair.seat_height_m=0.40:0.45:0.05",
+                "--trials",
+                "9",
+                "--quiet",
             ][..],
             extra,
         ]
@@ -137,16 +210,30 @@ fn merged_sweep_shards_are_the_single_sweep_byte_for_byte() {
     ok(d, &args(&["--trials-range", "0..4", "--out", "a"]));
     ok(d, &["merge-sweep", "b", "a", "--out", "merged"]);
     let (single, merged) = (files(&d.join("single")), files(&d.join("merged")));
-    assert_eq!(single.keys().collect::<Vec<_>>(), merged.keys().collect::<Vec<_>>());
+    assert_eq!(
+        single.keys().collect::<Vec<_>>(),
+        merged.keys().collect::<Vec<_>>()
+    );
     for (name, bytes) in &single {
         assert!(&merged[name] == bytes, "{name} differs after the merge");
     }
-    refused(d, &["merge-sweep", "a", "--out", "x"], "trials 4..9 are in no shard");
+    refused(
+        d,
+        &["merge-sweep", "a", "--out", "x"],
+        "trials 4..9 are in no shard",
+    );
     refused(
         d,
         &[
-            "sweep", "--config", "small.toml", "--param", "chair.seat_height_m=0.40",
-            "--trials-range", "0..4", "--out", "x",
+            "sweep",
+            "--config",
+            "small.toml",
+            "--param",
+            "chair.seat_height_m=0.40",
+            "--trials-range",
+            "0..4",
+            "--out",
+            "x",
         ],
         "--trials-range: a sweep's shards divide its trials",
     );

@@ -55,10 +55,7 @@ pub fn argument(argument: &str, message: impl std::fmt::Display) -> PyErr {
 
 /// A failure writing files.
 pub fn io(dir: &std::path::Path, e: std::io::Error) -> PyErr {
-    PyRuntimeError::new_err(format!(
-        "cannot write output to '{}': {e}",
-        dir.display()
-    ))
+    PyRuntimeError::new_err(format!("cannot write output to '{}': {e}", dir.display()))
 }
 
 /// A failure drawing figures or files.

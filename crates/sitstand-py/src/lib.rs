@@ -37,8 +37,10 @@ fn objective(name: &str) -> PyResult<Objective> {
 fn range(r: Option<(i64, i64)>) -> PyResult<Option<TrialsRange>> {
     r.map(|(a, b)| {
         let (a, b) = (
-            u32::try_from(a).map_err(|_| argument("trials_range", format!("start {a} is not a trial index")))?,
-            u32::try_from(b).map_err(|_| argument("trials_range", format!("stop {b} is not a trial index")))?,
+            u32::try_from(a)
+                .map_err(|_| argument("trials_range", format!("start {a} is not a trial index")))?,
+            u32::try_from(b)
+                .map_err(|_| argument("trials_range", format!("stop {b} is not a trial index")))?,
         );
         TrialsRange::new(a, b).map_err(|e| argument("trials_range", e))
     })
@@ -72,9 +74,14 @@ fn movement(
     let request = MovementRequest {
         hip_x_cm,
         trunk_deg,
-        objectives: objectives.iter().map(|o| objective(o)).collect::<PyResult<_>>()?,
+        objectives: objectives
+            .iter()
+            .map(|o| objective(o))
+            .collect::<PyResult<_>>()?,
     };
-    let r = py.detach(|| api::run_movement(&s, &request)).map_err(to_py)?;
+    let r = py
+        .detach(|| api::run_movement(&s, &request))
+        .map_err(to_py)?;
     Ok(MovementHandle { inner: Arc::new(r) })
 }
 
@@ -93,12 +100,26 @@ fn sensitivity(
     let request = SensitivityRequest { trials, seed };
     match range(trials_range)? {
         Some(r) => {
-            let shard = run_long(py, progress, |c| api::run_sensitivity_shard(&s, &request, r, c))?;
-            Ok(Py::new(py, SensitivityShardHandle { inner: Arc::new(shard) })?.into_any())
+            let shard = run_long(py, progress, |c| {
+                api::run_sensitivity_shard(&s, &request, r, c)
+            })?;
+            Ok(Py::new(
+                py,
+                SensitivityShardHandle {
+                    inner: Arc::new(shard),
+                },
+            )?
+            .into_any())
         }
         None => {
             let run = run_long(py, progress, |c| api::run_sensitivity(&s, &request, c))?;
-            Ok(Py::new(py, SensitivityHandle { inner: Arc::new(run) })?.into_any())
+            Ok(Py::new(
+                py,
+                SensitivityHandle {
+                    inner: Arc::new(run),
+                },
+            )?
+            .into_any())
         }
     }
 }
@@ -139,11 +160,23 @@ fn sweep(
     match range(trials_range)? {
         Some(r) => {
             let shard = run_long(py, progress, |c| api::run_sweep_shard(&s, &request, r, c))?;
-            Ok(Py::new(py, SweepShardHandle { inner: Arc::new(shard) })?.into_any())
+            Ok(Py::new(
+                py,
+                SweepShardHandle {
+                    inner: Arc::new(shard),
+                },
+            )?
+            .into_any())
         }
         None => {
             let result = run_long(py, progress, |c| api::run_sweep(&s, &request, c))?;
-            Ok(Py::new(py, SweepHandle { inner: Arc::new(result) })?.into_any())
+            Ok(Py::new(
+                py,
+                SweepHandle {
+                    inner: Arc::new(result),
+                },
+            )?
+            .into_any())
         }
     }
 }
@@ -182,15 +215,17 @@ fn advise(
     let strength = strength
         .into_iter()
         .map(|(name, scale)| {
-            StrengthGroup::parse(&name).map(|g| (g, scale)).ok_or_else(|| {
-                argument(
-                    "strength",
-                    format!(
-                        "unknown group '{name}'; allowed: {}",
-                        StrengthGroup::names().join(", ")
-                    ),
-                )
-            })
+            StrengthGroup::parse(&name)
+                .map(|g| (g, scale))
+                .ok_or_else(|| {
+                    argument(
+                        "strength",
+                        format!(
+                            "unknown group '{name}'; allowed: {}",
+                            StrengthGroup::names().join(", ")
+                        ),
+                    )
+                })
         })
         .collect::<PyResult<Vec<_>>>()?;
     let request = AdviceRequest {
@@ -212,6 +247,57 @@ fn advise(
     };
     let r = run_long(py, progress, |c| api::advise(&s, &request, c))?;
     Ok(AdviceHandle { inner: Arc::new(r) })
+}
+
+/// One recording (`sitstand analyze --motion FILE`).
+#[pyfunction]
+#[pyo3(signature = (motion, grf=None, height_m=None, mass_kg=None, model=None, from_s=None,
+    to_s=None, trials=None, objective="activation_squared", scenario=None))]
+#[allow(clippy::too_many_arguments)]
+fn analyze(
+    py: Python<'_>,
+    motion: std::path::PathBuf,
+    grf: Option<std::path::PathBuf>,
+    height_m: Option<f64>,
+    mass_kg: Option<f64>,
+    model: Option<std::path::PathBuf>,
+    from_s: Option<f64>,
+    to_s: Option<f64>,
+    trials: Option<u32>,
+    objective: &str,
+    scenario: Option<&PyScenario>,
+) -> PyResult<AnalysisHandle> {
+    let s = or_default(scenario);
+    let options = api::RecordingOptions {
+        objective: self::objective(objective)?,
+        trials,
+        from_s,
+        to_s,
+        paper_map: true,
+    };
+    let r = py
+        .detach(|| {
+            let model = model
+                .as_deref()
+                .map(|m| api::MotionInput::read_as(m, "model"))
+                .transpose()?;
+            let subject = api::subject(
+                &s,
+                &api::PersonRequest {
+                    height_m,
+                    mass_kg,
+                    model,
+                },
+            )?;
+            let mut request = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
+            request.grf = grf
+                .as_deref()
+                .map(|g| api::MotionInput::read_as(g, "force"))
+                .transpose()?;
+            api::analyze_motion(&subject, &request, &options)
+        })
+        .map_err(to_py)?;
+    Ok(AnalysisHandle { inner: Arc::new(r) })
 }
 
 /// The muscle table in use, as `sitstand muscles --json` prints it, and as its text.
@@ -241,6 +327,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SweepHandle>()?;
     m.add_class::<SweepShardHandle>()?;
     m.add_class::<AdviceHandle>()?;
+    m.add_class::<AnalysisHandle>()?;
     m.add_function(wrap_pyfunction!(reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(movement, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
@@ -248,6 +335,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(merge_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(advise, m)?)?;
+    m.add_function(wrap_pyfunction!(analyze, m)?)?;
     m.add_function(wrap_pyfunction!(muscles, m)?)?;
     Ok(())
 }

@@ -51,7 +51,10 @@ fn svgs(figs: Vec<sitstand_report::Figure>) -> BTreeMap<String, String> {
 }
 
 /// `(class, (state,))`: how a handle pickles.
-fn reduce<'py, T: pyo3::PyTypeInfo>(py: Python<'py>, state: Vec<u8>) -> PyResult<Bound<'py, PyTuple>> {
+fn reduce<'py, T: pyo3::PyTypeInfo>(
+    py: Python<'py>,
+    state: Vec<u8>,
+) -> PyResult<Bound<'py, PyTuple>> {
     let cls = py.get_type::<T>();
     let restore = cls.getattr("_from_state")?;
     (restore, (PyBytes::new(py, &state),)).into_pyobject(py)
@@ -110,14 +113,18 @@ impl StudyHandle {
             _ => {
                 return Err(errors::argument(
                     "name",
-                    format!("'{name}' is not a featured movement; allowed: normal, min_hjcf, max_hjcf"),
+                    format!(
+                        "'{name}' is not a featured movement; allowed: normal, min_hjcf, max_hjcf"
+                    ),
                 ))
             }
         };
         let d = m
             .as_ref()
             .and_then(|m| m.details.get(objective))
-            .ok_or_else(|| errors::argument("name", format!("the study has no '{name}' movement")))?;
+            .ok_or_else(|| {
+                errors::argument("name", format!("the study has no '{name}' movement"))
+            })?;
         detail_columns(py, d)
     }
     fn objectives(&self) -> Vec<&'static str> {
@@ -182,17 +189,17 @@ impl MovementHandle {
     /// `movement.json` of the detail `i` (request order).
     fn info_json(&self, i: usize) -> PyResult<String> {
         let d = self.detail(i)?;
-        Ok(json(&api::movement_json(
-            d,
-            self.inner.body.mass_kg,
-            None,
-        )))
+        Ok(json(&api::movement_json(d, self.inner.body.mass_kg, None)))
     }
     fn frames<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyList>> {
         detail_columns(py, self.detail(i)?)
     }
     fn objectives(&self) -> Vec<&'static str> {
-        self.inner.details.iter().map(|d| d.objective.key()).collect()
+        self.inner
+            .details
+            .iter()
+            .map(|d| d.objective.key())
+            .collect()
     }
     fn body_json(&self) -> String {
         json(&api::body_json(&self.inner.scenario, &self.inner.body))
@@ -287,7 +294,9 @@ impl SensitivityShardHandle {
     #[staticmethod]
     fn read(path: PathBuf) -> PyResult<Self> {
         Ok(SensitivityShardHandle {
-            inner: Arc::new(SensitivityShard::read(&path).map_err(crate::errors::InputError::new_err)?),
+            inner: Arc::new(
+                SensitivityShard::read(&path).map_err(crate::errors::InputError::new_err)?,
+            ),
         })
     }
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -423,5 +432,85 @@ impl AdviceHandle {
         Ok(AdviceHandle {
             inner: Arc::new(decode(state, "advice")?),
         })
+    }
+}
+
+/// One recording analysed (`sitstand analyze --motion FILE`). Not picklable: the recording's
+/// results do not deserialise yet (re-run `analyze` where they are needed).
+#[pyclass(module = "sitstand._native", frozen)]
+pub struct AnalysisHandle {
+    pub inner: Arc<api::RecordingResults>,
+}
+
+impl AnalysisHandle {
+    fn files(&self) -> PyResult<OutputSet> {
+        files::analyze(&self.inner, false).map_err(errors::report)
+    }
+
+    fn file(&self, name: &str) -> PyResult<String> {
+        let set = self.files()?;
+        let bytes = set
+            .get(std::path::Path::new(name))
+            .ok_or_else(|| errors::argument("rise", format!("no file '{name}'")))?;
+        Ok(String::from_utf8_lossy(bytes).into_owned())
+    }
+
+    fn leg(&self, rise: usize, side: &str) -> PyResult<&MovementDetail> {
+        let r = self
+            .inner
+            .analysis
+            .rises
+            .iter()
+            .find(|r| r.index == rise)
+            .ok_or_else(|| errors::argument("rise", format!("the recording has no rise {rise}")))?;
+        r.legs
+            .iter()
+            .find(|l| l.side.key() == side)
+            .map(|l| &l.detail)
+            .ok_or_else(|| errors::argument("leg", format!("rise {rise} has no {side} leg")))
+    }
+}
+
+#[pymethods]
+impl AnalysisHandle {
+    /// `recording.json`.
+    fn recording_json(&self) -> PyResult<String> {
+        self.file("recording.json")
+    }
+    /// `kinematics.csv` as text.
+    fn kinematics_csv(&self) -> PyResult<String> {
+        self.file("kinematics.csv")
+    }
+    /// `rise_N/movement.json`.
+    fn rise_json(&self, rise: usize) -> PyResult<String> {
+        self.file(&format!("rise_{rise}/movement.json"))
+    }
+    /// This recording's rows of `recordings.csv` (one per rise and leg), as CSV text.
+    fn rises_csv(&self) -> String {
+        let rows = files::recording_rows(&self.inner);
+        String::from_utf8(sitstand_report::recordings_page::recordings_csv(&rows))
+            .expect("CSV text")
+    }
+    /// `(rise, leg)` pairs analysed, in order.
+    fn legs(&self) -> Vec<(usize, &'static str)> {
+        self.inner
+            .analysis
+            .rises
+            .iter()
+            .flat_map(|r| r.legs.iter().map(move |l| (r.index, l.side.key())))
+            .collect()
+    }
+    /// `rise_N/frames_{leg}.csv` as columns.
+    fn frames<'py>(&self, py: Python<'py>, rise: usize, leg: &str) -> PyResult<Bound<'py, PyList>> {
+        detail_columns(py, self.leg(rise, leg)?)
+    }
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings().cloned().collect()
+    }
+    /// Writes `sitstand analyze --motion FILE`'s files under `dir`.
+    #[pyo3(signature = (dir, figures=true))]
+    fn write(&self, py: Python<'_>, dir: PathBuf, figures: bool) -> PyResult<Vec<String>> {
+        let r = self.inner.clone();
+        write(py, dir, move || files::analyze(&r, figures))
     }
 }

@@ -9,13 +9,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
 use sitstand::api::{Table, Values};
 
-fn mask<'py, T: Copy + Default>(
+fn mask<'py, T: Copy + Default + numpy::Element>(
     py: Python<'py>,
     v: &[Option<T>],
-) -> (Vec<T>, Option<Bound<'py, PyArray1<bool>>>)
-where
-    T: numpy::Element,
-{
+) -> (Vec<T>, Option<Bound<'py, PyArray1<bool>>>) {
     let values = v.iter().map(|x| x.unwrap_or_default()).collect();
     let missing = v.iter().any(|x| x.is_none());
     let m = missing.then(|| PyArray1::from_vec(py, v.iter().map(|x| x.is_none()).collect()));
@@ -27,8 +24,9 @@ pub fn columns<'py>(py: Python<'py>, table: Table) -> PyResult<Bound<'py, PyList
     let out = PyList::empty(py);
     for c in table.columns {
         let item: Bound<'py, PyTuple> = match c.values {
-            Values::Float(v) => (c.name, "float", PyArray1::from_vec(py, v), py.None())
-                .into_pyobject(py)?,
+            Values::Float(v) => {
+                (c.name, "float", PyArray1::from_vec(py, v), py.None()).into_pyobject(py)?
+            }
             Values::Int(v) => {
                 let (values, m) = mask(py, &v);
                 (c.name, "int", PyArray1::from_vec(py, values), m).into_pyobject(py)?

@@ -10,7 +10,14 @@ use std::path::{Path, PathBuf};
 /// Keep in step with the crate documentation in lib.rs.
 const ORDER: &[&[&str]] = &[
     // Shared leaves: identifiers, the paper's numbers, run control, how tables are written.
-    &["joint", "muscle_id", "paper", "control", "csv_format", "table"],
+    &[
+        "joint",
+        "muscle_id",
+        "paper",
+        "control",
+        "csv_format",
+        "table",
+    ],
     &["config"],
     &["body"],
     &["posture"],

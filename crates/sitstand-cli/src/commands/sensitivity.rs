@@ -41,7 +41,11 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
             shard.trials,
             request.seed.unwrap_or(scenario.sensitivity.seed)
         );
-        eprintln!("{} trials in {:.2} s", range.len(), started.elapsed().as_secs_f64());
+        eprintln!(
+            "{} trials in {:.2} s",
+            range.len(),
+            started.elapsed().as_secs_f64()
+        );
         return Ok(());
     }
     let outcome = api::run_sensitivity(
@@ -58,7 +62,11 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
     check_interrupt(&cancel)?;
     commit(&files, &a.out.out)?;
     print_summary(&results);
-    eprintln!("{} trials in {:.2} s", results.summary.trials, elapsed.as_secs_f64());
+    eprintln!(
+        "{} trials in {:.2} s",
+        results.summary.trials,
+        elapsed.as_secs_f64()
+    );
     Ok(())
 }
 

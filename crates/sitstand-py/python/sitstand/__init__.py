@@ -26,6 +26,7 @@ from ._native import (
 )
 from ._api import (
     advise,
+    analyze,
     merge_sensitivity,
     merge_sweep,
     movement,
@@ -37,6 +38,7 @@ from ._api import (
 )
 from ._results import (
     Advice,
+    Analysis,
     Movement,
     Muscles,
     Sensitivity,
@@ -49,6 +51,7 @@ from ._results import (
 __all__ = [
     "DEFAULT_TOML",
     "Advice",
+    "Analysis",
     "ArgumentError",
     "ConfigError",
     "InputError",
@@ -62,6 +65,7 @@ __all__ = [
     "SweepShard",
     "__version__",
     "advise",
+    "analyze",
     "merge_sensitivity",
     "merge_sweep",
     "movement",

@@ -12,6 +12,7 @@ from ._native import ArgumentError, Scenario
 from ._progress import callback
 from ._results import (
     Advice,
+    Analysis,
     Movement,
     Muscles,
     Sensitivity,
@@ -196,6 +197,33 @@ def advise(
             fixed_hip_offset,
             scenario,
             callback(progress),
+        )
+    )
+
+
+def analyze(
+    motion: Union[str, "os.PathLike[str]"],
+    grf: Optional[Union[str, "os.PathLike[str]"]] = None,
+    height_m: Optional[float] = None,
+    mass_kg: Optional[float] = None,
+    model: Optional[Union[str, "os.PathLike[str]"]] = None,
+    from_s: Optional[float] = None,
+    to_s: Optional[float] = None,
+    trials: Optional[int] = None,
+    objective: str = "activation_squared",
+    scenario: Optional[Scenario] = None,
+) -> Analysis:
+    """One recording (``sitstand analyze --motion FILE``): an OpenSim motion or storage file
+    (full-body models, OpenCap, sitstand's exports, recognised by their columns), with its
+    ground reactions ``grf`` when given; the person from ``height_m`` (m) and ``mass_kg`` (kg)
+    or a scaled OpenSim ``model``; every rise found (or the one from ``from_s`` to ``to_s``, s),
+    both legs, with intervals over ``trials`` random parameter sets (default: the scenario's;
+    0: none). For many recordings, call it for each (the command line's
+    ``analyze FILES_OR_FOLDERS…`` also writes ``recordings.html``)."""
+    path = lambda p: None if p is None else os.fspath(p)
+    return Analysis(
+        _native.analyze(
+            path(motion), path(grf), height_m, mass_kg, path(model), from_s, to_s, trials, objective, scenario
         )
     )
 

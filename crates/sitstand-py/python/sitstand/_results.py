@@ -9,6 +9,7 @@ one leg carrying half the head-arms-trunk). docs/python.md lists every column.
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import warnings
@@ -368,6 +369,61 @@ class Advice(_Result):
     def write(self, dir: PathLike) -> List[str]:
         """Writes ``sitstand advise``'s files under ``dir`` (byte-identical)."""
         return list(self._h.write(os.fspath(dir)))
+
+
+class Analysis:
+    """One recording analysed (``sitstand analyze --motion FILE``): :func:`sitstand.analyze`.
+    Every rise found, both legs (docs/measured.md). Not picklable in this version (run
+    ``analyze`` where the results are needed)."""
+
+    def __init__(self, handle: Any) -> None:
+        self._h = handle
+
+    @cached_property
+    def recording(self) -> Dict[str, Any]:
+        """``recording.json``: the source, the coordinate set and how it was recognised, the
+        person, the sampling and filtering, the force plates, the rises and the warnings."""
+        return json.loads(self._h.recording_json())
+
+    @cached_property
+    def rises(self) -> pd.DataFrame:
+        """The recording's rows of ``recordings.csv``: one per rise and leg — seat-off and end
+        of rise (s), the seat-off posture (``seat_off_hip_x_cm``, ``…_trunk_deg``,
+        ``…_hip_height_m``, joint angles in deg), peak moments (N·m/kg), ``feasible``, peak hip
+        contact force (``peak_hjcf_n`` N, ``…_n_per_kg``, ``…_body_weights``) and its time (s),
+        its interval over random parameter sets (N), the residual with force plates and the
+        paper's map (see docs/measured.md)."""
+        return pd.read_csv(io.StringIO(self._h.rises_csv()), float_precision="round_trip")
+
+    @cached_property
+    def kinematics(self) -> pd.DataFrame:
+        """``kinematics.csv``: the whole recording frame by frame (time s, the rise each frame
+        belongs to, segment orientations and joint angles in deg)."""
+        return pd.read_csv(io.StringIO(self._h.kinematics_csv()), float_precision="round_trip")
+
+    @property
+    def legs(self) -> List[tuple]:
+        """``(rise, leg)`` pairs analysed (rises numbered as in the files, legs ``right``/``left``)."""
+        return [tuple(x) for x in self._h.legs()]
+
+    def frames(self, rise: Optional[int] = None, leg: Optional[str] = None) -> pd.DataFrame:
+        """``rise_N/frames_{leg}.csv`` (the columns of :attr:`Movement.frames`); default: the
+        first rise and leg analysed."""
+        first = self.legs[0]
+        return frame(self._h.frames(first[0] if rise is None else rise, first[1] if leg is None else leg))
+
+    def rise(self, rise: int) -> Dict[str, Any]:
+        """``rise_N/movement.json``."""
+        return json.loads(self._h.rise_json(rise))
+
+    @property
+    def warnings(self) -> List[str]:
+        return list(self._h.warnings())
+
+    def write(self, dir: PathLike, figures: bool = True) -> List[str]:
+        """Writes ``sitstand analyze --motion FILE``'s files under ``dir`` (byte-identical;
+        ``figures=False`` as ``--no-figures``)."""
+        return list(self._h.write(os.fspath(dir), figures))
 
 
 class Muscles:

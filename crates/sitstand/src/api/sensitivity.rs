@@ -115,8 +115,7 @@ pub fn run_sensitivity_shard(
     let table = inputs(&scenario)?;
     let prepared = PreparedStudy::new_controlled(&scenario, &table, control)?;
     let nominal = MuscleParameters::from_scenario(&scenario);
-    let run =
-        crate::sensitivity::run::run_shard(&prepared, &nominal, range.as_range(), control)?;
+    let run = crate::sensitivity::run::run_shard(&prepared, &nominal, range.as_range(), control)?;
     Ok(SensitivityShard::of(
         &scenario,
         table.digest(),

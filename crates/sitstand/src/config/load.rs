@@ -112,13 +112,17 @@ impl Scenario {
     /// # Ok::<(), sitstand::api::ConfigError>(())
     /// ```
     pub fn with_toml_value(&self, key: &str, literal: &str) -> Result<Scenario, ConfigError> {
-        let parsed: Table = format!("value = {literal}")
-            .parse()
-            .map_err(|e: toml::de::Error| ConfigError::Parse {
-                source_name: format!("the value of {key}"),
-                message: e.to_string(),
-            })?;
-        let value = parsed.get("value").cloned().unwrap_or(Value::Boolean(false));
+        let parsed: Table =
+            format!("value = {literal}")
+                .parse()
+                .map_err(|e: toml::de::Error| ConfigError::Parse {
+                    source_name: format!("the value of {key}"),
+                    message: e.to_string(),
+                })?;
+        let value = parsed
+            .get("value")
+            .cloned()
+            .unwrap_or(Value::Boolean(false));
         if let Value::Integer(i) = value {
             return self.with_number(key, i as f64);
         }

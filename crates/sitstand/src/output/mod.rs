@@ -6,7 +6,8 @@
 mod tables;
 
 pub use tables::{
-    body_json, frames_csv, frames_table, movement_json, movements_csv, movements_table, muscles_json,
+    body_json, frames_csv, frames_table, movement_json, movements_csv, movements_table,
+    muscles_json,
 };
 
 use std::io::{self, Write};

@@ -2,7 +2,6 @@
 
 use serde::Serialize;
 
-use crate::table::{Cell, Table};
 use crate::body::BodyModel;
 use crate::config::{DistalSegment, Scenario};
 use crate::contact::{HipContactModel, HIP_MUSCLES};
@@ -12,6 +11,7 @@ use crate::optim::FrameStatus;
 use crate::study::detail::MovementDetail;
 use crate::study::summary::peak_hip_extensor_force_n;
 use crate::study::StudyResults;
+use crate::table::{Cell, Table};
 
 /// `movements.csv`: one row per generated posture.
 pub fn movements_csv(study: &StudyResults) -> Vec<u8> {
@@ -102,7 +102,12 @@ pub fn movements_table(study: &StudyResults) -> Table {
                     }
                 }
                 None => {
-                    r.extend([Cell::NO_INT, Cell::NO_TEXT, Cell::NO_NUMBER, Cell::NO_NUMBER]);
+                    r.extend([
+                        Cell::NO_INT,
+                        Cell::NO_TEXT,
+                        Cell::NO_NUMBER,
+                        Cell::NO_NUMBER,
+                    ]);
                     r.extend(std::iter::repeat_n(Cell::NO_NUMBER, Muscle::ALL.len()));
                 }
             }

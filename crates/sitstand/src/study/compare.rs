@@ -57,7 +57,11 @@ fn row(r: &Reported, values: Vec<SitstandValue>) -> ComparisonRow {
         paper: r.value,
         paper_sd: r.sd,
         paper_source: r.source.to_string(),
-        previous: r.previous.iter().map(|&(v, s)| (v, s.to_string())).collect(),
+        previous: r
+            .previous
+            .iter()
+            .map(|&(v, s)| (v, s.to_string()))
+            .collect(),
         sitstand: values,
     }
 }

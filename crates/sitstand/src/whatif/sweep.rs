@@ -400,6 +400,9 @@ pub fn run_point(
     Ok(result)
 }
 
+/// Per trial, per objective (configured order), a trial's metrics.
+pub(crate) type TrialsMetrics = Vec<Vec<TrialMetrics>>;
+
 /// One point without its intervals, and the metrics (`[trial][objective]`) of the trials
 /// `range` when given: the trials of `sitstand sensitivity` for the point's scenario (same
 /// draws), every objective in one pass.
@@ -408,7 +411,7 @@ pub(crate) fn run_point_trials(
     table: &MuscleTable,
     range: Option<std::ops::Range<u32>>,
     control: &Control,
-) -> Result<(PointResult, Option<Vec<Vec<TrialMetrics>>>), Cancelled> {
+) -> Result<(PointResult, Option<TrialsMetrics>), Cancelled> {
     let s = &point.scenario;
     let prepared = PreparedStudy::new_controlled(s, table, control)?;
     let mass = prepared.body.mass_kg;

@@ -134,8 +134,8 @@ impl SweepShard {
 
     /// Parses a sweep shard file's text (`name` names it in errors).
     pub fn parse(text: &str, name: &str) -> Result<SweepShard, String> {
-        let shard: SweepShard =
-            serde_json::from_str(text).map_err(|e| format!("'{name}' is not a sweep shard: {e}"))?;
+        let shard: SweepShard = serde_json::from_str(text)
+            .map_err(|e| format!("'{name}' is not a sweep shard: {e}"))?;
         if shard.format != SWEEP_SHARD_FORMAT {
             return Err(format!(
                 "'{name}' is not a sweep shard (format '{}')",
