@@ -70,29 +70,49 @@ def reproduce(tmp):
 
 
 def frames():
+    from sitstand._frames import frame
+
     n = 200
     m = sitstand.movement_results(14, 11)
-    t_call, t_frame, t_lists = [], [], []
+    t_call, t_native, t_frame = [], [], []
     for _ in range(n):
         t0 = time.perf_counter()
         m = sitstand.movement_results(14, 11)
         t1 = time.perf_counter()
-        df = m.frames
+        native = m._h.frames(0)
         t2 = time.perf_counter()
+        df = frame(native)
+        t3 = time.perf_counter()
         t_call.append(t1 - t0)
-        t_frame.append(t2 - t1)
-    cols = {c: df[c].tolist() for c in df.columns}  # the same data as Python objects
-    for _ in range(n):
-        t0 = time.perf_counter()
-        pd.DataFrame({c: np.array(v) if not isinstance(v[0], str) else v for c, v in cols.items()})
-        t_lists.append(time.perf_counter() - t0)
-    native = m._h.frames(0)
-    owner = native[0][2].base
+        t_native.append(t2 - t1)
+        t_frame.append(t3 - t2)
+    floats = [(name, v) for name, kind, v, _ in native if kind == "float"]
+    shared = sum(np.shares_memory(df[name].to_numpy(), v) for name, v in floats)
+    owner = floats[0][1].base
     print(f"movement(14, 11): {len(df)} frames × {df.shape[1]} columns, {n} calls (median):")
-    print(f"  Rust call (run_movement, GIL released)         {1e3 * med(t_call):.3f} ms")
-    print(f"  DataFrame from the native columns              {1e3 * med(t_frame):.3f} ms")
-    print(f"  the same DataFrame from Python lists           {1e3 * med(t_lists):.3f} ms")
-    print(f"  time_s array owned by {type(owner).__name__} (the Rust vector), writeable={native[0][2].flags.writeable}")
+    print(f"  Rust call (run_movement, GIL released)            {1e3 * med(t_call):.3f} ms")
+    print(f"  the frames table as numpy columns (Rust → numpy)  {1e3 * med(t_native):.3f} ms")
+    print(f"  DataFrame from those columns                      {1e3 * med(t_frame):.3f} ms")
+    print(f"  float columns sharing memory with the Rust vectors: {shared} of {len(floats)}"
+          f" (owner {type(owner).__name__})")
+    study = sitstand.reproduce()
+    for label, get in [("movement frames", lambda: m._h.frames(0)),
+                       ("study movements", lambda: study._h.movements())]:
+        native = get()
+        lists = [(name, kind, v.tolist(), e) for name, kind, v, e in native]
+        t_arrays, t_lists = [], []
+        for _ in range(50):
+            cols = get()
+            t0 = time.perf_counter()
+            frame(cols)
+            t_arrays.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            # What a binding handing Python objects costs on top: each value converted back.
+            frame([(name, kind, np.array(v), e) for name, kind, v, e in lists])
+            t_lists.append(time.perf_counter() - t0)
+        rows = len(native[0][2])
+        print(f"  {label} ({rows} rows × {len(native)} columns): DataFrame from the arrays "
+              f"{1e3 * med(t_arrays):.3f} ms, from per-value Python lists {1e3 * med(t_lists):.3f} ms")
 
 
 def dask_shards(tmp):
