@@ -5,7 +5,7 @@ import json
 import pytest
 
 import sitstand
-from conftest import REPO, assert_frame_equals_csv, assert_same_files, cli_error, read_csv, run_cli
+from conftest import REPO, assert_frame_equals_csv, assert_no_python_objects, assert_same_files, cli_error, run_cli
 
 FIXTURES = REPO / "tests" / "fixtures" / "recordings"
 
@@ -30,8 +30,9 @@ def test_a_recording_is_the_clis(tmp_path, motion, grf, person):
         d = tmp_path / "cli" / f"rise_{rise}"
         assert_frame_equals_csv(a.frames(rise, leg), d / f"frames_{leg}.csv")
         assert a.rise(rise) == json.loads((d / "movement.json").read_text())
-    header, rows = read_csv(tmp_path / "cli" / "kinematics.csv")
-    assert list(a.kinematics.columns) == header and len(a.kinematics) == len(rows)
+    assert_frame_equals_csv(a.kinematics, tmp_path / "cli" / "kinematics.csv")
+    for df in [a.frames(), a.kinematics]:
+        assert_no_python_objects(df)
     a.write(tmp_path / "py")
     assert_same_files(tmp_path / "py", tmp_path / "cli")
 
@@ -40,11 +41,9 @@ def test_the_rises_are_the_clis_recordings_rows(tmp_path):
     run_cli("analyze", FIXTURES / "opencap.mot", "--height-m", "1.7", "--mass-kg", "70", "--trials", "0",
             "--no-figures", "--out", tmp_path / "cli")
     a = sitstand.analyze(FIXTURES / "opencap.mot", height_m=1.7, mass_kg=70, trials=0)
-    header, rows = read_csv(tmp_path / "cli" / "recordings.csv")
-    assert list(a.rises.columns) == header
-    assert len(a.rises) == len(rows) == len(a.legs)
-    expected = __import__("pandas").read_csv(tmp_path / "cli" / "recordings.csv", float_precision="round_trip")
-    __import__("pandas").testing.assert_frame_equal(a.rises, expected)
+    assert_frame_equals_csv(a.rises, tmp_path / "cli" / "recordings.csv")
+    assert len(a.rises) == len(a.legs)
+    assert_no_python_objects(a.rises)
 
 
 def test_recording_errors_name_the_file(tmp_path):

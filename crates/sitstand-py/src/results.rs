@@ -477,19 +477,17 @@ impl AnalysisHandle {
     fn recording_json(&self) -> PyResult<String> {
         self.file("recording.json")
     }
-    /// `kinematics.csv` as text.
-    fn kinematics_csv(&self) -> PyResult<String> {
-        self.file("kinematics.csv")
+    /// `kinematics.csv` as columns.
+    fn kinematics<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        crate::tables::columns(py, files::kinematics_table(&self.inner))
     }
     /// `rise_N/movement.json`.
     fn rise_json(&self, rise: usize) -> PyResult<String> {
         self.file(&format!("rise_{rise}/movement.json"))
     }
-    /// This recording's rows of `recordings.csv` (one per rise and leg), as CSV text.
-    fn rises_csv(&self) -> String {
-        let rows = files::recording_rows(&self.inner);
-        String::from_utf8(sitstand_report::recordings_page::recordings_csv(&rows))
-            .expect("CSV text")
+    /// This recording's rows of `recordings.csv` (one per rise and leg), as columns.
+    fn rises<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        crate::tables::columns(py, files::recording_rows_table(&self.inner))
     }
     /// `(rise, leg)` pairs analysed, in order.
     fn legs(&self) -> Vec<(usize, &'static str)> {

@@ -6,7 +6,7 @@
 use sitstand::api::{
     AdviceResults, MotionAdviceResults, MovementResults, OpenSimExport, OutputSet,
     RecordingResults, SavedSensitivity, SensitivityResults, SensitivityShard, StudyResults,
-    SweepResult, SweepShard,
+    SweepResult, SweepShard, Table,
 };
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 use sitstand::sensitivity::results::{SENSITIVITY_JSON, TRIALS_CSV, UNCERTAINTY_CSV};
@@ -99,6 +99,16 @@ pub fn recordings_page(
 /// The rows of `recordings.csv` of one recording.
 pub fn recording_rows(results: &RecordingResults) -> Vec<RiseRow> {
     crate::recording_files::rows(results)
+}
+
+/// The recording's rows of `recordings.csv` as a typed table (one row per rise and leg).
+pub fn recording_rows_table(results: &RecordingResults) -> Table {
+    RiseRow::table(&recording_rows(results))
+}
+
+/// `kinematics.csv` of `sitstand analyze` as a typed table (every frame of the recording).
+pub fn kinematics_table(results: &RecordingResults) -> Table {
+    crate::recording_files::kinematics_table(&results.analysis)
 }
 
 /// `sitstand sensitivity`: `sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`.

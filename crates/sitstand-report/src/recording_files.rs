@@ -16,6 +16,7 @@
 
 use serde::Serialize;
 
+use sitstand::api::{Cell, Table};
 use sitstand::api::{
     LegRise, OutputSet, Padding, Person, RecordingAnalysis, RecordingResults, RecordingSource,
     RiseAnalysis,
@@ -74,118 +75,108 @@ pub struct RiseRow {
 }
 
 impl RiseRow {
-    /// Column names and values, in order.
-    fn fields(&self) -> Vec<(&'static str, String)> {
-        let o = |v: Option<f64>| v.map_or(String::new(), num);
+    /// Column names and typed values, in order.
+    fn fields(&self) -> Vec<(&'static str, Cell)> {
+        let text = |v: &str| Cell::from(v);
         vec![
-            ("recording", self.recording.clone()),
-            ("motion_file", self.motion_file.clone()),
-            ("coordinate_set", self.coordinate_set.clone()),
-            ("repetition", self.repetition.to_string()),
-            ("leg", self.leg.clone()),
-            ("seat_off_s", num(self.seat_off_s)),
-            ("end_of_rise_s", num(self.end_of_rise_s)),
-            ("rise_time_s", num(self.rise_time_s)),
-            ("seat_off_rule", self.seat_off_rule.clone()),
-            ("frames_analysed", self.frames_analysed.to_string()),
-            ("frames_solved", self.frames_solved.to_string()),
+            ("recording", text(&self.recording)),
+            ("motion_file", text(&self.motion_file)),
+            ("coordinate_set", text(&self.coordinate_set)),
+            ("repetition", self.repetition.into()),
+            ("leg", text(&self.leg)),
+            ("seat_off_s", self.seat_off_s.into()),
+            ("end_of_rise_s", self.end_of_rise_s.into()),
+            ("rise_time_s", self.rise_time_s.into()),
+            ("seat_off_rule", text(&self.seat_off_rule)),
+            ("frames_analysed", self.frames_analysed.into()),
+            ("frames_solved", self.frames_solved.into()),
             (
                 "frames_before_seat_off_excluded",
-                self.frames_before_seat_off_excluded.to_string(),
+                self.frames_before_seat_off_excluded.into(),
             ),
-            ("seat_off_hip_x_cm", num(self.seat_off_hip_x_cm)),
-            ("seat_off_trunk_deg", num(self.seat_off_trunk_deg)),
-            ("seat_off_hip_height_m", num(self.seat_off_hip_height_m)),
+            ("seat_off_hip_x_cm", self.seat_off_hip_x_cm.into()),
+            ("seat_off_trunk_deg", self.seat_off_trunk_deg.into()),
+            ("seat_off_hip_height_m", self.seat_off_hip_height_m.into()),
             (
                 "seat_off_hip_flexion_deg",
-                num(self.seat_off_hip_flexion_deg),
+                self.seat_off_hip_flexion_deg.into(),
             ),
             (
                 "seat_off_knee_flexion_deg",
-                num(self.seat_off_knee_flexion_deg),
+                self.seat_off_knee_flexion_deg.into(),
             ),
             (
                 "seat_off_ankle_dorsiflexion_deg",
-                num(self.seat_off_ankle_dorsiflexion_deg),
+                self.seat_off_ankle_dorsiflexion_deg.into(),
             ),
             (
                 "peak_hip_extension_moment_nm_per_kg",
-                num(self.peak_hip_extension_moment_nm_per_kg),
+                self.peak_hip_extension_moment_nm_per_kg.into(),
             ),
             (
                 "peak_knee_extension_moment_nm_per_kg",
-                num(self.peak_knee_extension_moment_nm_per_kg),
+                self.peak_knee_extension_moment_nm_per_kg.into(),
             ),
             (
                 "peak_ankle_plantarflexion_moment_nm_per_kg",
-                num(self.peak_ankle_plantarflexion_moment_nm_per_kg),
+                self.peak_ankle_plantarflexion_moment_nm_per_kg.into(),
             ),
-            ("feasible", self.feasible.to_string()),
-            ("peak_hjcf_n", num(self.peak_hjcf_n)),
-            ("peak_hjcf_n_per_kg", num(self.peak_hjcf_n_per_kg)),
-            ("peak_hjcf_body_weights", num(self.peak_hjcf_body_weights)),
-            ("peak_hjcf_time_s", num(self.peak_hjcf_time_s)),
-            (
-                "interval_trials",
-                self.interval_trials
-                    .map_or(String::new(), |x| x.to_string()),
-            ),
-            (
-                "interval_solved_trials",
-                self.interval_solved_trials
-                    .map_or(String::new(), |x| x.to_string()),
-            ),
-            ("peak_hjcf_p05_n", o(self.peak_hjcf_p05_n)),
-            ("peak_hjcf_p95_n", o(self.peak_hjcf_p95_n)),
+            ("feasible", self.feasible.into()),
+            ("peak_hjcf_n", self.peak_hjcf_n.into()),
+            ("peak_hjcf_n_per_kg", self.peak_hjcf_n_per_kg.into()),
+            ("peak_hjcf_body_weights", self.peak_hjcf_body_weights.into()),
+            ("peak_hjcf_time_s", self.peak_hjcf_time_s.into()),
+            ("interval_trials", self.interval_trials.into()),
+            ("interval_solved_trials", self.interval_solved_trials.into()),
+            ("peak_hjcf_p05_n", self.peak_hjcf_p05_n.into()),
+            ("peak_hjcf_p95_n", self.peak_hjcf_p95_n.into()),
             (
                 "asymmetry_peak_hjcf_percent",
-                o(self.asymmetry_peak_hjcf_percent),
+                self.asymmetry_peak_hjcf_percent.into(),
             ),
-            ("foot_pitch_median_deg", o(self.foot_pitch_median_deg)),
-            ("foot_pitch_range_deg", o(self.foot_pitch_range_deg)),
+            ("foot_pitch_median_deg", self.foot_pitch_median_deg.into()),
+            ("foot_pitch_range_deg", self.foot_pitch_range_deg.into()),
             (
                 "residual_max_force_body_weights",
-                o(self.residual_max_force_body_weights),
+                self.residual_max_force_body_weights.into(),
             ),
             (
                 "residual_rms_hip_nm_per_kg",
-                o(self.residual_rms_hip_nm_per_kg),
+                self.residual_rms_hip_nm_per_kg.into(),
             ),
             (
                 "residual_rms_knee_nm_per_kg",
-                o(self.residual_rms_knee_nm_per_kg),
+                self.residual_rms_knee_nm_per_kg.into(),
             ),
             (
                 "residual_rms_ankle_nm_per_kg",
-                o(self.residual_rms_ankle_nm_per_kg),
+                self.residual_rms_ankle_nm_per_kg.into(),
             ),
             (
                 "synthetic_at_posture_peak_hjcf_n_per_kg",
-                o(self.synthetic_at_posture_peak_hjcf_n_per_kg),
+                self.synthetic_at_posture_peak_hjcf_n_per_kg.into(),
             ),
             (
                 "synthetic_at_posture_rejections",
-                self.synthetic_at_posture_rejections
-                    .clone()
-                    .unwrap_or_default(),
+                self.synthetic_at_posture_rejections.as_deref().into(),
             ),
             (
                 "nearest_synthetic_hip_x_cm",
-                o(self.nearest_synthetic_hip_x_cm),
+                self.nearest_synthetic_hip_x_cm.into(),
             ),
             (
                 "nearest_synthetic_trunk_deg",
-                o(self.nearest_synthetic_trunk_deg),
+                self.nearest_synthetic_trunk_deg.into(),
             ),
             (
                 "nearest_synthetic_seat_off_hip_flexion_deg",
-                o(self.nearest_synthetic_seat_off_hip_flexion_deg),
+                self.nearest_synthetic_seat_off_hip_flexion_deg.into(),
             ),
             (
                 "nearest_synthetic_peak_hjcf_n_per_kg",
-                o(self.nearest_synthetic_peak_hjcf_n_per_kg),
+                self.nearest_synthetic_peak_hjcf_n_per_kg.into(),
             ),
-            ("warnings", self.warnings.to_string()),
+            ("warnings", self.warnings.into()),
         ]
     }
 
@@ -198,17 +189,21 @@ impl RiseRow {
             .collect()
     }
 
-    /// The row's CSV fields.
-    pub fn values(&self) -> Vec<String> {
+    /// The row's typed cells.
+    pub fn cells(&self) -> Vec<Cell> {
         self.fields().into_iter().map(|(_, v)| v).collect()
+    }
+
+    /// `recordings.csv`'s table of `rows` (what the Python package's `Analysis.rises` shows).
+    pub fn table(rows: &[RiseRow]) -> Table {
+        Table::from_rows(RiseRow::header(), rows.iter().map(RiseRow::cells))
     }
 }
 
-fn deg(v: f64) -> String {
-    num(v.to_degrees())
-}
-
-fn kinematics_csv(a: &RecordingAnalysis) -> Vec<u8> {
+/// `kinematics.csv`'s table: every frame of the recording (the rise it belongs to, empty
+/// outside a rise; leans and joint angles in degrees, heights in m, the hip behind the ankle in
+/// cm).
+pub fn kinematics_table(a: &RecordingAnalysis) -> Table {
     let k = &a.kinematics;
     let mut header: Vec<String> = [
         "time_s",
@@ -232,17 +227,18 @@ fn kinematics_csv(a: &RecordingAnalysis) -> Vec<u8> {
             header.push(format!("{s}_{c}"));
         }
     }
-    let mut rise_of = vec![String::new(); k.time_s.len()];
+    let mut rise_of = vec![None; k.time_s.len()];
     for r in &a.rises {
         for slot in &mut rise_of[r.phase.seat_off_frame..=r.phase.end_frame] {
-            *slot = r.index.to_string();
+            *slot = Some(r.index);
         }
     }
-    let opt = |v: &Option<Vec<f64>>, i: usize| v.as_ref().map_or(String::new(), |v| deg(v[i]));
+    let deg = |v: f64| Cell::from(v.to_degrees());
+    let opt = |v: &Option<Vec<f64>>, i: usize| v.as_ref().map_or(Cell::NO_NUMBER, |v| deg(v[i]));
     let rows = (0..k.time_s.len()).map(|i| {
         let mut r = vec![
-            num(k.time_s[i]),
-            rise_of[i].clone(),
+            Cell::from(k.time_s[i]),
+            Cell::from(rise_of[i]),
             deg(k.hat_lean_rad[i]),
             opt(&k.pelvis_lean_rad, i),
             opt(&k.torso_lean_rad, i),
@@ -250,13 +246,13 @@ fn kinematics_csv(a: &RecordingAnalysis) -> Vec<u8> {
         for l in &k.legs {
             let q = l.states[i].angles;
             r.extend([deg(q.hip()), deg(q.knee()), deg(q.ankle())]);
-            r.push(num(l.hip_height_m[i]));
-            r.push(num(100.0 * l.hip_behind_ankle_m[i]));
+            r.push(Cell::from(l.hip_height_m[i]));
+            r.push(Cell::from(100.0 * l.hip_behind_ankle_m[i]));
             r.push(opt(&l.foot_pitch_rad, i));
         }
         r
     });
-    csv_bytes(&header, rows)
+    Table::from_rows(header, rows)
 }
 
 fn residual_csv(leg: &LegRise) -> Option<Vec<u8>> {
@@ -504,7 +500,7 @@ pub fn recording_output(
     let scenario = &person.scenario;
     let mut files = OutputSet::new();
     files.add_json("recording.json", &recording_json(source, person, a));
-    files.add("kinematics.csv", kinematics_csv(a));
+    files.add("kinematics.csv", kinematics_table(a).to_csv());
     let body = body_json(scenario, &a.body);
     let muscles = muscles_json(
         &results.params,

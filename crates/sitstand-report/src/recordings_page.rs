@@ -10,7 +10,7 @@
 //! - `recordings_peaks`: each rise's peak contact force with its 5–95 % interval over the random
 //!   parameter sets.
 
-use sitstand::output::{csv_bytes, OutputSet};
+use sitstand::output::OutputSet;
 
 use crate::plot::{
     begin_panel, end_panel, legend, Corner, Labels, LegendEntry, Panel, Scale, Swatch,
@@ -257,7 +257,7 @@ pub fn figures(rows: &[RiseRow]) -> Vec<Figure> {
 
 /// `recordings.csv`.
 pub fn recordings_csv(rows: &[RiseRow]) -> Vec<u8> {
-    csv_bytes(&RiseRow::header(), rows.iter().map(RiseRow::values))
+    RiseRow::table(rows).to_csv()
 }
 
 fn cell(v: &Option<f64>, digits: usize) -> String {

@@ -9,7 +9,6 @@ one leg carrying half the head-arms-trunk). docs/python.md lists every column.
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import warnings
@@ -393,13 +392,13 @@ class Analysis:
         contact force (``peak_hjcf_n`` N, ``…_n_per_kg``, ``…_body_weights``) and its time (s),
         its interval over random parameter sets (N), the residual with force plates and the
         paper's map (see docs/measured.md)."""
-        return pd.read_csv(io.StringIO(self._h.rises_csv()), float_precision="round_trip")
+        return frame(self._h.rises())
 
     @cached_property
     def kinematics(self) -> pd.DataFrame:
         """``kinematics.csv``: the whole recording frame by frame (time s, the rise each frame
         belongs to, segment orientations and joint angles in deg)."""
-        return pd.read_csv(io.StringIO(self._h.kinematics_csv()), float_precision="round_trip")
+        return frame(self._h.kinematics())
 
     @property
     def legs(self) -> List[tuple]:
