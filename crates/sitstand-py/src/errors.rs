@@ -53,9 +53,21 @@ pub fn argument(argument: &str, message: impl std::fmt::Display) -> PyErr {
     ArgumentError::new_err(format!("{argument}: {message}"))
 }
 
-/// A failure writing files.
-pub fn io(dir: &std::path::Path, e: std::io::Error) -> PyErr {
-    PyRuntimeError::new_err(format!("cannot write output to '{}': {e}", dir.display()))
+/// A result folder that cannot be written (as the command line's `--out` errors, naming
+/// `overwrite=True` where the CLI names `--overwrite`): a destination that cannot be used is an
+/// `InputError`, a failure while writing a `RuntimeError`, a cancellation `KeyboardInterrupt`.
+pub fn output(e: api::OutputError) -> PyErr {
+    if e.needs_overwrite() {
+        InputError::new_err(format!(
+            "dir {e}; name another folder, or pass overwrite=True to replace them"
+        ))
+    } else if matches!(e, api::OutputError::Cancelled) {
+        PyKeyboardInterrupt::new_err(e.to_string())
+    } else if e.is_input() {
+        InputError::new_err(format!("dir {e}"))
+    } else {
+        PyRuntimeError::new_err(e.to_string())
+    }
 }
 
 /// A failure drawing figures or files.

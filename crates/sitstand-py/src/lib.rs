@@ -14,7 +14,7 @@ use std::sync::Arc;
 
 use pyo3::prelude::*;
 use sitstand::api::{
-    self, AdviceRequest, HipOffsetRule, MovementRequest, Objective, SensitivityRequest,
+    self, AdviceRequest, HipOffsetRule, MovementRequest, Objective, RunId, SensitivityRequest,
     StrengthGroup, SweepRequest, TrialsRange,
 };
 
@@ -57,7 +57,10 @@ fn reproduce(
 ) -> PyResult<StudyHandle> {
     let s = or_default(scenario);
     let r = run_long(py, progress, |c| api::run_study(&s, c))?;
-    Ok(StudyHandle { inner: Arc::new(r) })
+    Ok(StudyHandle {
+        inner: Arc::new(r),
+        run: RunId::new("reproduce", &s, &()),
+    })
 }
 
 /// One movement frame by frame under each objective.
@@ -82,7 +85,15 @@ fn movement(
     let r = py
         .detach(|| api::run_movement(&s, &request))
         .map_err(to_py)?;
-    Ok(MovementHandle { inner: Arc::new(r) })
+    // Its files are `sitstand movement`'s for the first objective.
+    let written = MovementRequest {
+        objectives: request.objectives[..1].to_vec(),
+        ..request
+    };
+    Ok(MovementHandle {
+        inner: Arc::new(r),
+        run: RunId::new("movement", &s, &written),
+    })
 }
 
 /// A sensitivity run, or the shard `trials_range` of one.
@@ -117,6 +128,7 @@ fn sensitivity(
                 py,
                 SensitivityHandle {
                     inner: Arc::new(run),
+                    run: api::sensitivity_run(&s, &request),
                 },
             )?
             .into_any())
@@ -131,8 +143,12 @@ fn merge_sensitivity(
     shards: Vec<PyRef<'_, SensitivityShardHandle>>,
 ) -> PyResult<SensitivityHandle> {
     let parts: Vec<api::SensitivityShard> = shards.iter().map(|s| (*s.inner).clone()).collect();
+    let run = api::merged_sensitivity_run(&parts).map_err(to_py)?;
     let r = run_long(py, None, |c| api::merge_sensitivity(&parts, c))?;
-    Ok(SensitivityHandle { inner: Arc::new(r) })
+    Ok(SensitivityHandle {
+        inner: Arc::new(r),
+        run,
+    })
 }
 
 /// A sweep, or the shard `trials_range` of one with trials.
@@ -174,6 +190,7 @@ fn sweep(
                 py,
                 SweepHandle {
                     inner: Arc::new(result),
+                    run: api::sweep_run(&s, &request),
                 },
             )?
             .into_any())
@@ -185,15 +202,19 @@ fn sweep(
 #[pyfunction]
 fn merge_sweep(shards: Vec<PyRef<'_, SweepShardHandle>>) -> PyResult<SweepHandle> {
     let parts: Vec<api::SweepShard> = shards.iter().map(|s| (*s.inner).clone()).collect();
+    let run = api::merged_sweep_run(&parts).map_err(to_py)?;
     let r = api::merge_sweep(&parts).map_err(to_py)?;
-    Ok(SweepHandle { inner: Arc::new(r) })
+    Ok(SweepHandle {
+        inner: Arc::new(r),
+        run,
+    })
 }
 
 /// The movement of least hip contact force for one person.
 #[pyfunction]
 #[pyo3(signature = (height_m=None, mass_kg=None, seat_height_m=None, max_hip_flexion_deg=None,
-    strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=0.25,
-    fine_step_deg=0.25, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None))]
+    strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=None,
+    fine_step_deg=None, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn advise(
     py: Python<'_>,
@@ -204,8 +225,8 @@ fn advise(
     strength: Vec<(String, f64)>,
     objective: &str,
     trials: Option<u32>,
-    fine_step_cm: f64,
-    fine_step_deg: f64,
+    fine_step_cm: Option<f64>,
+    fine_step_deg: Option<f64>,
     exhaustive: bool,
     fixed_hip_offset: bool,
     scenario: Option<&PyScenario>,
@@ -246,7 +267,10 @@ fn advise(
         },
     };
     let r = run_long(py, progress, |c| api::advise(&s, &request, c))?;
-    Ok(AdviceHandle { inner: Arc::new(r) })
+    Ok(AdviceHandle {
+        inner: Arc::new(r),
+        run: RunId::new("advise", &s, &request),
+    })
 }
 
 /// One recording (`sitstand analyze --motion FILE`).
@@ -275,7 +299,22 @@ fn analyze(
         to_s,
         paper_map: true,
     };
-    let r = py
+    // The run as `sitstand analyze --motion FILE` names it (paths as given).
+    let shown = |p: &std::path::Path| p.display().to_string();
+    let request = serde_json::json!({
+        "inputs": Vec::<String>::new(),
+        "motion": shown(&motion),
+        "grf": grf.as_deref().map(shown),
+        "model": model.as_deref().map(shown),
+        "height_m": height_m,
+        "mass_kg": mass_kg,
+        "from_s": from_s,
+        "to_s": to_s,
+        "trials": options.trials,
+        "objective": options.objective,
+        "figures": true,
+    });
+    let (r, run) = py
         .detach(|| {
             let model = model
                 .as_deref()
@@ -289,15 +328,19 @@ fn analyze(
                     model,
                 },
             )?;
-            let mut request = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
-            request.grf = grf
+            let run = RunId::new("analyze", &subject.person.scenario, &request);
+            let mut recording = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
+            recording.grf = grf
                 .as_deref()
                 .map(|g| api::MotionInput::read_as(g, "force"))
                 .transpose()?;
-            api::analyze_motion(&subject, &request, &options)
+            Ok::<_, api::Error>((api::analyze_motion(&subject, &recording, &options)?, run))
         })
         .map_err(to_py)?;
-    Ok(AnalysisHandle { inner: Arc::new(r) })
+    Ok(AnalysisHandle {
+        inner: Arc::new(r),
+        run,
+    })
 }
 
 /// The muscle table in use, as `sitstand muscles --json` prints it, and as its text.

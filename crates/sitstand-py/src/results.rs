@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyList, PyTuple};
 use serde::{de::DeserializeOwned, Serialize};
 use sitstand::api::{
-    self, AdviceResults, MovementDetail, MovementResults, OutputSet, SavedSensitivity,
+    self, AdviceResults, MovementDetail, MovementResults, OutputSet, RunId, SavedSensitivity,
     SensitivityResults, SensitivityShard, StudyResults, SweepResult, SweepShard,
 };
 use sitstand_report::files;
@@ -34,16 +34,33 @@ fn decode<T: DeserializeOwned>(bytes: &[u8], what: &str) -> PyResult<T> {
         .map_err(|e| PyValueError::new_err(format!("not a pickled sitstand {what}: {e}")))
 }
 
-/// Builds (without the GIL) and commits a file set under `dir`.
+/// Builds (without the GIL) a file set and writes it as the result folder `dir` of `run`, as
+/// the command line does (`sitstand::output`: the folder whole with its `manifest.json`, or as it
+/// was; a folder of another run replaced only with `overwrite`). Returns the files written.
 fn write(
     py: Python<'_>,
     dir: PathBuf,
+    run: RunId,
+    overwrite: bool,
     build: impl FnOnce() -> Result<OutputSet, sitstand_report::ReportError> + Send,
 ) -> PyResult<Vec<String>> {
     let built = py.detach(build).map_err(errors::report)?;
-    py.detach(|| built.commit(&dir))
-        .map_err(|e| errors::io(&dir, e))?;
-    Ok(built.paths().map(|p| p.display().to_string()).collect())
+    let manifest = py
+        .detach(|| built.write(&dir, &run, overwrite))
+        .map_err(errors::output)?;
+    let mut paths: Vec<String> = manifest.files.into_iter().map(|f| f.path).collect();
+    paths.push(api::MANIFEST.to_string());
+    Ok(paths)
+}
+
+/// A handle's pickled state: the results and the run that made them.
+fn encode_run<T: Serialize>(inner: &T, run: &RunId) -> Vec<u8> {
+    encode(&(inner, run))
+}
+
+fn decode_run<T: DeserializeOwned>(bytes: &[u8], what: &str) -> PyResult<(Arc<T>, RunId)> {
+    let (inner, run): (T, RunId) = decode(bytes, what)?;
+    Ok((Arc::new(inner), run))
 }
 
 fn svgs(figs: Vec<sitstand_report::Figure>) -> BTreeMap<String, String> {
@@ -68,6 +85,8 @@ fn detail_columns<'py>(py: Python<'py>, d: &MovementDetail) -> PyResult<Bound<'p
 #[pyclass(module = "sitstand._native", frozen)]
 pub struct StudyHandle {
     pub inner: Arc<StudyResults>,
+    /// The run, as its result folder's manifest names it.
+    pub run: RunId,
 }
 
 #[pymethods]
@@ -149,12 +168,13 @@ impl StudyHandle {
     /// Writes `sitstand reproduce`'s files under `dir`; the intervals of `sensitivity`, or else
     /// (as the command line does) of a sensitivity run of the same study found in `dir`. Returns
     /// (files, warning).
-    #[pyo3(signature = (dir, sensitivity=None))]
+    #[pyo3(signature = (dir, sensitivity=None, overwrite=false))]
     fn write(
         &self,
         py: Python<'_>,
         dir: PathBuf,
         sensitivity: Option<&SensitivityHandle>,
+        overwrite: bool,
     ) -> PyResult<(Vec<String>, Option<String>)> {
         let (saved, warning) = match sensitivity {
             Some(s) => (Some(SavedSensitivity::from(&*s.inner)), None),
@@ -164,17 +184,20 @@ impl StudyHandle {
             }
         };
         let study = self.inner.clone();
-        let paths = write(py, dir, move || files::reproduce(&study, saved.as_ref()))?;
+        // As `sitstand reproduce`: a study may be written over a sensitivity run of itself.
+        let run = self.run.clone().joining("sensitivity");
+        let paths = write(py, dir, run, overwrite, move || {
+            files::reproduce(&study, saved.as_ref())
+        })?;
         Ok((paths, warning))
     }
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        reduce::<Self>(py, encode(&*self.inner))
+        reduce::<Self>(py, encode_run(&*self.inner, &self.run))
     }
     #[staticmethod]
     fn _from_state(state: &[u8]) -> PyResult<Self> {
-        Ok(StudyHandle {
-            inner: Arc::new(decode(state, "study")?),
-        })
+        let (inner, run) = decode_run(state, "study")?;
+        Ok(StudyHandle { inner, run })
     }
 }
 
@@ -182,6 +205,8 @@ impl StudyHandle {
 #[pyclass(module = "sitstand._native", frozen)]
 pub struct MovementHandle {
     pub inner: Arc<MovementResults>,
+    /// The run, as its result folder's manifest names it.
+    pub run: RunId,
 }
 
 #[pymethods]
@@ -209,18 +234,20 @@ impl MovementHandle {
         py.detach(|| svgs(sitstand_report::movement_figures(&m.body, &m.details[..1])))
     }
     /// Writes `sitstand movement`'s files under `dir` (for the first objective).
-    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+    #[pyo3(signature = (dir, overwrite=false))]
+    fn write(&self, py: Python<'_>, dir: PathBuf, overwrite: bool) -> PyResult<Vec<String>> {
         let m = self.inner.clone();
-        write(py, dir, move || files::movement(&m))
+        write(py, dir, self.run.clone(), overwrite, move || {
+            files::movement(&m)
+        })
     }
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        reduce::<Self>(py, encode(&*self.inner))
+        reduce::<Self>(py, encode_run(&*self.inner, &self.run))
     }
     #[staticmethod]
     fn _from_state(state: &[u8]) -> PyResult<Self> {
-        Ok(MovementHandle {
-            inner: Arc::new(decode(state, "movement")?),
-        })
+        let (inner, run) = decode_run(state, "movement")?;
+        Ok(MovementHandle { inner, run })
     }
 }
 
@@ -237,6 +264,8 @@ impl MovementHandle {
 #[pyclass(module = "sitstand._native", frozen)]
 pub struct SensitivityHandle {
     pub inner: Arc<SensitivityResults>,
+    /// The run, as its result folder's manifest names it.
+    pub run: RunId,
 }
 
 #[pymethods]
@@ -250,21 +279,23 @@ impl SensitivityHandle {
     fn movements<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
         columns(py, api::uncertainty_table(&self.inner.movements))
     }
-    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+    #[pyo3(signature = (dir, overwrite=false))]
+    fn write(&self, py: Python<'_>, dir: PathBuf, overwrite: bool) -> PyResult<Vec<String>> {
         let r = self.inner.clone();
-        write(py, dir, move || Ok(files::sensitivity(&r)))
+        write(py, dir, self.run.clone(), overwrite, move || {
+            Ok(files::sensitivity(&r))
+        })
     }
     fn __eq__(&self, other: &Self) -> bool {
         self.inner == other.inner
     }
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        reduce::<Self>(py, encode(&*self.inner))
+        reduce::<Self>(py, encode_run(&*self.inner, &self.run))
     }
     #[staticmethod]
     fn _from_state(state: &[u8]) -> PyResult<Self> {
-        Ok(SensitivityHandle {
-            inner: Arc::new(decode(state, "sensitivity run")?),
-        })
+        let (inner, run) = decode_run(state, "sensitivity run")?;
+        Ok(SensitivityHandle { inner, run })
     }
 }
 
@@ -286,9 +317,13 @@ impl SensitivityShardHandle {
     }
     /// Writes `sensitivity_shard.json` under `dir` (what `sitstand sensitivity --trials-range`
     /// writes).
-    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+    #[pyo3(signature = (dir, overwrite=false))]
+    fn write(&self, py: Python<'_>, dir: PathBuf, overwrite: bool) -> PyResult<Vec<String>> {
+        let run = api::sensitivity_shard_folder_run(&self.inner).map_err(errors::to_py)?;
         let s = self.inner.clone();
-        write(py, dir, move || Ok(files::sensitivity_shard(&s)))
+        write(py, dir, run, overwrite, move || {
+            Ok(files::sensitivity_shard(&s))
+        })
     }
     /// Reads a shard file (or a directory holding `sensitivity_shard.json`).
     #[staticmethod]
@@ -314,6 +349,8 @@ impl SensitivityShardHandle {
 #[pyclass(module = "sitstand._native", frozen)]
 pub struct SweepHandle {
     pub inner: Arc<SweepResult>,
+    /// The run, as its result folder's manifest names it.
+    pub run: RunId,
 }
 
 #[pymethods]
@@ -328,21 +365,23 @@ impl SweepHandle {
         let r = self.inner.clone();
         py.detach(|| svgs(sitstand_report::figures::sweep::sweep_figures(&r)))
     }
-    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+    #[pyo3(signature = (dir, overwrite=false))]
+    fn write(&self, py: Python<'_>, dir: PathBuf, overwrite: bool) -> PyResult<Vec<String>> {
         let r = self.inner.clone();
-        write(py, dir, move || files::sweep(&r))
+        write(py, dir, self.run.clone(), overwrite, move || {
+            files::sweep(&r)
+        })
     }
     fn __eq__(&self, other: &Self) -> bool {
         self.inner == other.inner
     }
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        reduce::<Self>(py, encode(&*self.inner))
+        reduce::<Self>(py, encode_run(&*self.inner, &self.run))
     }
     #[staticmethod]
     fn _from_state(state: &[u8]) -> PyResult<Self> {
-        Ok(SweepHandle {
-            inner: Arc::new(decode(state, "sweep")?),
-        })
+        let (inner, run) = decode_run(state, "sweep")?;
+        Ok(SweepHandle { inner, run })
     }
 }
 
@@ -358,9 +397,11 @@ impl SweepShardHandle {
     fn range(&self) -> (u32, u32) {
         (self.inner.range.start, self.inner.range.stop)
     }
-    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+    #[pyo3(signature = (dir, overwrite=false))]
+    fn write(&self, py: Python<'_>, dir: PathBuf, overwrite: bool) -> PyResult<Vec<String>> {
+        let run = api::sweep_shard_folder_run(&self.inner).map_err(errors::to_py)?;
         let s = self.inner.clone();
-        write(py, dir, move || Ok(files::sweep_shard(&s)))
+        write(py, dir, run, overwrite, move || Ok(files::sweep_shard(&s)))
     }
     #[staticmethod]
     fn read(path: PathBuf) -> PyResult<Self> {
@@ -383,6 +424,8 @@ impl SweepShardHandle {
 #[pyclass(module = "sitstand._native", frozen)]
 pub struct AdviceHandle {
     pub inner: Arc<AdviceResults>,
+    /// The run, as its result folder's manifest names it.
+    pub run: RunId,
 }
 
 #[pymethods]
@@ -420,18 +463,20 @@ impl AdviceHandle {
             ))
         })
     }
-    fn write(&self, py: Python<'_>, dir: PathBuf) -> PyResult<Vec<String>> {
+    #[pyo3(signature = (dir, overwrite=false))]
+    fn write(&self, py: Python<'_>, dir: PathBuf, overwrite: bool) -> PyResult<Vec<String>> {
         let r = self.inner.clone();
-        write(py, dir, move || files::advise(&r))
+        write(py, dir, self.run.clone(), overwrite, move || {
+            files::advise(&r)
+        })
     }
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        reduce::<Self>(py, encode(&*self.inner))
+        reduce::<Self>(py, encode_run(&*self.inner, &self.run))
     }
     #[staticmethod]
     fn _from_state(state: &[u8]) -> PyResult<Self> {
-        Ok(AdviceHandle {
-            inner: Arc::new(decode(state, "advice")?),
-        })
+        let (inner, run) = decode_run(state, "advice")?;
+        Ok(AdviceHandle { inner, run })
     }
 }
 
@@ -440,6 +485,8 @@ impl AdviceHandle {
 #[pyclass(module = "sitstand._native", frozen)]
 pub struct AnalysisHandle {
     pub inner: Arc<api::RecordingResults>,
+    /// The run, as its result folder's manifest names it (`figures` set when written).
+    pub run: RunId,
 }
 
 impl AnalysisHandle {
@@ -506,9 +553,17 @@ impl AnalysisHandle {
         self.inner.warnings().cloned().collect()
     }
     /// Writes `sitstand analyze --motion FILE`'s files under `dir`.
-    #[pyo3(signature = (dir, figures=true))]
-    fn write(&self, py: Python<'_>, dir: PathBuf, figures: bool) -> PyResult<Vec<String>> {
+    #[pyo3(signature = (dir, figures=true, overwrite=false))]
+    fn write(
+        &self,
+        py: Python<'_>,
+        dir: PathBuf,
+        figures: bool,
+        overwrite: bool,
+    ) -> PyResult<Vec<String>> {
+        let mut run = self.run.clone();
+        run.request["figures"] = serde_json::Value::Bool(figures);
         let r = self.inner.clone();
-        write(py, dir, move || files::analyze(&r, figures))
+        write(py, dir, run, overwrite, move || files::analyze(&r, figures))
     }
 }

@@ -9,7 +9,8 @@ use std::path::{Path, PathBuf};
 /// The pipeline, earliest first; modules of one rank may use each other (without a cycle).
 /// Keep in step with the crate documentation in lib.rs.
 const ORDER: &[&[&str]] = &[
-    // Shared leaves: identifiers, the paper's numbers, run control, how tables are written.
+    // Shared leaves: identifiers, the paper's numbers, run control, how tables are written, how
+    // input files are read.
     &[
         "joint",
         "muscle_id",
@@ -17,6 +18,7 @@ const ORDER: &[&[&str]] = &[
         "control",
         "csv_format",
         "table",
+        "input",
     ],
     &["config"],
     &["body"],

@@ -1,12 +1,14 @@
 //! `sitstand advise`: the movement of least hip contact force for one person, in plain language.
 
 use sitstand::api::{
-    self, AdviceRequest, Control, HipOffsetRule, MotionInput, RecordingRequest, StrengthGroup,
+    self, AdviceRequest, Control, Destination, HipOffsetRule, MotionInput, RecordingRequest, RunId,
+    StrengthGroup,
 };
 
 use crate::args::AdviseArgs;
 use crate::common::{
-    check_interrupt, commit, interrupt_flag, load_scenario, set_threads, Failure, Result,
+    check_interrupt, commit, destination, interrupt_flag, load_scenario, set_threads,
+    warn_implausible, Failure, Result,
 };
 
 /// Parses `GROUP=SCALE`.
@@ -55,17 +57,35 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             HipOffsetRule::ScaleWithHeight
         },
     };
+    let run = match &a.from_motion {
+        None => RunId::new("advise", &base, &request),
+        Some(path) => RunId::new(
+            "advise",
+            &base,
+            &serde_json::json!({
+                "advice": &request,
+                "from_motion": path.display().to_string(),
+                "model": a.model.as_ref().map(|m| m.display().to_string()),
+            }),
+        ),
+    };
+    let dest = destination(&a.out.out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let control = Control::default().with_cancel(&cancel);
     if let Some(path) = &a.from_motion {
-        return from_motion(&a, path, &request, &control);
+        return from_motion(&a, &dest, path, &request, &control);
     }
-    let cancel = interrupt_flag();
-    let results = api::advise(&base, &request, &Control::default().with_cancel(&cancel))?;
+    // The person's body (height, mass, strength) is checked for plausibility as a scenario is.
+    if let Ok(person) = request.scenario(&base) {
+        if person.body != base.body || person.chair != base.chair {
+            warn_implausible(&person);
+        }
+    }
+    let results = api::advise(&base, &request, &control)?;
     let files = sitstand_report::files::advise(&results)?;
     check_interrupt(&cancel)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
     for line in &results.advice.summary {
         println!("{line}");
     }
@@ -76,6 +96,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
 /// and from_motion.json (each rise beside the advice).
 fn from_motion(
     a: &AdviseArgs,
+    dest: &Destination,
     path: &std::path::Path,
     request: &AdviceRequest,
     control: &Control,
@@ -92,7 +113,7 @@ fn from_motion(
         eprintln!("sitstand: warning: {}: {w}", recording.name);
     }
     let files = sitstand_report::files::advise_from_motion(&results)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, dest)?;
     let m = &results.from_motion;
     println!(
         "The recording's seat: seat-off hip {:.3} m above the floor, so a seat {:.3} m high.",

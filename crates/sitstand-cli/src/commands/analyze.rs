@@ -12,14 +12,14 @@ use std::sync::atomic::Ordering;
 use rayon::prelude::*;
 
 use sitstand::api::{
-    self, MotionInput, OutputSet, PersonRequest, RecordingOptions, RecordingRequest,
-    RecordingResults, SeatOffRule, Subject,
+    self, Control, Destination, MotionInput, OutputSet, PersonRequest, RecordingOptions,
+    RecordingRequest, RecordingResults, RunId, SeatOffRule, Staging, Subject,
 };
 use sitstand_report::files::{self, RiseRow};
 
 use crate::args::AnalyzeArgs;
 use crate::common::{
-    commit, interrupt_flag, load_scenario, progress_bar, set_threads, Failure, Result,
+    commit, destination, interrupt_flag, load_scenario, progress_bar, set_threads, Failure, Result,
 };
 
 /// One recording to analyse.
@@ -247,6 +247,25 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
         paper_map: true,
     };
     let figures = !a.no_figures;
+    let shown = |p: &Path| p.display().to_string();
+    let request = serde_json::json!({
+        "inputs": a.inputs.iter().map(|p| shown(p)).collect::<Vec<_>>(),
+        "motion": a.motion.as_deref().map(shown),
+        "grf": a.grf.as_deref().map(shown),
+        "model": a.model.as_deref().map(shown),
+        "height_m": a.height_m,
+        "mass_kg": a.mass_kg,
+        "from_s": a.from_s,
+        "to_s": a.to_s,
+        "trials": options.trials,
+        "objective": options.objective,
+        "figures": figures,
+    });
+    let dest = destination(
+        &a.out.out,
+        a.out.overwrite,
+        RunId::new("analyze", &subject.person.scenario, &request),
+    )?;
     match (&a.motion, a.inputs.is_empty()) {
         (Some(m), true) => {
             let job = Job {
@@ -255,14 +274,14 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
                 grf: a.grf.clone(),
             };
             let done = analyse(&job, &subject, &options, figures)?;
-            commit(&done.files, &a.out.out)?;
+            commit(&done.files, &dest)?;
             for w in &done.warnings {
                 eprintln!("sitstand: warning: {}: {w}", job.name);
             }
             println!("{}", done.line);
             Ok(())
         }
-        (None, false) => batch(&a, &subject, &options, figures),
+        (None, false) => batch(&a, &dest, &subject, &options, figures),
         _ => Err(Failure::Input(
             "give the recordings as FILES_OR_FOLDERS, or one with --motion FILE".into(),
         )),
@@ -276,22 +295,9 @@ struct Staged {
     line: String,
 }
 
-/// Writes a recording's files under the staging folder. They need no rename each (the whole
-/// folder is moved into place once every recording has succeeded) nor an fsync each: with
-/// thousands of small files that cost more than the analysis.
-fn stage(files: &OutputSet, dir: &Path) -> std::io::Result<()> {
-    for rel in files.paths() {
-        let dest = dir.join(rel);
-        if let Some(parent) = dest.parent() {
-            std::fs::create_dir_all(parent)?;
-        }
-        std::fs::write(&dest, files.get(rel).expect("a listed file"))?;
-    }
-    Ok(())
-}
-
 fn batch(
     a: &AnalyzeArgs,
+    dest: &Destination,
     subject: &Subject,
     options: &RecordingOptions,
     figures: bool,
@@ -307,18 +313,10 @@ fn batch(
         jobs[0].grf = Some(g.clone());
     }
     let stop = interrupt_flag();
-    // Each recording is written under a staging folder beside --out first; nothing lands in
-    // --out (nor is it created) unless every recording succeeds.
-    let out_name = a
-        .out
-        .out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    let staging = a.out.out.with_file_name(format!(
-        ".{out_name}.sitstand-staging-{}",
-        std::process::id()
-    ));
+    // Every recording's files go to the result folder's staging area as they are made; the
+    // folder replaces --out as a whole, with its manifest, once every recording has succeeded
+    // (sitstand::output::Staging).
+    let staging = Staging::begin(dest)?;
     let bar = progress_bar("recordings", false);
     bar.set_length(jobs.len() as u64);
     let results: Vec<Result<Staged>> = jobs
@@ -328,9 +326,10 @@ fn batch(
                 return Err(Failure::Interrupted);
             }
             let done = analyse(job, subject, options, figures)?;
-            stage(&done.files, &staging.join(&job.name)).map_err(|e| {
-                Failure::Runtime(format!("cannot write '{}': {e}", staging.display()))
-            })?;
+            for rel in done.files.paths() {
+                let bytes = done.files.get(rel).expect("a listed file");
+                staging.add(&Path::new(&job.name).join(rel), bytes)?;
+            }
             bar.inc(1);
             Ok(Staged {
                 rows: done.rows,
@@ -342,7 +341,7 @@ fn batch(
     bar.finish_and_clear();
     let failures: Vec<&Failure> = results.iter().filter_map(|r| r.as_ref().err()).collect();
     if !failures.is_empty() {
-        let _ = std::fs::remove_dir_all(&staging);
+        drop(staging);
         if stop.load(Ordering::SeqCst) {
             return Err(Failure::Interrupted);
         }
@@ -378,25 +377,11 @@ fn batch(
         }
         println!("{line}");
     }
-    std::fs::create_dir_all(&a.out.out)
-        .map_err(|e| Failure::Runtime(format!("cannot create '{}': {e}", a.out.out.display())))?;
-    for job in &jobs {
-        let dest = a.out.out.join(&job.name);
-        if dest.exists() {
-            std::fs::remove_dir_all(&dest).map_err(|e| {
-                Failure::Runtime(format!("cannot replace '{}': {e}", dest.display()))
-            })?;
-        }
-        std::fs::rename(staging.join(&job.name), &dest).map_err(|e| {
-            Failure::Runtime(format!(
-                "cannot move the results into '{}': {e}",
-                dest.display()
-            ))
-        })?;
-    }
-    let _ = std::fs::remove_dir_all(&staging);
     let files = files::recordings_page(&all_rows, &warnings)?;
-    commit(&files, &a.out.out)?;
+    for rel in files.paths() {
+        staging.add(rel, files.get(rel).expect("a listed file"))?;
+    }
+    staging.commit(&Control::default().with_cancel(&stop))?;
     eprintln!(
         "wrote {} recording folder(s) under {}",
         jobs.len(),

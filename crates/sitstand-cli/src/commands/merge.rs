@@ -3,7 +3,7 @@
 use sitstand::api::{self, Control, SensitivityShard, SweepShard};
 
 use crate::args::MergeArgs;
-use crate::common::{commit, Failure, Result};
+use crate::common::{commit, destination, Failure, Result};
 
 pub fn sensitivity(a: MergeArgs) -> Result<()> {
     let shards = a
@@ -11,8 +11,13 @@ pub fn sensitivity(a: MergeArgs) -> Result<()> {
         .iter()
         .map(|p| SensitivityShard::read(p).map_err(Failure::Input))
         .collect::<Result<Vec<_>>>()?;
+    let dest = destination(
+        &a.out.out,
+        a.out.overwrite,
+        api::merged_sensitivity_run(&shards)?,
+    )?;
     let results = api::merge_sensitivity(&shards, &Control::default())?;
-    commit(&sitstand_report::files::sensitivity(&results), &a.out.out)?;
+    commit(&sitstand_report::files::sensitivity(&results), &dest)?;
     super::sensitivity::print_summary(&results);
     Ok(())
 }
@@ -23,8 +28,9 @@ pub fn sweep(a: MergeArgs) -> Result<()> {
         .iter()
         .map(|p| SweepShard::read(p).map_err(Failure::Input))
         .collect::<Result<Vec<_>>>()?;
+    let dest = destination(&a.out.out, a.out.overwrite, api::merged_sweep_run(&shards)?)?;
     let result = api::merge_sweep(&shards)?;
-    commit(&sitstand_report::files::sweep(&result)?, &a.out.out)?;
+    commit(&sitstand_report::files::sweep(&result)?, &dest)?;
     print!("{}", super::sweep::table_text(&result));
     Ok(())
 }

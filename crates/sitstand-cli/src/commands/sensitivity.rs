@@ -6,8 +6,8 @@ use sitstand::api::{self, Control, SensitivityRequest, Spread};
 
 use crate::args::SensitivityArgs;
 use crate::common::{
-    bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
-    set_threads, trials_range, Result,
+    bar_progress, check_interrupt, commit, destination, interrupt_flag, load_scenario,
+    progress_bar, set_threads, trials_range, Result,
 };
 
 pub fn run(a: SensitivityArgs) -> Result<()> {
@@ -17,6 +17,11 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
         seed: a.seed,
     };
     let range = trials_range(a.shard.trials_range.as_deref())?;
+    let run = match range {
+        Some(r) => api::sensitivity_shard_run(&scenario, &request, r),
+        None => api::sensitivity_run(&scenario, &request),
+    };
+    let dest = destination(&a.out.out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let started = Instant::now();
@@ -35,7 +40,7 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
         let shard = outcome?;
         let files = sitstand_report::files::sensitivity_shard(&shard);
         check_interrupt(&cancel)?;
-        commit(&files, &a.out.out)?;
+        commit(&files, &dest)?;
         println!(
             "sitstand sensitivity — trials {range} of {} (seed {}); merge the shards with `sitstand merge-sensitivity`",
             shard.trials,
@@ -60,7 +65,7 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
     let elapsed = started.elapsed();
     let files = sitstand_report::files::sensitivity(&results);
     check_interrupt(&cancel)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
     print_summary(&results);
     eprintln!(
         "{} trials in {:.2} s",

@@ -6,8 +6,8 @@ use sitstand::api::{self, Control, HipOffsetRule, Spread, SweepRequest, SweepRes
 
 use crate::args::SweepArgs;
 use crate::common::{
-    bar_progress, check_interrupt, commit, interrupt_flag, load_scenario, progress_bar,
-    set_threads, trials_range, Result,
+    bar_progress, check_interrupt, commit, destination, interrupt_flag, load_scenario,
+    progress_bar, set_threads, trials_range, Result,
 };
 
 pub fn run(a: SweepArgs) -> Result<()> {
@@ -22,6 +22,11 @@ pub fn run(a: SweepArgs) -> Result<()> {
         },
     };
     let range = trials_range(a.shard.trials_range.as_deref())?;
+    let run = match range {
+        Some(r) => api::sweep_shard_run(&base, &request, r),
+        None => api::sweep_run(&base, &request),
+    };
+    let dest = destination(&a.out.out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
     let cancel = interrupt_flag();
     let bar = progress_bar("points", a.quiet.quiet);
@@ -40,7 +45,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
         let shard = outcome?;
         let files = sitstand_report::files::sweep_shard(&shard);
         check_interrupt(&cancel)?;
-        commit(&files, &a.out.out)?;
+        commit(&files, &dest)?;
         println!(
             "sitstand sweep — trials {range} of {} at {} points; merge the shards with `sitstand merge-sweep`",
             request.trials.unwrap_or(0),
@@ -61,7 +66,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let elapsed = started.elapsed();
     let files = sitstand_report::files::sweep(&result)?;
     check_interrupt(&cancel)?;
-    commit(&files, &a.out.out)?;
+    commit(&files, &dest)?;
     print!("{}", table_text(&result));
     eprintln!(
         "{} points{} in {:.2} s",

@@ -168,8 +168,8 @@ def advise(
     strength: Optional[Mapping[str, float]] = None,
     objective: str = "activation_squared",
     trials: Optional[int] = None,
-    fine_step_cm: float = 0.25,
-    fine_step_deg: float = 0.25,
+    fine_step_cm: Optional[float] = None,
+    fine_step_deg: Optional[float] = None,
     exhaustive: bool = False,
     fixed_hip_offset: bool = False,
     scenario: Optional[Scenario] = None,
@@ -179,7 +179,9 @@ def advise(
     body height (m) and mass (kg), seat height (m), the most hip flexion they reach (deg), and
     ``strength`` scales by group (``{"hip_extensors": 0.6}``; groups: all, hip_extensors,
     knee_extensors, plantarflexors, or one muscle). ``trials``: random parameter sets for the
-    interval of the peak force; ``fine_step_cm``/``fine_step_deg``: the fine search's steps.
+    interval of the peak force; ``fine_step_cm``/``fine_step_deg``: the fine search's steps
+    (default 0.25 cm and 0.25°, or the grid's step when finer; allowed: 1/10 of the grid's
+    step up to that step).
     Progress counts the search's stages."""
     pairs = [(str(k), float(v)) for k, v in (strength or {}).items()]
     return Advice(

@@ -130,12 +130,18 @@ class Study(_Result):
         intervals when given)."""
         return dict(self._h.figures(None if sensitivity is None else sensitivity._h))
 
-    def write(self, dir: PathLike, sensitivity: Optional["Sensitivity"] = None) -> List[str]:
-        """Writes ``sitstand reproduce``'s files under ``dir`` (byte-identical to the command
-        line's; each file complete or none). Without ``sensitivity``, a sensitivity run of the
-        same study already in ``dir`` adds its intervals, as the command line does. Returns the
-        relative paths written."""
-        paths, warning = self._h.write(os.fspath(dir), None if sensitivity is None else sensitivity._h)
+    def write(
+        self, dir: PathLike, sensitivity: Optional["Sensitivity"] = None, overwrite: bool = False
+    ) -> List[str]:
+        """Writes ``sitstand reproduce``'s files as the result folder ``dir`` (byte-identical to
+        the command line's, ``manifest.json`` included; the folder whole or as it was). As the
+        command line: a folder holding another run's results is replaced only with
+        ``overwrite=True`` (else :class:`InputError`), one holding files sitstand did not write
+        never; a study may be written over a sensitivity run of itself, whose intervals it then
+        shows (without ``sensitivity``). Returns the relative paths written."""
+        paths, warning = self._h.write(
+            os.fspath(dir), None if sensitivity is None else sensitivity._h, overwrite
+        )
         if warning:
             warnings.warn(warning, stacklevel=2)
         return list(paths)
@@ -198,9 +204,9 @@ class Movement(_Result):
         """Figs 4 and 6 of the movement, name → SVG text."""
         return dict(self._h.figures())
 
-    def write(self, dir: PathLike) -> List[str]:
+    def write(self, dir: PathLike, overwrite: bool = False) -> List[str]:
         """Writes ``sitstand movement``'s files under ``dir`` (byte-identical)."""
-        return list(self._h.write(os.fspath(dir)))
+        return list(self._h.write(os.fspath(dir), overwrite))
 
     def __repr__(self) -> str:
         i = self.info
@@ -237,9 +243,9 @@ class Sensitivity(_Result):
         hip contact force over the trials in which the movement is solvable, N/kg per leg)."""
         return frame(self._h.movements())
 
-    def write(self, dir: PathLike) -> List[str]:
+    def write(self, dir: PathLike, overwrite: bool = False) -> List[str]:
         """Writes ``sitstand sensitivity``'s files under ``dir`` (byte-identical)."""
-        return list(self._h.write(os.fspath(dir)))
+        return list(self._h.write(os.fspath(dir), overwrite))
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Sensitivity) and self._h == other._h
@@ -263,10 +269,10 @@ class SensitivityShard(_Result):
         """Trials of the whole run."""
         return int(self._h.trials)
 
-    def write(self, dir: PathLike) -> List[str]:
+    def write(self, dir: PathLike, overwrite: bool = False) -> List[str]:
         """Writes ``sensitivity_shard.json`` under ``dir`` (what ``sitstand sensitivity
         --trials-range`` writes; ``sitstand merge-sensitivity`` reads it)."""
-        return list(self._h.write(os.fspath(dir)))
+        return list(self._h.write(os.fspath(dir), overwrite))
 
     @classmethod
     def read(cls, path: PathLike) -> "SensitivityShard":
@@ -304,9 +310,9 @@ class Sweep(_Result):
         """One figure per swept parameter, name → SVG text."""
         return dict(self._h.figures())
 
-    def write(self, dir: PathLike) -> List[str]:
+    def write(self, dir: PathLike, overwrite: bool = False) -> List[str]:
         """Writes ``sitstand sweep``'s files under ``dir`` (byte-identical)."""
-        return list(self._h.write(os.fspath(dir)))
+        return list(self._h.write(os.fspath(dir), overwrite))
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Sweep) and self._h == other._h
@@ -321,9 +327,9 @@ class SweepShard(_Result):
     def range(self) -> tuple:
         return tuple(self._h.range)
 
-    def write(self, dir: PathLike) -> List[str]:
+    def write(self, dir: PathLike, overwrite: bool = False) -> List[str]:
         """Writes ``sweep_shard.json`` under ``dir`` (``sitstand merge-sweep`` reads it)."""
-        return list(self._h.write(os.fspath(dir)))
+        return list(self._h.write(os.fspath(dir), overwrite))
 
     @classmethod
     def read(cls, path: PathLike) -> "SweepShard":
@@ -365,9 +371,9 @@ class Advice(_Result):
     def figures(self) -> Dict[str, str]:
         return dict(self._h.figures())
 
-    def write(self, dir: PathLike) -> List[str]:
+    def write(self, dir: PathLike, overwrite: bool = False) -> List[str]:
         """Writes ``sitstand advise``'s files under ``dir`` (byte-identical)."""
-        return list(self._h.write(os.fspath(dir)))
+        return list(self._h.write(os.fspath(dir), overwrite))
 
 
 class Analysis:
@@ -419,10 +425,10 @@ class Analysis:
     def warnings(self) -> List[str]:
         return list(self._h.warnings())
 
-    def write(self, dir: PathLike, figures: bool = True) -> List[str]:
+    def write(self, dir: PathLike, figures: bool = True, overwrite: bool = False) -> List[str]:
         """Writes ``sitstand analyze --motion FILE``'s files under ``dir`` (byte-identical;
         ``figures=False`` as ``--no-figures``)."""
-        return list(self._h.write(os.fspath(dir), figures))
+        return list(self._h.write(os.fspath(dir), figures, overwrite))
 
 
 class Muscles:

@@ -62,12 +62,20 @@ pub use movement::{
     DEFAULT_EXPORT_TIME_STEP_S,
 };
 pub use sensitivity::{
-    merge_sensitivity, run_sensitivity, run_sensitivity_shard, SensitivityRequest,
+    merge_sensitivity, merged_sensitivity_run, run_sensitivity, run_sensitivity_shard,
+    sensitivity_run, sensitivity_shard_folder_run, sensitivity_shard_run, shard_run,
+    SensitivityRequest,
 };
 pub use study::{
-    load_scenario, muscle_report, run_study, saved_sensitivity_for, SensitivityLookup,
+    load_scenario, muscle_report, run_study, saved_sensitivity_for, warnings, SensitivityLookup,
 };
-pub use sweep::{merge_sweep, run_sweep, run_sweep_shard, SweepRequest};
+
+/// A scenario value possible but implausible ([`warnings`]), with its plausible range.
+pub use crate::config::Warning;
+pub use sweep::{
+    merge_sweep, merged_sweep_run, run_sweep, run_sweep_shard, sweep_run, sweep_shard_folder_run,
+    sweep_shard_run, SweepRequest,
+};
 
 // The scenario and the objectives.
 
@@ -148,7 +156,17 @@ pub use crate::control::Progress;
 /// # Ok::<(), sitstand::api::Error>(())
 /// ```
 pub use crate::muscle::table::MuscleReport;
-pub use crate::output::OutputSet;
+
+// Result folders (docs/reliability.md): checked before a run, written whole or not at all.
+
+pub use crate::output::{
+    exit_if_idle, Destination, Existing, Manifest, ManifestFile, OutputError, OutputSet, RunId,
+    Staging, MANIFEST,
+};
+
+// Input files: regular files only, each kind with a size limit.
+
+pub use crate::input::{read_text, InputError, Limit};
 
 // Sensitivity results.
 
@@ -482,7 +500,7 @@ pub use crate::study::summary::Summary;
 /// use sitstand::api::{self, AdviceRequest, Control, Scenario};
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
-/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let request = AdviceRequest { fine_step_cm: Some(1.0), fine_step_deg: Some(1.0), ..AdviceRequest::default() };
 /// let a = api::advise(&small, &request, &Control::default())?.advice;
 /// assert!(a.movement.is_some() && a.explanation.is_none());
 /// assert!(a.search.fine_postures_evaluated > 0);
@@ -513,7 +531,7 @@ pub use crate::whatif::advise::AdviceRequest;
 /// use sitstand::api::{self, AdviceRequest, Control, Scenario};
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n", "doc")?;
-/// let request = AdviceRequest { fine_step_cm: 1.0, fine_step_deg: 1.0, ..AdviceRequest::default() };
+/// let request = AdviceRequest { fine_step_cm: Some(1.0), fine_step_deg: Some(1.0), ..AdviceRequest::default() };
 /// let m = api::advise(&small, &request, &Control::default())?.advice.movement.unwrap();
 /// assert_eq!(m.ankle_in_front_of_hip_cm, m.hip_x_cm);
 /// assert!(m.heel_in_front_of_hip_cm < m.ankle_in_front_of_hip_cm);
@@ -758,7 +776,7 @@ fn within(argument: &'static str, v: f64, lo: f64, hi: f64) -> Result<f64, Error
     } else {
         Err(Error::OutOfRange {
             argument,
-            value: v.to_string(),
+            value: crate::csv_format::readable(v),
             allowed: format!("[{lo}, {hi}]"),
         })
     }

@@ -15,7 +15,7 @@ use crate::config::{Objective, Scenario};
 use crate::contact::HipContactModel;
 use crate::control::Control;
 use crate::interop::osim_read::read_osim;
-use crate::interop::sto::StoTable;
+use crate::interop::sto::{StoLimits, StoTable};
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
 use crate::recording::advice::{advise_from_recording, MotionAdvice};
@@ -50,11 +50,20 @@ impl MotionInput {
 
     /// [`MotionInput::read`] for a file of another kind (`what`: "force", "model"), named so in
     /// the error.
+    ///
+    /// Only regular files are read, and at most the size limit of their kind
+    /// ([`crate::input::MOTION`], [`crate::input::FORCE`], [`crate::input::MODEL`]): a FIFO, a
+    /// device or an oversized file is an input error naming the file and the limit.
     pub fn read_as(path: &std::path::Path, what: &'static str) -> Result<MotionInput, Error> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Argument {
+        let limit = match what {
+            "force" => &crate::input::FORCE,
+            "model" => &crate::input::MODEL,
+            _ => &crate::input::MOTION,
+        };
+        let text = crate::input::read_text(path, limit).map_err(|e| Error::Argument {
             argument: what,
-            message: format!("cannot read {what} file '{name}': {e}"),
+            message: e.to_string(),
         })?;
         Ok(MotionInput { name, text })
     }
@@ -223,7 +232,12 @@ fn parse(
     input: &MotionInput,
     what: &'static str,
 ) -> Result<(StoTable, crate::interop::sto::Layout), Error> {
-    StoTable::parse_with_layout(&input.text).map_err(|e| Error::File {
+    let limits = if what == "force" {
+        &StoLimits::FORCE
+    } else {
+        &StoLimits::MOTION
+    };
+    StoTable::parse_limited(&input.text, limits).map_err(|e| Error::File {
         what,
         file: input.name.clone(),
         message: e.to_string(),

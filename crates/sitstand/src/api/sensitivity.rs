@@ -3,9 +3,10 @@
 use serde::{Deserialize, Serialize};
 
 use super::{inputs, with_trials, Error};
-use crate::config::Scenario;
+use crate::config::{Scenario, MAX_SEED};
 use crate::control::Control;
 use crate::muscle::MuscleParameters;
+use crate::output::RunId;
 use crate::sensitivity::results::SensitivityResults;
 use crate::sensitivity::shard::{check_coverage, SensitivityShard, TrialsRange};
 use crate::study::PreparedStudy;
@@ -76,6 +77,13 @@ fn request_scenario(scenario: &Scenario, request: &SensitivityRequest) -> Result
         None => scenario.clone(),
     };
     if let Some(seed) = request.seed {
+        if seed > MAX_SEED {
+            return Err(Error::OutOfRange {
+                argument: "seed",
+                value: seed.to_string(),
+                allowed: format!("[0, {MAX_SEED}]"),
+            });
+        }
         scenario.sensitivity.seed = seed;
     }
     Ok(scenario)
@@ -105,6 +113,7 @@ pub fn run_sensitivity_shard(
     range: TrialsRange,
     control: &Control,
 ) -> Result<SensitivityShard, Error> {
+    let given = scenario;
     let scenario = request_scenario(scenario, request)?;
     range
         .check(scenario.sensitivity.trials)
@@ -116,15 +125,80 @@ pub fn run_sensitivity_shard(
     let prepared = PreparedStudy::new_controlled(&scenario, &table, control)?;
     let nominal = MuscleParameters::from_scenario(&scenario);
     let run = crate::sensitivity::run::run_shard(&prepared, &nominal, range.as_range(), control)?;
-    Ok(SensitivityShard::of(
-        &scenario,
-        table.digest(),
-        &run,
-        prepared.movements(),
-    ))
+    let mut shard = SensitivityShard::of(&scenario, table.digest(), &run, prepared.movements());
+    shard.run =
+        serde_json::to_value(sensitivity_run(given, request)).expect("a run identity serialises");
+    Ok(shard)
 }
 
-fn shard_error(message: String) -> Error {
+/// The run `request` on `scenario` is, as its result folder's manifest names it (the command
+/// line's `sitstand sensitivity`; the Python package's `Sensitivity.write`).
+pub fn sensitivity_run(scenario: &Scenario, request: &SensitivityRequest) -> RunId {
+    RunId::new("sensitivity", scenario, request)
+}
+
+/// The result folder of the shard `range` of that run: the run's request with the range.
+pub fn sensitivity_shard_run(
+    scenario: &Scenario,
+    request: &SensitivityRequest,
+    range: TrialsRange,
+) -> RunId {
+    shard_run(&sensitivity_run(scenario, request), range)
+}
+
+/// The result folder of the shard `range` of the run `whole` (a sensitivity run or a sweep):
+/// the same command and scenario, its request with `trials_range`.
+///
+/// ```
+/// use sitstand::api::{self, Scenario, SensitivityRequest, TrialsRange};
+///
+/// let s = Scenario::paper_default();
+/// let whole = api::sensitivity_run(&s, &SensitivityRequest { trials: Some(200), seed: None });
+/// let part = api::shard_run(&whole, TrialsRange::new(25, 50).unwrap());
+/// assert_eq!(part.request["trials"], 200);
+/// assert_eq!(part.request["trials_range"]["start"], 25);
+/// assert!(!part.same_run(&whole));
+/// ```
+pub fn shard_run(whole: &RunId, range: TrialsRange) -> RunId {
+    let mut run = whole.clone();
+    let range = serde_json::to_value(range).expect("a range serialises");
+    match &mut run.request {
+        serde_json::Value::Object(m) => {
+            m.insert("trials_range".into(), range);
+        }
+        other => {
+            *other = serde_json::json!({ "request": other.clone(), "trials_range": range });
+        }
+    }
+    run
+}
+
+/// The result folder of a computed (or read) shard: [`shard_run`] of the run it names.
+pub fn sensitivity_shard_folder_run(shard: &SensitivityShard) -> Result<RunId, Error> {
+    Ok(shard_run(&named_run(&shard.run, shard.range)?, shard.range))
+}
+
+/// The run merged shards are, for their result folder: the run the shard of trial 0 names (every
+/// shard of one run names it; shards of the same scenario made by equivalent requests merge into
+/// the run of trial 0's). Error: no shards, or a shard that names no run.
+pub fn merged_sensitivity_run(shards: &[SensitivityShard]) -> Result<RunId, Error> {
+    let first = shards
+        .iter()
+        .min_by_key(|s| s.range.start)
+        .ok_or_else(|| shard_error("no shards to merge".into()))?;
+    named_run(&first.run, first.range)
+}
+
+/// The run a shard names.
+pub(super) fn named_run(run: &serde_json::Value, range: TrialsRange) -> Result<RunId, Error> {
+    serde_json::from_value(run.clone()).map_err(|_| {
+        shard_error(format!(
+            "the shard of trials {range} does not name its run (written by an older sitstand?)"
+        ))
+    })
+}
+
+pub(super) fn shard_error(message: String) -> Error {
     Error::Argument {
         argument: "shards",
         message,

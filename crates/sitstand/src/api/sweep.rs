@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use super::{inputs, with_trials, Error};
 use crate::config::Scenario;
 use crate::control::Control;
+use crate::output::RunId;
 use crate::sensitivity::shard::TrialsRange;
 use crate::whatif::sweep::{self, SweepPlan, SweepResult};
 use crate::whatif::sweep_shard::{self, SweepShard};
@@ -121,9 +122,38 @@ pub fn run_sweep_shard(
     range.check(trials).map_err(range_error)?;
     let plan = SweepPlan::new(scenario, &request.parameters, request.hip_offset)?;
     let table = inputs(scenario)?;
-    Ok(sweep_shard::run_shard(
-        &plan, &table, trials, range, control,
-    )?)
+    let mut shard = sweep_shard::run_shard(&plan, &table, trials, range, control)?;
+    shard.run =
+        serde_json::to_value(sweep_run(scenario, request)).expect("a run identity serialises");
+    Ok(shard)
+}
+
+/// The run `request` on `scenario` is, as its result folder's manifest names it (the command
+/// line's `sitstand sweep`; the Python package's `Sweep.write`).
+pub fn sweep_run(scenario: &Scenario, request: &SweepRequest) -> RunId {
+    RunId::new("sweep", scenario, request)
+}
+
+/// The result folder of the shard `range` of that sweep: its request with the range.
+pub fn sweep_shard_run(scenario: &Scenario, request: &SweepRequest, range: TrialsRange) -> RunId {
+    super::sensitivity::shard_run(&sweep_run(scenario, request), range)
+}
+
+/// The result folder of a computed (or read) sweep shard.
+pub fn sweep_shard_folder_run(shard: &SweepShard) -> Result<RunId, Error> {
+    Ok(super::sensitivity::shard_run(
+        &super::sensitivity::named_run(&shard.run, shard.range)?,
+        shard.range,
+    ))
+}
+
+/// The run merged sweep shards are, for their result folder: the one the shard of trial 0 names.
+pub fn merged_sweep_run(shards: &[SweepShard]) -> Result<RunId, Error> {
+    let first = shards
+        .iter()
+        .min_by_key(|s| s.range.start)
+        .ok_or_else(|| super::sensitivity::shard_error("no shards to merge".into()))?;
+    super::sensitivity::named_run(&first.run, first.range)
 }
 
 /// The sweep from its shards (any order): exactly what [`run_sweep`] gives for the whole sweep

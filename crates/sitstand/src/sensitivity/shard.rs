@@ -126,6 +126,10 @@ pub struct SensitivityShard {
     pub movements: usize,
     /// One per trial of the range, in order.
     pub records: Vec<ShardTrial>,
+    /// The whole run as the front door names it in a result folder's manifest (`api::RunId` as
+    /// JSON: the command, the scenario given and the request), so that the merged shards are
+    /// written as the single run, manifest included; `null` until the front door sets it.
+    pub run: serde_json::Value,
 }
 
 impl SensitivityShard {
@@ -154,6 +158,7 @@ impl SensitivityShard {
                     peak_hjcf_n: peaks.clone(),
                 })
                 .collect(),
+            run: serde_json::Value::Null,
         }
     }
 

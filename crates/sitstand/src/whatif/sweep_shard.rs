@@ -33,6 +33,10 @@ pub struct SweepShard {
     pub result: SweepResult,
     /// `[point][trial of the range][objective]`.
     pub metrics: Vec<Vec<Vec<TrialMetrics>>>,
+    /// The whole sweep as the front door names it in a result folder's manifest (`api::RunId`
+    /// as JSON), so that the merged shards are written as the single sweep, manifest included;
+    /// `null` until the front door sets it.
+    pub run: serde_json::Value,
 }
 
 /// Runs the trials `range` of a sweep of `trials` trials at every point of `plan`; progress
@@ -70,6 +74,7 @@ pub fn run_shard(
             points,
         },
         metrics,
+        run: serde_json::Value::Null,
     })
 }
 
