@@ -91,7 +91,7 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
         );
         assert_eq!(
             files(&d.join(out)).keys().collect::<Vec<_>>(),
-            ["sensitivity_shard.json"]
+            ["manifest.json", "sensitivity_shard.json"]
         );
     }
     // In any order, directories or shard files.
@@ -179,6 +179,26 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
         &["merge-sensitivity", "nowhere", "--out", "x"],
         "cannot read shard",
     );
+    // The merge checks --out first, as every command: a folder of another run (the shard of
+    // seed 6) is replaced only with --overwrite, and then holds the single run's files.
+    refused(
+        d,
+        &["merge-sensitivity", "s0", "s1", "s2", "--out", "other"],
+        "give --overwrite to replace them",
+    );
+    ok(
+        d,
+        &[
+            "merge-sensitivity",
+            "s0",
+            "s1",
+            "s2",
+            "--out",
+            "other",
+            "--overwrite",
+        ],
+    );
+    assert!(files(&d.join("other")) == single, "overwritten merge differs");
     for bad in ["gap", "twice", "mixed", "x"] {
         assert!(!d.join(bad).exists(), "{bad} written");
     }
