@@ -37,7 +37,7 @@ def test_sweep_shards_merge_into_the_single_sweep(tmp_path):
 def test_sweep_errors_are_the_clis(tmp_path):
     with pytest.raises(sitstand.InputError) as e:
         sitstand.sweep({"chair.height": (1, 2, 1)})
-    assert str(e.value) == cli_error("sweep", "--param", "chair.height=1.0:2.0:1.0", "--out", tmp_path)
+    assert str(e.value) == cli_error("sweep", "--param", "chair.height=1:2:1", "--out", tmp_path)
     with pytest.raises(sitstand.ArgumentError, match="expected \\(FROM, TO, STEP\\)"):
         sitstand.sweep({"chair.seat_height_m": (1, 2)})
 

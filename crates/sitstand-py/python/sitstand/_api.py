@@ -116,18 +116,26 @@ def merge_sensitivity(parts: Iterable[Union[SensitivityShard, str, "os.PathLike[
     return Sensitivity(_native.merge_sensitivity(handles))
 
 
+def _number(v: Any) -> str:
+    """A number as the command line's ``--param`` would spell it (and sitstand writes numbers:
+    the shortest text that reads back to the value, no ``.0``), so that the sweep's request, and
+    with it ``manifest.json``, is the command line's for the same values."""
+    x = float(v)
+    return str(int(x)) if x.is_integer() and abs(x) < 1e15 else repr(x)
+
+
 def _parameter(key: str, value: Any) -> str:
     if isinstance(value, str):
         return f"{key}={value}"
     if isinstance(value, (int, float)) and not isinstance(value, bool):
-        return f"{key}={float(value)!r}"
+        return f"{key}={_number(value)}"
     try:
         start, stop, step = value
     except (TypeError, ValueError):
         raise ArgumentError(
             f"sweep: {key}={value!r}: expected (FROM, TO, STEP), a number or 'FROM:TO:STEP'"
         ) from None
-    return f"{key}={float(start)!r}:{float(stop)!r}:{float(step)!r}"
+    return f"{key}={_number(start)}:{_number(stop)}:{_number(step)}"
 
 
 def sweep(
