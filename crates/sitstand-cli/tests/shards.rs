@@ -198,7 +198,10 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
             "--overwrite",
         ],
     );
-    assert!(files(&d.join("other")) == single, "overwritten merge differs");
+    assert!(
+        files(&d.join("other")) == single,
+        "overwritten merge differs"
+    );
     for bad in ["gap", "twice", "mixed", "x"] {
         assert!(!d.join(bad).exists(), "{bad} written");
     }

@@ -213,7 +213,7 @@ fn merge_sweep(shards: Vec<PyRef<'_, SweepShardHandle>>) -> PyResult<SweepHandle
 /// The movement of least hip contact force for one person.
 #[pyfunction]
 #[pyo3(signature = (height_m=None, mass_kg=None, seat_height_m=None, max_hip_flexion_deg=None,
-    strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=None,
+    movement_duration_s=None, strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=None,
     fine_step_deg=None, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn advise(
@@ -222,6 +222,7 @@ fn advise(
     mass_kg: Option<f64>,
     seat_height_m: Option<f64>,
     max_hip_flexion_deg: Option<f64>,
+    movement_duration_s: Option<f64>,
     strength: Vec<(String, f64)>,
     objective: &str,
     trials: Option<u32>,
@@ -254,6 +255,7 @@ fn advise(
         mass_kg,
         seat_height_m,
         max_hip_flexion_deg,
+        movement_duration_s,
         strength,
         objective: self::objective(objective)?,
         trials,

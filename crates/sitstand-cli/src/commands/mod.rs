@@ -11,6 +11,7 @@ mod muscles;
 mod print;
 mod reproduce;
 mod sensitivity;
+mod serve;
 mod sweep;
 
 use crate::args::{Cli, Command};
@@ -27,6 +28,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Advise(a) => advise::run(a),
         Command::MergeSensitivity(a) => merge::sensitivity(a),
         Command::MergeSweep(a) => merge::sweep(a),
+        Command::Serve(a) => serve::run(a),
         Command::Config { config } => config::run(config.as_deref()),
         Command::Muscles { config, json } => muscles::run(config.config.as_deref(), json),
     }

@@ -173,6 +173,7 @@ def advise(
     mass_kg: Optional[float] = None,
     seat_height_m: Optional[float] = None,
     max_hip_flexion_deg: Optional[float] = None,
+    movement_duration_s: Optional[float] = None,
     strength: Optional[Mapping[str, float]] = None,
     objective: str = "activation_squared",
     trials: Optional[int] = None,
@@ -184,8 +185,8 @@ def advise(
     progress: Progress = None,
 ) -> Advice:
     """The movement of least hip contact force one person can perform (``sitstand advise``):
-    body height (m) and mass (kg), seat height (m), the most hip flexion they reach (deg), and
-    ``strength`` scales by group (``{"hip_extensors": 0.6}``; groups: all, hip_extensors,
+    body height (m) and mass (kg), seat height (m), the most hip flexion they reach (deg), the
+    movement time from seat-off to standing (s; default the scenario's 1.55), and ``strength`` scales by group (``{"hip_extensors": 0.6}``; groups: all, hip_extensors,
     knee_extensors, plantarflexors, or one muscle). ``trials``: random parameter sets for the
     interval of the peak force; ``fine_step_cm``/``fine_step_deg``: the fine search's steps
     (default 0.25 cm and 0.25°, or the grid's step when finer; allowed: 1/10 of the grid's
@@ -198,6 +199,7 @@ def advise(
             mass_kg,
             seat_height_m,
             max_hip_flexion_deg,
+            movement_duration_s,
             pairs,
             objective,
             trials,

@@ -135,6 +135,7 @@ def advise(
     mass_kg: Optional[float] = None,
     seat_height_m: Optional[float] = None,
     max_hip_flexion_deg: Optional[float] = None,
+    movement_duration_s: Optional[float] = None,
     strength: List[Tuple[str, float]] = ...,
     objective: str = "activation_squared",
     trials: Optional[int] = None,
