@@ -4,13 +4,11 @@
 //! ([`OutputSet::commit`]: every file complete or none).
 
 use sitstand::api::{
-    AdviceResults, MotionAdviceResults, MovementResults, OpenSimExport, OutputSet,
+    self, AdviceResults, MotionAdviceResults, MovementResults, OpenSimExport, OutputSet,
     RecordingResults, SavedSensitivity, SensitivityResults, SensitivityShard, StudyResults,
     SweepResult, SweepShard, Table,
 };
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
-use sitstand::sensitivity::shard::SHARD_JSON;
-use sitstand::whatif::sweep_shard::SWEEP_SHARD_JSON;
 
 pub use crate::recording_files::RiseRow;
 use crate::{figure_files, movement_files, study_files, OutputFile, ReportError};
@@ -128,14 +126,14 @@ pub fn sensitivity(results: &SensitivityResults) -> OutputSet {
 /// `sitstand merge-sensitivity` into what [`sensitivity`] writes).
 pub fn sensitivity_shard(shard: &SensitivityShard) -> OutputSet {
     let mut files = OutputSet::new();
-    files.add(SHARD_JSON, shard.to_json());
+    files.add(api::SENSITIVITY_SHARD_JSON, shard.to_json());
     files
 }
 
 /// `sitstand sweep --trials-range`: `sweep_shard.json` (merged by `sitstand merge-sweep`).
 pub fn sweep_shard(shard: &SweepShard) -> OutputSet {
     let mut files = OutputSet::new();
-    files.add(SWEEP_SHARD_JSON, shard.to_json());
+    files.add(api::SWEEP_SHARD_JSON, shard.to_json());
     files
 }
 

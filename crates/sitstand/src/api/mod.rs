@@ -275,6 +275,17 @@ pub use crate::sensitivity::shard::ShardTrial;
 /// ```
 pub use crate::sensitivity::shard::TrialsRange;
 
+/// The files shards are written to, one per result folder: `sensitivity_shard.json` and
+/// `sweep_shard.json`.
+///
+/// ```
+/// assert_eq!(sitstand::api::SENSITIVITY_SHARD_JSON, "sensitivity_shard.json");
+/// assert_eq!(sitstand::api::SWEEP_SHARD_JSON, "sweep_shard.json");
+/// ```
+pub use crate::sensitivity::shard::SHARD_JSON as SENSITIVITY_SHARD_JSON;
+#[doc(inline)]
+pub use crate::whatif::sweep_shard::SWEEP_SHARD_JSON;
+
 /// One trial's headline metrics under one objective (a row of `trials.csv` without the draw).
 ///
 /// ```

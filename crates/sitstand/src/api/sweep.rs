@@ -102,7 +102,8 @@ pub fn run_sweep(
 /// assert_eq!(api::merge_sweep(&parts)?, api::run_sweep(&small, &request, &c)?);
 /// // A sweep without trials has no shards.
 /// request.trials = None;
-/// assert_eq!(shard(0, 1).unwrap_err().argument(), Some("trials_range"));
+/// let e = api::run_sweep_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &c).unwrap_err();
+/// assert_eq!(e.argument(), Some("trials_range"));
 /// # Ok::<(), api::Error>(())
 /// ```
 pub fn run_sweep_shard(
