@@ -580,3 +580,56 @@ fn other_malformations_are_errors() {
     assert!(matches!(e, MuscleTableError::Io { .. }));
     assert!(e.to_string().contains("no_such_table.json"), "{e}");
 }
+
+/// Found by the fuzz targets (tests/fuzz_loaders.rs): a fit domain of 1e300 rad was accepted and
+/// the fibre length evaluated to -inf inside it.
+#[test]
+fn a_fit_domain_of_1e300_rad_is_refused() {
+    let r = load_modified(|v| v["fit"]["domain_rad"]["ankle"] = serde_json::json!([-0.17, 1e300]));
+    expect_error(
+        r,
+        &[
+            "field 'fit.domain_rad.ankle'",
+            "allowed: within [-3.1416, 3.1416] rad",
+        ],
+    );
+}
+
+/// Finite but huge values (a coefficient of 1e300, a force of 1e308 N) gave infinite fibre
+/// lengths and forces downstream; each is refused with its bound.
+#[test]
+fn huge_coefficients_and_forces_in_a_muscle_table_are_refused() {
+    let r = load_modified(|v| group_mut(v, "vastus")["coefficients"][2] = 1e300.into());
+    expect_error(
+        r,
+        &[
+            "group 'vastus'",
+            "field 'coefficients'",
+            "allowed: within ±5",
+        ],
+    );
+    let r = load_modified(|v| group_mut(v, "soleus")["max_isometric_force_n"] = 1e308.into());
+    expect_error(
+        r,
+        &[
+            "group 'soleus'",
+            "field 'max_isometric_force_n'",
+            "allowed: (0, 100000]",
+        ],
+    );
+    let r = load_modified(|v| {
+        group_mut(v, "soleus")["members"][0]["tendon_slack_length_m"] = 3.0.into()
+    });
+    expect_error(
+        r,
+        &[
+            "field 'members[0].tendon_slack_length_m'",
+            "allowed: (0, 1]",
+        ],
+    );
+    let r = load_modified(|v| v["angles"]["ankle_sagittal_factor"] = 1e9.into());
+    expect_error(
+        r,
+        &["field 'angles.ankle_sagittal_factor'", "allowed: (0, 2]"],
+    );
+}

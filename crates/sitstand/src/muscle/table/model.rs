@@ -169,7 +169,7 @@ impl Quadratic {
     }
 
     #[inline]
-    fn value(&self, q: &[f64; 3]) -> f64 {
+    pub(super) fn value(&self, q: &[f64; 3]) -> f64 {
         match *self {
             Quadratic::One { x, c } => {
                 let x = q[x];

@@ -9,6 +9,23 @@ use crate::muscle::{Muscle, MUSCLE_COUNT};
 
 type Result<T, E = MuscleTableError> = std::result::Result<T, E>;
 
+/// Largest maximum isometric force of a group or member (N): the largest group of the
+/// Rajagopal models, the vastus, has 9594 N; ten times that is no human muscle.
+pub const MAX_FORCE_N: f64 = 1e5;
+/// Largest optimal fibre length or tendon slack length (m): the longest human muscle-tendon
+/// units (sartorius, hamstrings) are about half a metre.
+pub const MAX_LENGTH_M: f64 = 1.0;
+/// Largest maximum contraction velocity (optimal fibre lengths per second; the models use 10).
+pub const MAX_VELOCITY_LO_PER_S: f64 = 100.0;
+/// Largest foot rotation per radian of the ankle coordinate (Rajagopal: 0.983).
+pub const MAX_ANKLE_SAGITTAL_FACTOR: f64 = 2.0;
+/// The fit domain of every joint lies within ±π rad: no joint turns further.
+pub const DOMAIN_LIMIT_RAD: f64 = std::f64::consts::PI;
+/// Largest |L̃| a group's quadratic may reach over its fit domain. The fits of the Rajagopal
+/// models stay within [-0.04, 1.93] (the rectus femoris extrapolates slightly below zero in a
+/// corner of the domain); a fit reaching 5 optimal fibre lengths is no fit of a muscle.
+pub const MAX_FIT_ABS: f64 = 5.0;
+
 /// Error context: the file and, inside a group, the group's key.
 #[derive(Clone, Copy)]
 struct Ctx<'a> {
@@ -39,6 +56,20 @@ impl Ctx<'_> {
             Ok(())
         } else {
             Err(self.err(Some(field), format!("must not be negative, found {x}")))
+        }
+    }
+
+    /// A positive value of at most `max` (the largest any human muscle has, with a margin:
+    /// [`MAX_FORCE_N`] and the others below).
+    fn positive_at_most(&self, field: &str, x: f64, max: f64) -> Result<()> {
+        self.positive(field, x)?;
+        if x <= max {
+            Ok(())
+        } else {
+            Err(self.err(
+                Some(field),
+                format!("found {x}; allowed: (0, {max}] (no human muscle has more)"),
+            ))
         }
     }
 
@@ -120,13 +151,27 @@ impl TableFile {
                 ),
             ));
         }
-        ctx.positive("angles.ankle_sagittal_factor", angles.ankle_sagittal_factor)?;
+        ctx.positive_at_most(
+            "angles.ankle_sagittal_factor",
+            angles.ankle_sagittal_factor,
+            MAX_ANKLE_SAGITTAL_FACTOR,
+        )?;
 
         let d = self.fit.domain_rad;
         let mut fit_domain_rad = [[0.0; 2]; 3];
         for (j, v) in Joint::ALL.into_iter().zip([d.hip, d.knee, d.ankle]) {
             match v[..] {
-                [lo, hi] if lo < hi => fit_domain_rad[j.index()] = [lo, hi],
+                [lo, hi] if lo < hi && lo >= -DOMAIN_LIMIT_RAD && hi <= DOMAIN_LIMIT_RAD => {
+                    fit_domain_rad[j.index()] = [lo, hi]
+                }
+                [lo, hi] if lo < hi => {
+                    return Err(ctx.err(
+                        Some(&format!("fit.domain_rad.{}", j.key())),
+                        format!(
+                            "found {v:?}; allowed: within [-{DOMAIN_LIMIT_RAD:.4}, {DOMAIN_LIMIT_RAD:.4}] rad (no joint turns further)"
+                        ),
+                    ))
+                }
                 _ => {
                     return Err(ctx.err(
                         Some(&format!("fit.domain_rad.{}", j.key())),
@@ -150,6 +195,7 @@ impl TableFile {
                 ));
             }
             let quadratic = validate_group(gctx, &group)?;
+            fit_within_bounds(gctx, &group.joints, &quadratic, &fit_domain_rad)?;
             slots[m.index()] = Some((group, quadratic));
         }
         let mut groups = Vec::with_capacity(MUSCLE_COUNT);
@@ -270,16 +316,29 @@ fn validate_group(ctx: Ctx, g: &GroupFit) -> Result<Quadratic> {
                 format!("must not exceed 1, found {}", m.weight),
             ));
         }
-        ctx.positive(&at("max_isometric_force_n"), m.max_isometric_force_n)?;
-        ctx.positive(&at("optimal_fibre_length_m"), m.optimal_fibre_length_m)?;
-        ctx.positive(&at("tendon_slack_length_m"), m.tendon_slack_length_m)?;
+        ctx.positive_at_most(
+            &at("max_isometric_force_n"),
+            m.max_isometric_force_n,
+            MAX_FORCE_N,
+        )?;
+        ctx.positive_at_most(
+            &at("optimal_fibre_length_m"),
+            m.optimal_fibre_length_m,
+            MAX_LENGTH_M,
+        )?;
+        ctx.positive_at_most(
+            &at("tendon_slack_length_m"),
+            m.tendon_slack_length_m,
+            MAX_LENGTH_M,
+        )?;
         ctx.pennation(
             &at("pennation_angle_at_optimal_rad"),
             m.pennation_angle_at_optimal_rad,
         )?;
-        ctx.positive(
+        ctx.positive_at_most(
             &at("max_contraction_velocity_lo_per_s"),
             m.max_contraction_velocity_lo_per_s,
+            MAX_VELOCITY_LO_PER_S,
         )?;
     }
     if g.members.is_empty() {
@@ -293,18 +352,73 @@ fn validate_group(ctx: Ctx, g: &GroupFit) -> Result<Quadratic> {
         ));
     }
 
-    ctx.positive("optimal_fibre_length_m", g.optimal_fibre_length_m)?;
-    ctx.positive("tendon_slack_length_m", g.tendon_slack_length_m)?;
-    ctx.positive("max_isometric_force_n", g.max_isometric_force_n)?;
+    ctx.positive_at_most(
+        "optimal_fibre_length_m",
+        g.optimal_fibre_length_m,
+        MAX_LENGTH_M,
+    )?;
+    ctx.positive_at_most(
+        "tendon_slack_length_m",
+        g.tendon_slack_length_m,
+        MAX_LENGTH_M,
+    )?;
+    ctx.positive_at_most(
+        "max_isometric_force_n",
+        g.max_isometric_force_n,
+        MAX_FORCE_N,
+    )?;
     ctx.pennation(
         "pennation_angle_at_optimal_rad",
         g.pennation_angle_at_optimal_rad,
     )?;
-    ctx.positive(
+    ctx.positive_at_most(
         "max_contraction_velocity_lo_per_s",
         g.max_contraction_velocity_lo_per_s,
+        MAX_VELOCITY_LO_PER_S,
     )?;
     Ok(quadratic)
+}
+
+/// The group's fibre-length ratio stays within ±[`MAX_FIT_ABS`] on a 9 × 9 lattice of its fit
+/// domain (its joints' ranges). Nine values per joint determine a quadratic, so one bounded on
+/// the lattice is bounded over the domain, within a small factor; huge coefficients would
+/// otherwise give infinite fibre lengths and forces.
+fn fit_within_bounds(
+    ctx: Ctx,
+    joints: &[Joint],
+    q: &Quadratic,
+    domain: &[[f64; 2]; 3],
+) -> Result<()> {
+    const N: usize = 8;
+    let at = |j: Joint, k: usize| {
+        let [lo, hi] = domain[j.index()];
+        lo + (hi - lo) * k as f64 / N as f64
+    };
+    let (first, second) = (joints[0], joints.get(1).copied());
+    for a in 0..=N {
+        for b in 0..=if second.is_some() { N } else { 0 } {
+            let mut angles = [0.0; 3];
+            angles[first.index()] = at(first, a);
+            if let Some(s) = second {
+                angles[s.index()] = at(s, b);
+            }
+            let l = q.value(&angles);
+            if !(l.abs() <= MAX_FIT_ABS) {
+                let where_ = joints
+                    .iter()
+                    .map(|j| format!("{} {:.4}", j.key(), angles[j.index()]))
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                return Err(ctx.err(
+                    Some("coefficients"),
+                    format!(
+                        "the fit gives a fibre-length ratio of {l:e} at {where_} rad, inside the fit domain; allowed: within ±{MAX_FIT_ABS}"
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
