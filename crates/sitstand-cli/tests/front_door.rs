@@ -211,11 +211,27 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         name: "export/motion_gait10dof18musc.mot".into(),
         text: std::fs::read_to_string(d.join("export/motion_gait10dof18musc.mot")).unwrap(),
     };
-    let x = api::analyze_motion(&s, &motion, Objective::ActivationSquared).unwrap();
+    let subject = api::subject(&s, &api::PersonRequest::default()).unwrap();
+    let options = api::RecordingOptions::default();
+    let x = api::analyze_motion(&subject, &api::RecordingRequest::of(motion), &options).unwrap();
+    // The run as the CLI names it in the manifest: its arguments.
+    let request = serde_json::json!({
+        "inputs": [],
+        "motion": "export/motion_gait10dof18musc.mot",
+        "grf": null,
+        "model": null,
+        "height_m": null,
+        "mass_kg": null,
+        "from_s": null,
+        "to_s": null,
+        "trials": options.trials,
+        "objective": options.objective,
+        "figures": true,
+    });
     assert_same(
         d,
         "analyze",
-        &files::analyze(&x).unwrap(),
-        RunId::new("analyze", &s, &motion.name),
+        &files::analyze(&x, true).unwrap(),
+        RunId::new("analyze", &subject.person.scenario, &request),
     );
 }

@@ -669,15 +669,16 @@ fn motion_time_steps_of_1e305_and_1e_minus_300_seconds_are_refused() {
 
 #[test]
 fn hip_flexion_of_350_degrees_throughout_is_refused() {
-    use sitstand::api::{self, MotionInput, Objective, Scenario};
+    use sitstand::api::{self, MotionInput, RecordingOptions, RecordingRequest, Scenario};
     let text = motion(300, 0.01, true, |_| 350.0);
+    let subject = api::subject(&Scenario::paper_default(), &Default::default()).unwrap();
     let e = api::analyze_motion(
-        &Scenario::paper_default(),
-        &MotionInput {
+        &subject,
+        &RecordingRequest::of(MotionInput {
             name: "m.mot".into(),
             text: text.clone(),
-        },
-        Objective::ActivationSquared,
+        }),
+        &RecordingOptions::default(),
     )
     .unwrap_err();
     assert_eq!(e.kind(), api::ErrorKind::Input);
@@ -691,24 +692,31 @@ fn hip_flexion_of_350_degrees_throughout_is_refused() {
 
 #[test]
 fn radians_under_in_degrees_yes_are_warned_about() {
-    use sitstand::api::{self, MotionInput, Objective, Scenario};
+    use sitstand::api::{self, MotionInput, RecordingOptions, RecordingRequest, Scenario};
     let text = motion(300, 0.01, true, |i| rise(i).to_radians());
+    let subject = api::subject(&Scenario::paper_default(), &Default::default()).unwrap();
     let r = api::analyze_motion(
-        &Scenario::paper_default(),
-        &MotionInput {
+        &subject,
+        &RecordingRequest::of(MotionInput {
             name: "m.mot".into(),
             text,
+        }),
+        // Radians under inDegrees=yes move the hip too little for a rise to be detected: the
+        // rise is given.
+        &RecordingOptions {
+            trials: Some(0),
+            from_s: Some(0.5),
+            to_s: Some(2.5),
+            ..RecordingOptions::default()
         },
-        Objective::ActivationSquared,
     )
     .unwrap();
+    let warnings: Vec<String> = r.warnings().cloned().collect();
     assert!(
-        r.source
-            .warnings
+        warnings
             .iter()
             .any(|w| w.contains("although the header says inDegrees=yes")),
-        "{:?}",
-        r.source.warnings
+        "{warnings:?}"
     );
 }
 

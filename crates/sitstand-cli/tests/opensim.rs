@@ -495,18 +495,16 @@ fn either_header_version_and_the_rajagopal_knee_sign_give_the_same_analysis() {
         &tmp.path().join("rajagopal.mot"),
         &t.to_sto_string().unwrap(),
     );
-    // Read with gait10dof18musc's sign the knee flexes backwards: analysed, with a warning.
-    let o = ok(&[
-        "analyze",
-        "--motion",
-        p(&raj),
-        "--out",
-        p(&tmp.path().join("wrong")),
-    ]);
+    // Read with gait10dof18musc's sign the knee bends backwards by more than any knee can:
+    // refused (exit 2, nothing written), the message naming the key.
+    let wrong = tmp.path().join("wrong");
+    let o = sitstand(&["analyze", "--motion", p(&raj), "--out", p(&wrong)]);
+    assert_eq!(o.status.code(), Some(2));
     assert!(
-        String::from_utf8_lossy(&o.stderr).contains("knee_flexion_sign"),
-        "a warning names the key"
+        String::from_utf8_lossy(&o.stderr).contains("analyze.knee_flexion_sign"),
+        "the error names the key"
     );
+    assert!(!wrong.exists(), "nothing written");
     let config = write(
         &tmp.path().join("raj.toml"),
         "[analyze]\nknee_flexion_sign = 1.0\n",
