@@ -34,11 +34,16 @@ pub enum Command {
     /// The movement of least hip contact force for one person's body, seat, hip-flexion range
     /// and strength, in plain language (writes advice.json and figures).
     Advise(AdviseArgs),
-    /// Print the embedded default scenario (every parameter, documented).
+    /// Print the embedded default scenario (every parameter, documented), or the limits of
+    /// every input.
     Config {
         /// Print the effective scenario after applying this file instead.
         #[arg(long)]
         config: Option<PathBuf>,
+        /// Print every key's allowed and plausible range, the counts and the file limits
+        /// (errors beyond an allowed range, warnings outside a plausible one).
+        #[arg(long, conflicts_with = "config")]
+        limits: bool,
     },
     /// Print the muscle table in use: groups, members, fit quality, moment arms.
     Muscles {

@@ -833,3 +833,30 @@ fn negative_numbers_reach_every_numeric_flag() {
         );
     }
 }
+
+// Limits documented.
+
+#[test]
+fn config_limits_prints_every_keys_range_as_toml_comments() {
+    let d = folder(&[]);
+    let o = succeeded(d.path(), &["config", "--limits"]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(text, sitstand::api::limits::LIMITS_TEXT);
+    // Comments only: it can follow a scenario in one file.
+    assert!(text.parse::<toml::Table>().unwrap().is_empty());
+    for (key, _, _) in sitstand::api::limits::numeric_keys() {
+        assert!(text.contains(&format!("# {key} ")), "{key} missing");
+    }
+    for x in [
+        "body.mass_kg",
+        "allowed [21.1932, 300]; plausible [45.414, 151.38]",
+        "muscles.specific_tension_n_per_cm2",
+        "allowed [1, 200]; plausible [15, 100]",
+        "body-mass index",
+        "postures in the grid: at most 20000000",
+        "motion file: at most 200000 rows",
+        "recorded hip_flexion: allowed [-60, 170]°",
+    ] {
+        assert!(text.contains(x), "'{x}' missing:\n{text}");
+    }
+}

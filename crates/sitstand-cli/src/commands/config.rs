@@ -1,10 +1,15 @@
-//! `sitstand config`: the embedded default scenario, or the effective one for a file.
+//! `sitstand config`: the embedded default scenario, the effective one for a file, or the
+//! limits of every input (`--limits`).
 
 use std::path::Path;
 
 use crate::common::{load_scenario, Result};
 
-pub fn run(config: Option<&Path>) -> Result<()> {
+pub fn run(config: Option<&Path>, limits: bool) -> Result<()> {
+    if limits {
+        print!("{}", sitstand::api::limits::LIMITS_TEXT);
+        return Ok(());
+    }
     match config {
         None => print!("{}", sitstand::api::DEFAULT_TOML),
         Some(path) => {

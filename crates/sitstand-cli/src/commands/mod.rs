@@ -24,7 +24,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Analyze(a) => analyze::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Advise(a) => advise::run(a),
-        Command::Config { config } => config::run(config.as_deref()),
+        Command::Config { config, limits } => config::run(config.as_deref(), limits),
         Command::Muscles { config, json } => muscles::run(config.config.as_deref(), json),
     }
 }

@@ -44,6 +44,7 @@
 
 mod advice;
 mod error;
+pub mod limits;
 mod motion;
 mod movement;
 mod sensitivity;

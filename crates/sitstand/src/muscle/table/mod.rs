@@ -42,3 +42,7 @@ pub use model::{
     PAPER_TABLE1_MOMENT_ARMS_M,
 };
 pub use report::{GroupReport, MemberWeight, MuscleReport};
+pub use validate::{
+    DOMAIN_LIMIT_RAD, MAX_ANKLE_SAGITTAL_FACTOR, MAX_FIT_ABS, MAX_FORCE_N, MAX_LENGTH_M,
+    MAX_VELOCITY_LO_PER_S,
+};
