@@ -45,6 +45,7 @@ impl Failure {
 fn flag(argument: &str) -> String {
     match argument {
         "objectives" => "--objective".into(),
+        "force" => "--grf".into(),
         a => format!("--{}", a.replace('_', "-")),
     }
 }
@@ -85,6 +86,13 @@ impl From<api::Error> for Failure {
                 "{} {value} is out of range; allowed: {allowed}",
                 flag(argument)
             ),
+            // A file that cannot be read is named by its path (it may come from --motion,
+            // --from-motion, --grf, --model or a folder given to analyze: no one flag fits).
+            api::Error::Argument { argument, message }
+                if message.starts_with(&format!("{argument} file '")) =>
+            {
+                message.clone()
+            }
             api::Error::Argument { argument, message } => {
                 format!("{}: {message}", flag(argument))
             }

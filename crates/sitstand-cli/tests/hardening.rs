@@ -860,3 +860,66 @@ fn config_limits_prints_every_keys_range_as_toml_comments() {
         assert!(text.contains(x), "'{x}' missing:\n{text}");
     }
 }
+
+// Every command's files bounded: analyze's folders, force and model files, advise --from-motion.
+
+#[test]
+fn unreadable_recordings_in_a_folder_are_refused_and_nothing_is_written() {
+    let d = folder(&[("m.mot", &motion(300, 0.01, true, rise))]);
+    std::fs::create_dir(d.path().join("recs")).unwrap();
+    std::fs::copy(d.path().join("m.mot"), d.path().join("recs/a.mot")).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", d.path().join("recs/b.mot")).unwrap();
+    assert!(Command::new("mkfifo")
+        .arg(d.path().join("recs/c.mot"))
+        .status()
+        .unwrap()
+        .success());
+    let e = refused(
+        d.path(),
+        &["analyze", "recs", "--out", "a"],
+        &[
+            "motion file 'recs/b.mot' is a character device, not a regular file",
+            "motion file 'recs/c.mot' is a FIFO (named pipe), not a regular file",
+            "nothing was written",
+        ],
+    );
+    assert!(!e.contains("--motion"), "no --motion was given: {e}");
+}
+
+#[test]
+fn a_bad_force_or_model_file_is_named_by_its_path_not_by_a_flag_that_does_not_exist() {
+    let d = folder(&[("m.mot", &motion(300, 0.01, true, rise))]);
+    let e = refused(
+        d.path(),
+        &[
+            "analyze",
+            "--motion",
+            "m.mot",
+            "--grf",
+            "/dev/zero",
+            "--out",
+            "a",
+        ],
+        &["force file '/dev/zero' is a character device"],
+    );
+    assert!(!e.contains("--force"), "{e}");
+    refused(
+        d.path(),
+        &[
+            "analyze",
+            "--motion",
+            "m.mot",
+            "--model",
+            "/dev/urandom",
+            "--out",
+            "a",
+        ],
+        &["model file '/dev/urandom' is a character device"],
+    );
+    let e = refused(
+        d.path(),
+        &["advise", "--from-motion", "/dev/urandom", "--out", "a"],
+        &["motion file '/dev/urandom' is a character device"],
+    );
+    assert!(!e.contains("--motion:"), "the flag is --from-motion: {e}");
+}
