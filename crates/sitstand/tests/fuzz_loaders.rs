@@ -87,7 +87,7 @@ const EDGES: &[f64] = &[
     -1e308,
     f64::MAX,
     f64::MIN_POSITIVE,
-    9.223372036854775808e18,
+    i64::MAX as f64, // 2^63
 ];
 
 fn edge_number() -> impl Strategy<Value = f64> {
@@ -384,7 +384,7 @@ fn motion_file() -> impl Strategy<Value = String> {
                 }
                 s.push_str(&format!("{degrees}\nendheader\n"));
                 let mut labels: Vec<&str> = labels;
-                if !labels.first().is_some_and(|l| *l == "time") && time0.index(4) > 0 {
+                if labels.first().is_none_or(|l| *l != "time") && time0.index(4) > 0 {
                     labels.insert(0, "time");
                 }
                 s.push_str(&labels.join("\t"));

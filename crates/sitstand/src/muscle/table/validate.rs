@@ -403,7 +403,7 @@ fn fit_within_bounds(
                 angles[s.index()] = at(s, b);
             }
             let l = q.value(&angles);
-            if !(l.abs() <= MAX_FIT_ABS) {
+            if !l.is_finite() || l.abs() > MAX_FIT_ABS {
                 let where_ = joints
                     .iter()
                     .map(|j| format!("{} {:.4}", j.key(), angles[j.index()]))
