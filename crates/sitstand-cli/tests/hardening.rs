@@ -923,3 +923,22 @@ fn a_bad_force_or_model_file_is_named_by_its_path_not_by_a_flag_that_does_not_ex
     );
     assert!(!e.contains("--motion:"), "the flag is --from-motion: {e}");
 }
+
+#[test]
+fn hip_flexion_of_350_degrees_is_refused_by_analyze_and_advise_from_motion() {
+    let d = folder(&[("m.mot", &motion(300, 0.01, true, |_| 350.0))]);
+    for args in [
+        &["analyze", "--motion", "m.mot", "--out", "a"][..],
+        &["analyze", "m.mot", "--out", "a"][..],
+        &["advise", "--from-motion", "m.mot", "--out", "a"][..],
+    ] {
+        refused(
+            d.path(),
+            args,
+            &[
+                "motion file 'm.mot', line 8, column 2 (hip_flexion_r)",
+                "350.0° is beyond any human joint's range; allowed: [-60, 170]°",
+            ],
+        );
+    }
+}
