@@ -65,6 +65,7 @@ pub use movement::{
 pub use sensitivity::{run_sensitivity, SensitivityRequest};
 pub use study::{
     load_scenario, muscle_report, run_study, saved_sensitivity_for, warnings, SensitivityLookup,
+    StudyRequest,
 };
 
 /// A scenario value possible but implausible ([`warnings`]), with its plausible range.
