@@ -26,7 +26,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Sweep(a) => sweep::run(a),
         Command::Advise(a) => advise::run(a),
         Command::Serve(a) => serve::run(a),
-        Command::Config { config } => config::run(config.as_deref()),
+        Command::Config { config, limits } => config::run(config.as_deref(), limits),
         Command::Muscles { config, json } => muscles::run(config.config.as_deref(), json),
     }
 }
