@@ -43,11 +43,16 @@ pub enum Command {
     /// A local web application: a patient's advice, the study explored live, a recording
     /// analysed, and the JSON API behind them (docs/serve.md). Ctrl-C stops it.
     Serve(ServeArgs),
-    /// Print the embedded default scenario (every parameter, documented).
+    /// Print the embedded default scenario (every parameter, documented), or the limits of
+    /// every input.
     Config {
         /// Print the effective scenario after applying this file instead.
         #[arg(long)]
         config: Option<PathBuf>,
+        /// Print every key's allowed and plausible range, the counts and the file limits
+        /// (errors beyond an allowed range, warnings outside a plausible one).
+        #[arg(long, conflicts_with = "config")]
+        limits: bool,
     },
     /// Print the muscle table in use: groups, members, fit quality, moment arms.
     Muscles {

@@ -29,7 +29,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::MergeSensitivity(a) => merge::sensitivity(a),
         Command::MergeSweep(a) => merge::sweep(a),
         Command::Serve(a) => serve::run(a),
-        Command::Config { config } => config::run(config.as_deref()),
+        Command::Config { config, limits } => config::run(config.as_deref(), limits),
         Command::Muscles { config, json } => muscles::run(config.config.as_deref(), json),
     }
 }
