@@ -6,6 +6,7 @@
 #   SITSTAND_SKIP_BROWSER=1   skip the headless-Chromium stages
 #   SITSTAND_SKIP_API=1       skip the API fuzzing stage (it needs PyPI once)
 #   SITSTAND_SKIP_LOAD=1      skip the load test
+#   SITSTAND_SKIP_PYTHON=1    skip the Python package's stage (e.g. offline: it needs PyPI once)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -59,6 +60,14 @@ fi
 if [[ "${SITSTAND_SKIP_LOAD:-0}" != 1 ]]; then
   stage "load test of sitstand serve (20 clients, 30 s, loopback)" \
     python3 scripts/loadtest.py --clients 20 --seconds 30 --profile mixed-paced
+fi
+
+# The Python package (docs/python.md): the wheel built with maturin, installed into a fresh
+# virtual environment, its pytest suite against the CLI's outputs (with the Dask shard identity).
+# Creates .venv-py (maturin, pytest, pandas, numpy, dask[distributed], matplotlib, tqdm from
+# PyPI) when missing.
+if [[ "${SITSTAND_SKIP_PYTHON:-0}" != 1 ]]; then
+  stage "Python package (wheel, fresh venv, pytest: tests/python)" tests/python/run.sh
 fi
 
 # OpenSim interoperability (docs/opensim.md): OpenSim 4.6 loads sitstand's exports and its

@@ -45,6 +45,7 @@ impl Failure {
 fn flag(argument: &str) -> String {
     match argument {
         "objectives" => "--objective".into(),
+        "shards" => "shards".into(),
         "force" => "--grf".into(),
         a => format!("--{}", a.replace('_', "-")),
     }
@@ -131,6 +132,15 @@ pub fn warn_implausible(s: &Scenario) {
     for w in api::warnings(s) {
         eprintln!("sitstand: warning: {w}");
     }
+}
+
+/// `--trials-range START..STOP`, parsed.
+pub fn trials_range(arg: Option<&str>) -> Result<Option<api::TrialsRange>> {
+    arg.map(|s| {
+        s.parse()
+            .map_err(|e| Failure::Input(format!("--trials-range: {e}")))
+    })
+    .transpose()
 }
 
 /// Sets the worker-thread count (absent = rayon's default: one per core).

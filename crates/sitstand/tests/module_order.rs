@@ -17,6 +17,7 @@ const ORDER: &[&[&str]] = &[
         "paper",
         "control",
         "csv_format",
+        "table",
         "input",
     ],
     &["config"],
