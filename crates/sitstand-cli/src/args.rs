@@ -58,14 +58,25 @@ pub enum Command {
     /// The movement of least hip contact force for one person's body, seat, hip-flexion range
     /// and strength, in plain language (writes advice.json and figures).
     Advise(AdviseArgs),
+    /// Merge the shards of a sensitivity run (`sensitivity --trials-range`) into exactly the
+    /// single run's files: sensitivity.json, trials.csv, movements_uncertainty.csv.
+    MergeSensitivity(MergeArgs),
+    /// Merge the shards of a sweep's trials (`sweep --trials N --trials-range`) into exactly the
+    /// single sweep's files.
+    MergeSweep(MergeArgs),
     /// A local web application: a patient's advice, the study explored live, a recording
     /// analysed, and the JSON API behind them (docs/serve.md). Ctrl-C stops it.
     Serve(ServeArgs),
-    /// Print the embedded default scenario (every parameter, documented).
+    /// Print the embedded default scenario (every parameter, documented), or the limits of
+    /// every input.
     Config {
         /// Print the effective scenario after applying this file instead.
         #[arg(long)]
         config: Option<PathBuf>,
+        /// Print every key's allowed and plausible range, the counts and the file limits
+        /// (errors beyond an allowed range, warnings outside a plausible one).
+        #[arg(long, conflicts_with = "config")]
+        limits: bool,
     },
     /// Print the muscle table in use: groups, members, fit quality, moment arms.
     Muscles {
@@ -138,6 +149,26 @@ pub struct ObjectiveArgs {
     pub objective: ObjectiveArg,
 }
 
+/// `--trials-range START..STOP`.
+#[derive(Debug, Args)]
+pub struct TrialsRangeArg {
+    /// Only trials START..STOP of the run (a shard; 0-based, STOP excluded): writes
+    /// sensitivity_shard.json (sweep_shard.json for a sweep) for `sitstand merge-sensitivity`
+    /// (`merge-sweep`), which gives exactly the single run's files.
+    #[arg(long, value_name = "START..STOP")]
+    pub trials_range: Option<String>,
+}
+
+/// `sitstand merge-sensitivity` and `merge-sweep`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shards' output directories (or their shard files), in any order.
+    #[arg(value_name = "DIR", required = true)]
+    pub shards: Vec<PathBuf>,
+    #[command(flatten)]
+    pub out: ResultsOutArg,
+}
+
 /// `--quiet`.
 #[derive(Debug, Args)]
 pub struct QuietArg {
@@ -199,6 +230,8 @@ pub struct SensitivityArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub seed: Option<u64>,
     #[command(flatten)]
+    pub shard: TrialsRangeArg,
+    #[command(flatten)]
     pub threads: ThreadsArg,
     #[command(flatten)]
     pub out: ResultsOutArg,
@@ -235,6 +268,8 @@ pub struct SweepArgs {
     /// Random parameter sets per value (as in `sitstand sensitivity`), for intervals.
     #[arg(long, allow_hyphen_values = true)]
     pub trials: Option<u32>,
+    #[command(flatten)]
+    pub shard: TrialsRangeArg,
     #[command(flatten)]
     pub config: ConfigArg,
     #[command(flatten)]

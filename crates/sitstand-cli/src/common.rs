@@ -45,6 +45,8 @@ impl Failure {
 fn flag(argument: &str) -> String {
     match argument {
         "objectives" => "--objective".into(),
+        "shards" => "shards".into(),
+        "force" => "--grf".into(),
         a => format!("--{}", a.replace('_', "-")),
     }
 }
@@ -85,6 +87,13 @@ impl From<api::Error> for Failure {
                 "{} {value} is out of range; allowed: {allowed}",
                 flag(argument)
             ),
+            // A file that cannot be read is named by its path (it may come from --motion,
+            // --from-motion, --grf, --model or a folder given to analyze: no one flag fits).
+            api::Error::Argument { argument, message }
+                if message.starts_with(&format!("{argument} file '")) =>
+            {
+                message.clone()
+            }
             api::Error::Argument { argument, message } => {
                 format!("{}: {message}", flag(argument))
             }
@@ -132,6 +141,15 @@ pub fn warn_implausible(s: &Scenario) {
     for w in api::warnings(s) {
         eprintln!("sitstand: warning: {w}");
     }
+}
+
+/// `--trials-range START..STOP`, parsed.
+pub fn trials_range(arg: Option<&str>) -> Result<Option<api::TrialsRange>> {
+    arg.map(|s| {
+        s.parse()
+            .map_err(|e| Failure::Input(format!("--trials-range: {e}")))
+    })
+    .transpose()
 }
 
 /// Sets the worker-thread count (absent = rayon's default: one per core).

@@ -833,3 +833,112 @@ fn negative_numbers_reach_every_numeric_flag() {
         );
     }
 }
+
+// Limits documented.
+
+#[test]
+fn config_limits_prints_every_keys_range_as_toml_comments() {
+    let d = folder(&[]);
+    let o = succeeded(d.path(), &["config", "--limits"]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(text, sitstand::api::limits::LIMITS_TEXT);
+    // Comments only: it can follow a scenario in one file.
+    assert!(text.parse::<toml::Table>().unwrap().is_empty());
+    for (key, _, _) in sitstand::api::limits::numeric_keys() {
+        assert!(text.contains(&format!("# {key} ")), "{key} missing");
+    }
+    for x in [
+        "body.mass_kg",
+        "allowed [21.1932, 300]; plausible [45.414, 151.38]",
+        "muscles.specific_tension_n_per_cm2",
+        "allowed [1, 200]; plausible [15, 100]",
+        "body-mass index",
+        "postures in the grid: at most 20000000",
+        "motion file: at most 200000 rows",
+        "recorded hip_flexion: allowed [-60, 170]°",
+    ] {
+        assert!(text.contains(x), "'{x}' missing:\n{text}");
+    }
+}
+
+// Every command's files bounded: analyze's folders, force and model files, advise --from-motion.
+
+#[test]
+fn unreadable_recordings_in_a_folder_are_refused_and_nothing_is_written() {
+    let d = folder(&[("m.mot", &motion(300, 0.01, true, rise))]);
+    std::fs::create_dir(d.path().join("recs")).unwrap();
+    std::fs::copy(d.path().join("m.mot"), d.path().join("recs/a.mot")).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", d.path().join("recs/b.mot")).unwrap();
+    assert!(Command::new("mkfifo")
+        .arg(d.path().join("recs/c.mot"))
+        .status()
+        .unwrap()
+        .success());
+    let e = refused(
+        d.path(),
+        &["analyze", "recs", "--out", "a"],
+        &[
+            "motion file 'recs/b.mot' is a character device, not a regular file",
+            "motion file 'recs/c.mot' is a FIFO (named pipe), not a regular file",
+            "nothing was written",
+        ],
+    );
+    assert!(!e.contains("--motion"), "no --motion was given: {e}");
+}
+
+#[test]
+fn a_bad_force_or_model_file_is_named_by_its_path_not_by_a_flag_that_does_not_exist() {
+    let d = folder(&[("m.mot", &motion(300, 0.01, true, rise))]);
+    let e = refused(
+        d.path(),
+        &[
+            "analyze",
+            "--motion",
+            "m.mot",
+            "--grf",
+            "/dev/zero",
+            "--out",
+            "a",
+        ],
+        &["force file '/dev/zero' is a character device"],
+    );
+    assert!(!e.contains("--force"), "{e}");
+    refused(
+        d.path(),
+        &[
+            "analyze",
+            "--motion",
+            "m.mot",
+            "--model",
+            "/dev/urandom",
+            "--out",
+            "a",
+        ],
+        &["model file '/dev/urandom' is a character device"],
+    );
+    let e = refused(
+        d.path(),
+        &["advise", "--from-motion", "/dev/urandom", "--out", "a"],
+        &["motion file '/dev/urandom' is a character device"],
+    );
+    assert!(!e.contains("--motion:"), "the flag is --from-motion: {e}");
+}
+
+#[test]
+fn hip_flexion_of_350_degrees_is_refused_by_analyze_and_advise_from_motion() {
+    let d = folder(&[("m.mot", &motion(300, 0.01, true, |_| 350.0))]);
+    for args in [
+        &["analyze", "--motion", "m.mot", "--out", "a"][..],
+        &["analyze", "m.mot", "--out", "a"][..],
+        &["advise", "--from-motion", "m.mot", "--out", "a"][..],
+    ] {
+        refused(
+            d.path(),
+            args,
+            &[
+                "motion file 'm.mot', line 8, column 2 (hip_flexion_r)",
+                "350.0° is beyond any human joint's range; allowed: [-60, 170]°",
+            ],
+        );
+    }
+}

@@ -4,8 +4,9 @@
 //! ([`OutputSet::commit`]: every file complete or none).
 
 use sitstand::api::{
-    AdviceResults, MotionAdviceResults, MovementResults, OpenSimExport, OutputSet,
-    RecordingResults, SavedSensitivity, SensitivityResults, StudyResults, SweepResult,
+    self, AdviceResults, MotionAdviceResults, MovementResults, OpenSimExport, OutputSet,
+    RecordingResults, SavedSensitivity, SensitivityResults, SensitivityShard, StudyResults,
+    SweepResult, SweepShard, Table,
 };
 use sitstand::output::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
 
@@ -108,12 +109,37 @@ pub fn recording_rows(results: &RecordingResults) -> Vec<RiseRow> {
     crate::recording_files::rows(results)
 }
 
+/// The recording's rows of `recordings.csv` as a typed table (one row per rise and leg).
+pub fn recording_rows_table(results: &RecordingResults) -> Table {
+    RiseRow::table(&recording_rows(results))
+}
+
+/// `kinematics.csv` of `sitstand analyze` as a typed table (every frame of the recording).
+pub fn kinematics_table(results: &RecordingResults) -> Table {
+    crate::recording_files::kinematics_table(&results.analysis)
+}
+
 /// `sitstand sensitivity`: `sensitivity.json`, `trials.csv`, `movements_uncertainty.csv`.
 pub fn sensitivity(results: &SensitivityResults) -> OutputSet {
     let mut files = OutputSet::new();
     for (name, bytes) in results.files() {
         files.add(name, bytes);
     }
+    files
+}
+
+/// `sitstand sensitivity --trials-range`: `sensitivity_shard.json` (merged by
+/// `sitstand merge-sensitivity` into what [`sensitivity`] writes).
+pub fn sensitivity_shard(shard: &SensitivityShard) -> OutputSet {
+    let mut files = OutputSet::new();
+    files.add(api::SENSITIVITY_SHARD_JSON, shard.to_json());
+    files
+}
+
+/// `sitstand sweep --trials-range`: `sweep_shard.json` (merged by `sitstand merge-sweep`).
+pub fn sweep_shard(shard: &SweepShard) -> OutputSet {
+    let mut files = OutputSet::new();
+    files.add(api::SWEEP_SHARD_JSON, shard.to_json());
     files
 }
 

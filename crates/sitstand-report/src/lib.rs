@@ -202,11 +202,20 @@ pub fn labelled_movement_files(
     details: &[MovementDetail],
     label: Option<&str>,
 ) -> Result<Vec<OutputFile>, ReportError> {
+    let figs: Vec<Figure> = movement_figures(body, details)
+        .into_iter()
+        .map(|f| f.labelled(label))
+        .collect();
+    figure_files(&figs)
+}
+
+/// The figures of one movement: `fig4_kinematics` and `fig6_movement` (none without details).
+pub fn movement_figures(body: &BodyModel, details: &[MovementDetail]) -> Vec<Figure> {
     let Some(d) = details.first() else {
-        return Ok(Vec::new());
+        return Vec::new();
     };
     let what = describe(d);
-    let figs = vec![
+    vec![
         figures::fig4::figure(d, "fig4_kinematics", &format!("the movement ({what})")),
         figures::fig6::figure(
             body,
@@ -215,7 +224,5 @@ pub fn labelled_movement_files(
             "Fig. 6",
             &format!("Movement ({what})"),
         ),
-    ];
-    let figs: Vec<Figure> = figs.into_iter().map(|f| f.labelled(label)).collect();
-    figure_files(&figs)
+    ]
 }

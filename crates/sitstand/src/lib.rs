@@ -18,7 +18,7 @@
 //! both on the source, `tests/module_order.rs`). The identifiers [`joint::Joint`] and
 //! [`muscle_id::Muscle`] live in leaf modules ([`joint`], [`muscle_id`]) that every stage may use,
 //! from the configuration on ([`muscle`] re-exports `Muscle`); so do run control ([`control`]),
-//! the way tables are written ([`csv_format`]) and the bounded reader of input files
+//! the way tables are written ([`csv_format`], [`table`]) and the bounded reader of input files
 //! ([`input`]: regular files only, each kind with a size limit); [`paper`] holds the paper's
 //! numbers for comparison only.
 //!
@@ -44,5 +44,6 @@ pub mod posture;
 pub mod recording;
 pub mod sensitivity;
 pub mod study;
+pub mod table;
 pub mod trajectory;
 pub mod whatif;

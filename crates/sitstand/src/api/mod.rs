@@ -44,6 +44,7 @@
 
 mod advice;
 mod error;
+pub mod limits;
 mod motion;
 mod movement;
 mod sensitivity;
@@ -61,7 +62,11 @@ pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,
     DEFAULT_EXPORT_TIME_STEP_S,
 };
-pub use sensitivity::{run_sensitivity, SensitivityRequest};
+pub use sensitivity::{
+    merge_sensitivity, merged_sensitivity_run, run_sensitivity, run_sensitivity_shard,
+    sensitivity_run, sensitivity_shard_folder_run, sensitivity_shard_run, shard_run,
+    SensitivityRequest,
+};
 pub use study::{
     load_scenario, load_scenario_with_preset, muscle_report, run_study, saved_sensitivity_for,
     warnings, SensitivityLookup, StudyRequest,
@@ -69,7 +74,10 @@ pub use study::{
 
 /// A scenario value possible but implausible ([`warnings`]), with its plausible range.
 pub use crate::config::Warning;
-pub use sweep::{run_sweep, SweepRequest};
+pub use sweep::{
+    merge_sweep, merged_sweep_run, run_sweep, run_sweep_shard, sweep_run, sweep_shard_folder_run,
+    sweep_shard_run, SweepRequest,
+};
 
 // The scenario and the objectives.
 
@@ -256,6 +264,68 @@ pub use crate::sensitivity::results::UncertaintyRow;
 /// ```
 pub use crate::sensitivity::results::SensitivityFileError;
 pub use crate::sensitivity::results::{SavedSensitivity, SensitivityResults};
+
+/// A shard of a sensitivity run (`sensitivity_shard.json`): see [`run_sensitivity_shard`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, SensitivityShard, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(2), seed: None };
+/// let shard = api::run_sensitivity_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &Control::default())?;
+/// let text = String::from_utf8(shard.to_json()).unwrap();
+/// assert_eq!(SensitivityShard::parse(&text, "shard.json").unwrap(), shard);
+/// assert!(SensitivityShard::parse("{}", "x.json").unwrap_err().contains("x.json"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::shard::SensitivityShard;
+
+/// One trial of a [`SensitivityShard`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(2), seed: None };
+/// let shard = api::run_sensitivity_shard(&small, &request, TrialsRange::new(1, 2).unwrap(), &Control::default())?;
+/// let t = &shard.records[0];
+/// assert_eq!((t.trial, t.peak_hjcf_n.len()), (1, shard.objectives.len()));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::shard::ShardTrial;
+
+/// The trials of a shard, `START..STOP` (see [`run_sensitivity_shard`]).
+///
+/// ```
+/// let r: sitstand::api::TrialsRange = "0..25".parse().unwrap();
+/// assert_eq!((r.start, r.stop, r.len()), (0, 25, 25));
+/// ```
+pub use crate::sensitivity::shard::TrialsRange;
+
+/// The files shards are written to, one per result folder: `sensitivity_shard.json` and
+/// `sweep_shard.json`.
+///
+/// ```
+/// assert_eq!(sitstand::api::SENSITIVITY_SHARD_JSON, "sensitivity_shard.json");
+/// assert_eq!(sitstand::api::SWEEP_SHARD_JSON, "sweep_shard.json");
+/// ```
+pub use crate::sensitivity::shard::SHARD_JSON as SENSITIVITY_SHARD_JSON;
+#[doc(inline)]
+pub use crate::whatif::sweep_shard::SWEEP_SHARD_JSON;
+
+/// One trial's headline metrics under one objective (a row of `trials.csv` without the draw).
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let request = SensitivityRequest { trials: Some(1), seed: None };
+/// let shard = api::run_sensitivity_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &Control::default())?;
+/// let m = shard.records[0].metrics[0];
+/// assert!(m.optimal_movements <= shard.movements);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::run::TrialMetrics;
 
 // Study results.
 
@@ -556,6 +626,21 @@ pub use crate::whatif::sweep::PointResult;
 /// ```
 pub use crate::whatif::sweep::SweepResult;
 
+/// A shard of a sweep's trials (`sweep_shard.json`): see [`run_sweep_shard`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest, SweepShard, TrialsRange};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let mut request = SweepRequest::new(&["body.mass_kg=70"]);
+/// request.trials = Some(1);
+/// let shard = api::run_sweep_shard(&small, &request, TrialsRange::new(0, 1).unwrap(), &Control::default())?;
+/// let text = String::from_utf8(shard.to_json()).unwrap();
+/// assert_eq!(SweepShard::parse(&text, "s.json").unwrap(), shard);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::sweep_shard::SweepShard;
+
 /// How `chair.hip_above_seat_m` follows `body.height_m` in sweeps and advice.
 ///
 /// ```
@@ -570,6 +655,122 @@ pub use crate::whatif::sweep::SweepResult;
 /// ```
 pub use crate::whatif::HipOffsetRule;
 
+// Tables: what each CSV file holds, as typed columns (the Python package's DataFrames).
+
+/// A table of typed columns, as one CSV file holds it ([`Table::to_csv`] writes the file).
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario, Values};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// let frames = api::frames_table(m.first());
+/// assert_eq!(frames.rows(), 156);
+/// let Values::Float(t) = &frames.column("time_s").unwrap().values else { panic!() };
+/// assert_eq!(t[1], 0.01);
+/// assert!(String::from_utf8(frames.to_csv()).unwrap().starts_with("time_s,hip_flexion_deg,"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::table::Table;
+
+/// One cell of a [`Table`] row, typed (a missing value is an empty CSV cell).
+///
+/// ```
+/// assert_eq!(sitstand::api::Cell::from(Some(2.5)).text(), "2.5");
+/// ```
+pub use crate::table::Cell;
+
+/// One named column of a [`Table`].
+///
+/// ```
+/// use sitstand::api::{Cell, Table};
+///
+/// let t = Table::from_rows(vec!["n".into()], vec![vec![Cell::from(3usize)]]);
+/// assert_eq!(t.columns[0].name, "n");
+/// ```
+pub use crate::table::Column;
+
+/// The values of a [`Column`]: numbers (NaN missing), counts and booleans (`None` missing),
+/// or text as category codes (−1 missing).
+///
+/// ```
+/// use sitstand::api::{Cell, Table, Values};
+///
+/// let t = Table::from_rows(vec!["j".into()], vec![vec![Cell::from("hip")], vec![Cell::NO_TEXT]]);
+/// assert_eq!(t.columns[0].values, Values::Category { codes: vec![0, -1], categories: vec!["hip".into()] });
+/// ```
+pub use crate::table::Values;
+
+/// `movement.json` of one movement (forces and moments per kg of `mass_kg`; `source` added
+/// under its key).
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// let v = api::movement_json(m.first(), m.body.mass_kg, None);
+/// assert_eq!(v["objective"], "activation_squared");
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::movement_json;
+
+/// `body.json`: every segment parameter of a body as used.
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let m = api::run_movement(&Scenario::paper_default(), &MovementRequest::new(14.0, 11.0))?;
+/// assert!(api::body_json(&m.scenario, &m.body)["body"].is_object());
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::body_json;
+
+/// `frames.csv` of one movement as a [`Table`] (see [`Table`]'s example).
+pub use crate::output::frames_table;
+
+/// `movements.csv` of a study as a [`Table`]: one row per generated posture.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let study = api::run_study(&small, &Control::default())?;
+/// let t = api::movements_table(&study);
+/// assert_eq!(t.rows(), study.postures.len());
+/// assert_eq!(t.to_csv(), sitstand::output::movements_csv(&study));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::movements_table;
+
+/// `trials.csv` of a sensitivity run as a [`Table`].
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SensitivityRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sensitivity(&small, &SensitivityRequest { trials: Some(2), seed: None }, &Control::default())?;
+/// assert_eq!(api::trials_table(&r.trials).rows(), 4);
+/// assert_eq!(api::uncertainty_table(&r.movements).rows(), r.movements.len());
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::sensitivity::results::trials_table;
+
+/// `movements_uncertainty.csv` of a sensitivity run as a [`Table`] (see [`trials_table`]).
+pub use crate::sensitivity::results::uncertainty_table;
+
+/// `sweep.csv` as a [`Table`]: one row per point and objective.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sweep(&small, &SweepRequest::new(&["body.mass_kg=60:80:20"]), &Control::default())?;
+/// let t = api::sweep_table(&r);
+/// assert_eq!(t.rows(), 2 * 2); // points × objectives
+/// assert_eq!(t.names()[0], "body.mass_kg");
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::output::sweep_table;
+
 /// The table a shell prints for a sweep: the columns explained, a line per point and objective,
 /// why a value has no movements, and how the sweep compares with the literature.
 ///
@@ -578,12 +779,12 @@ pub use crate::whatif::HipOffsetRule;
 ///
 /// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
 /// let r = api::run_sweep(&small, &SweepRequest::new(&["chair.seat_height_m=0.40:0.50:0.05"]), &Control::default())?;
-/// let text = api::sweep_table(&r);
+/// let text = api::sweep_text(&r);
 /// assert!(text.starts_with("sitstand sweep — seat height (m)"));
 /// assert!(text.contains("J1: muscle forces that minimise the sum of squared activations"));
 /// # Ok::<(), api::Error>(())
 /// ```
-pub use crate::whatif::output::table_text as sweep_table;
+pub use crate::whatif::output::table_text as sweep_text;
 
 /// How a sweep compares with a published finding (see [`SweepResult::literature`]).
 pub use crate::whatif::sweep::literature::{LiteratureCheck, Verdict};

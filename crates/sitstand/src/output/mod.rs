@@ -21,7 +21,10 @@ pub use destination::{Destination, Existing, OutputError};
 pub use live::{exit_if_idle, Live};
 pub use run::{Manifest, ManifestFile, RunId, MANIFEST};
 pub use staging::Staging;
-pub use tables::{body_json, frames_csv, movement_json, movements_csv, muscles_json};
+pub use tables::{
+    body_json, frames_csv, frames_table, movement_json, movements_csv, movements_table,
+    muscles_json,
+};
 
 use std::path::{Path, PathBuf};
 

@@ -19,7 +19,7 @@
 //! of lower force: an unreachable posture has none.
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::explain::Constraint;
 use super::search::{Candidate, Evaluator, Lattice, Rejecting};
@@ -38,7 +38,7 @@ pub use super::explain::NO_HIP_LIMIT_DEG;
 pub const MODEL_LIMITS: &str = "Model limits: a 2-D (sagittal) model with both legs alike and no arms; the movement is prescribed — from seat-off, every joint follows a cosine profile to standing in the set time, and nothing before seat-off (the forward lean, the push-off momentum) is modelled; the muscles are a generic model (8 per leg; parameters as the model line says), not measured on you. This is a simulation result, not clinical advice.";
 
 /// A movement of lower peak force that one constraint alone rules out.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ExcludedMovement {
     pub hip_x_cm: f64,
     pub trunk_deg: f64,
@@ -51,7 +51,7 @@ pub struct ExcludedMovement {
 }
 
 /// A constraint that holds the advice where it is.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BindingConstraint {
     pub constraint: Constraint,
     /// The best movement it alone rules out.
@@ -61,7 +61,7 @@ pub struct BindingConstraint {
 }
 
 /// What limits an advice.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AdviceLimits {
     /// Constraints that bind (relaxing one alone admits a lower-force movement), best first.
     pub binding: Vec<BindingConstraint>,

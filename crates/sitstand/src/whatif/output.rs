@@ -3,7 +3,8 @@
 //! (the whole [`SweepResult`]); and the table a shell prints ([`table_text`]).
 
 use super::sweep::{PointResult, SweepResult, TrialSpread};
-use crate::csv_format::{csv_bytes, dec, num};
+use crate::csv_format::{dec, decimal};
+use crate::table::{Cell, Table};
 
 const POINT_COLUMNS: [&str; 17] = [
     "seat_height_m",
@@ -70,22 +71,20 @@ pub fn header(keys: &[String]) -> Vec<String> {
     h
 }
 
-fn opt(v: Option<f64>) -> String {
-    v.map_or(String::new(), num)
-}
-
-fn point_cells(p: &PointResult) -> Vec<String> {
-    let mut r: Vec<String> = p.values.iter().map(|&v| dec(v)).collect();
+fn point_cells(p: &PointResult) -> Vec<Cell> {
+    let opt = Cell::from;
+    let num = Cell::from;
+    let mut r: Vec<Cell> = p.values.iter().map(|&v| num(decimal(v))).collect();
     r.extend([
-        dec(p.seat_height_m),
-        dec(p.hip_above_seat_m),
-        dec(p.seat_off_hip_height_m),
-        dec(p.body_height_m),
-        dec(p.body_mass_kg),
-        dec(p.movement_duration_s),
-        p.postures_generated.to_string(),
-        p.movements_adopted.to_string(),
-        p.movements_normal.to_string(),
+        num(decimal(p.seat_height_m)),
+        num(decimal(p.hip_above_seat_m)),
+        num(decimal(p.seat_off_hip_height_m)),
+        num(decimal(p.body_height_m)),
+        num(decimal(p.body_mass_kg)),
+        num(decimal(p.movement_duration_s)),
+        Cell::from(p.postures_generated),
+        Cell::from(p.movements_adopted),
+        Cell::from(p.movements_normal),
         opt(p.normal_peak_hip_extension_moment_nm_per_kg.map(|m| m.mean)),
         opt(p.normal_peak_hip_extension_moment_nm_per_kg.map(|m| m.sd)),
         opt(p.normal_hip_extension_impulse_nms_per_kg.map(|m| m.mean)),
@@ -101,6 +100,12 @@ fn point_cells(p: &PointResult) -> Vec<String> {
 
 /// `sweep.csv`.
 pub fn sweep_csv(result: &SweepResult) -> Vec<u8> {
+    sweep_table(result).to_csv()
+}
+
+/// The table of `sweep.csv`.
+pub fn sweep_table(result: &SweepResult) -> Table {
+    let opt = Cell::from;
     let keys: Vec<String> = result.parameters.iter().map(|p| p.key.clone()).collect();
     let mut rows = Vec::new();
     for p in &result.points {
@@ -109,19 +114,19 @@ pub fn sweep_csv(result: &SweepResult) -> Vec<u8> {
             let fit = o.fit_peak_hjcf_vs_seat_off_hip;
             let min = o.min_peak_hjcf;
             r.extend([
-                o.objective.key().to_string(),
-                o.movements_feasible.to_string(),
-                o.normal_movements_feasible.to_string(),
+                Cell::from(o.objective.key()),
+                Cell::from(o.movements_feasible),
+                Cell::from(o.normal_movements_feasible),
                 opt(o.normal_peak_hjcf_n_per_kg.map(|m| m.mean)),
                 opt(o.normal_peak_hjcf_n_per_kg.map(|m| m.sd)),
                 opt(min.map(|m| m.peak_hjcf_n_per_kg)),
-                min.map_or(String::new(), |m| dec(m.hip_x_cm)),
-                min.map_or(String::new(), |m| dec(m.trunk_deg)),
+                opt(min.map(|m| decimal(m.hip_x_cm))),
+                opt(min.map(|m| decimal(m.trunk_deg))),
                 opt(min.map(|m| m.seat_off_hip_deg)),
                 opt(fit.map(|f| f.slope)),
                 opt(fit.map(|f| f.intercept)),
                 opt(fit.map(|f| f.r_squared)),
-                o.intervals.map_or(String::new(), |i| i.trials.to_string()),
+                Cell::from(o.intervals.map(|i| i.trials)),
             ]);
             let spreads: [Option<TrialSpread>; 5] = match &o.intervals {
                 Some(i) => [
@@ -140,17 +145,17 @@ pub fn sweep_csv(result: &SweepResult) -> Vec<u8> {
             }
             for s in spreads {
                 r.push(match (&o.intervals, s) {
-                    (None, _) => String::new(),
-                    (Some(_), None) => "0".into(),
-                    (Some(_), Some(s)) => s.trials.to_string(),
+                    (None, _) => Cell::from(None::<u32>),
+                    (Some(_), None) => Cell::from(Some(0u32)),
+                    (Some(_), Some(s)) => Cell::from(Some(s.trials)),
                 });
             }
-            r.push(p.why_none_adopted.clone().unwrap_or_default());
-            r.push(o.why_none_solvable.clone().unwrap_or_default());
+            r.push(Cell::Text(p.why_none_adopted.clone()));
+            r.push(Cell::Text(o.why_none_solvable.clone()));
             rows.push(r);
         }
     }
-    csv_bytes(&header(&keys), rows)
+    Table::from_rows(header(&keys), rows)
 }
 
 fn fixed(v: Option<f64>, decimals: usize) -> String {

@@ -16,13 +16,13 @@
 //! direction, not every step), **disagrees** (first to last the other way), or **untested**
 //! (fewer than two values with normal movements in the range the study covers).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::{PointResult, SweepParameter};
 use crate::whatif::keys::SEAT_HEIGHT;
 
 /// How a swept quantity moves against the literature.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
     Agrees,
@@ -32,18 +32,18 @@ pub enum Verdict {
 }
 
 /// One comparison of a sweep with a published finding.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LiteratureCheck {
     /// The swept key.
     pub key: String,
     /// The quantity compared (a `sweep.csv` column).
-    pub quantity: &'static str,
+    pub quantity: String,
     /// At which value of the other parameter (two-parameter sweeps).
     pub at: Option<(String, f64)>,
     /// The publication.
-    pub source: &'static str,
+    pub source: String,
     /// What it found, in words.
-    pub finding: &'static str,
+    pub finding: String,
     pub verdict: Verdict,
     /// One plain-language sentence with the numbers.
     pub message: String,
@@ -202,10 +202,10 @@ fn check(
     };
     LiteratureCheck {
         key: p.key.clone(),
-        quantity: e.quantity,
+        quantity: e.quantity.to_string(),
         at,
-        source: e.source,
-        finding: e.finding,
+        source: e.source.to_string(),
+        finding: e.finding.to_string(),
         verdict,
         message,
     }

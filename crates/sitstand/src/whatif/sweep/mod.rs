@@ -19,7 +19,7 @@ pub mod literature;
 
 use std::sync::atomic::AtomicBool;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use self::literature::LiteratureCheck;
@@ -32,7 +32,7 @@ use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
 use crate::posture::Rejection;
 use crate::sensitivity::run::TrialMetrics;
-use crate::sensitivity::{self, Cancelled, SensitivityRun};
+use crate::sensitivity::{self, Cancelled};
 use crate::study::headline::{seat_off_hip_deg, Headline};
 use crate::study::nominal::{column, solve_all};
 use crate::study::solve::{MovementOutcome, ObjectiveSet, Stop};
@@ -58,7 +58,7 @@ fn suggestion(nearest: &[String]) -> String {
 pub const SUGGESTED_KEYS: usize = 5;
 
 /// One swept value: `key` from `from` to `to` (inclusive) in steps of `step`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepParameter {
     pub key: String,
     /// The key in words with its unit, for axes and tables ([`keys::label`]).
@@ -286,7 +286,7 @@ impl SweepPlan {
 }
 
 /// The Fig. 6b movement of a point: the solvable movement of least peak HJCF.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MinMovement {
     pub hip_x_cm: f64,
     pub trunk_deg: f64,
@@ -297,7 +297,7 @@ pub struct MinMovement {
 /// A spread over the random parameter sets that have the quantity: a trial in which no normal
 /// movement is solvable has no normal-movement mean, so an interval may rest on fewer trials
 /// than were run — `trials` says on how many.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TrialSpread {
     /// Trials with a value (of [`PointIntervals::trials`]).
     pub trials: u32,
@@ -317,7 +317,7 @@ impl TrialSpread {
 }
 
 /// Spreads over the random parameter sets of a point (see [`TrialSpread`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PointIntervals {
     /// Trials run.
     pub trials: u32,
@@ -329,7 +329,7 @@ pub struct PointIntervals {
 }
 
 /// The headline quantities of one objective at one point.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ObjectivePoint {
     pub objective: Objective,
     pub movements_feasible: usize,
@@ -346,7 +346,7 @@ pub struct ObjectivePoint {
 }
 
 /// Everything reported at one point.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PointResult {
     /// One value per swept parameter.
     pub values: Vec<f64>,
@@ -378,7 +378,7 @@ pub struct PointResult {
 }
 
 /// A finished sweep.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepResult {
     /// The base scenario's preset (`paper-calibrated` results are labelled so).
     pub preset: crate::config::Preset,
@@ -457,10 +457,10 @@ fn unsolvable(outcomes: &[MovementOutcome]) -> String {
 }
 
 /// Postures failing one filter: in all, and with no other reason.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FilterCount {
     /// The filter's key (`knee_window`, `balance`, …; `movements.csv`'s `reject_reason`).
-    pub filter: &'static str,
+    pub filter: String,
     pub postures: usize,
     /// … of which rejected by this filter only.
     pub only_reason: usize,
@@ -471,7 +471,7 @@ fn filter_counts(prepared: &PreparedStudy) -> (Vec<FilterCount>, Option<String>)
     let counts: Vec<FilterCount> = Rejection::ALL
         .iter()
         .map(|&r| FilterCount {
-            filter: r.key(),
+            filter: r.key().to_string(),
             postures: prepared
                 .postures
                 .iter()
@@ -543,12 +543,12 @@ fn filter_counts(prepared: &PreparedStudy) -> (Vec<FilterCount>, Option<String>)
 }
 
 /// The intervals of one objective (index `o` of the run) over a sensitivity run's trials.
-fn intervals(run: &SensitivityRun, o: usize) -> PointIntervals {
+pub(crate) fn intervals(trials: u32, metrics: &[Vec<TrialMetrics>], o: usize) -> PointIntervals {
     let spread = |f: &dyn Fn(&TrialMetrics) -> Option<f64>| {
-        TrialSpread::of(run.records.iter().filter_map(|r| f(&r.metrics[o])))
+        TrialSpread::of(metrics.iter().filter_map(|m| f(&m[o])))
     };
     PointIntervals {
-        trials: run.trials,
+        trials,
         movements_feasible: spread(&|t| Some(t.optimal_movements as f64)),
         normal_peak_hjcf_n_per_kg: spread(&|t| t.normal_mean_peak_hjcf_n_per_kg),
         min_peak_hjcf_n_per_kg: spread(&|t| t.min_peak_hjcf_n_per_kg),
@@ -564,6 +564,27 @@ pub fn run_point(
     trials: Option<u32>,
     control: &Control,
 ) -> Result<PointResult, Cancelled> {
+    let (mut result, metrics) = run_point_trials(point, table, trials.map(|n| 0..n), control)?;
+    if let (Some(n), Some(m)) = (trials, metrics) {
+        for (o, p) in result.objectives.iter_mut().enumerate() {
+            p.intervals = Some(intervals(n, &m, o));
+        }
+    }
+    Ok(result)
+}
+
+/// Per trial, per objective (configured order), a trial's metrics.
+pub(crate) type TrialsMetrics = Vec<Vec<TrialMetrics>>;
+
+/// One point without its intervals, and the metrics (`[trial][objective]`) of the trials
+/// `range` when given: the trials of `sitstand sensitivity` for the point's scenario (same
+/// draws), every objective in one pass.
+pub(crate) fn run_point_trials(
+    point: &PlannedPoint,
+    table: &MuscleTable,
+    range: Option<std::ops::Range<u32>>,
+    control: &Control,
+) -> Result<(PointResult, Option<TrialsMetrics>), Cancelled> {
     let s = &point.scenario;
     let prepared = PreparedStudy::new_controlled(s, table, control)?;
     let (rejected_by, why_none_adopted) = filter_counts(&prepared);
@@ -572,16 +593,15 @@ pub fn run_point(
     let normal: Vec<usize> = (0..prepared.movements())
         .filter(|&k| prepared.normal[k])
         .collect();
-    // The trials of `sitstand sensitivity` for this point's scenario (same draws), both
-    // objectives in one pass.
-    let run = match trials {
+    let metrics = match range {
         None => None,
-        Some(n) => Some(sensitivity::run::run_controlled(
-            &prepared,
-            &nominal,
-            n,
-            &control.without_progress(),
-        )?),
+        Some(r) => Some(
+            sensitivity::run::run_shard(&prepared, &nominal, r, &control.without_progress())?
+                .records
+                .into_iter()
+                .map(|r| r.metrics)
+                .collect::<Vec<_>>(),
+        ),
     };
     control.check()?;
     let set =
@@ -590,11 +610,9 @@ pub fn run_point(
     let mut objectives = Vec::new();
     for (o, &objective) in set.as_slice().iter().enumerate() {
         let outcomes = column(&solved, o);
-        let mut point = objective_point(&prepared, objective, &outcomes);
-        point.intervals = run.as_ref().map(|r| intervals(r, o));
-        objectives.push(point);
+        objectives.push(objective_point(&prepared, objective, &outcomes));
     }
-    Ok(PointResult {
+    let result = PointResult {
         values: point.values.clone(),
         seat_height_m: s.chair.seat_height_m,
         hip_above_seat_m: decimal(s.chair.hip_above_seat_m),
@@ -624,7 +642,8 @@ pub fn run_point(
         rejected_by,
         why_none_adopted,
         objectives,
-    })
+    };
+    Ok((result, metrics))
 }
 
 /// Runs every point in order; `progress` gets the number of points done.
