@@ -15,6 +15,7 @@ fn main() -> ExitCode {
     if !matches!(cli.command, args::Command::Serve(_)) {
         common::install_signal_handler();
     }
+    common::set_preset(cli.preset.map(Into::into));
     match commands::run(cli) {
         Ok(()) if common::check_interrupt(&common::interrupt_flag()).is_err() => {
             eprintln!("sitstand: interrupted; the results had been written completely");

@@ -213,8 +213,8 @@ fn movement_frames_reassemble_eq7() {
     };
     let f = |r: &Vec<String>, name: &str| r[col(name)].parse::<f64>().unwrap();
     for r in &rows {
-        let mut x = f(r, "hip_joint_force_x_n");
-        let mut y = f(r, "hip_joint_force_y_n");
+        let mut x = f(r, "hip_intersegmental_force_x_n");
+        let mut y = f(r, "hip_intersegmental_force_y_n");
         for m in [
             "iliopsoas",
             "gluteus_maximus",
@@ -225,9 +225,9 @@ fn movement_frames_reassemble_eq7() {
             x -= force * f(r, &format!("line_of_action_{m}_x"));
             y -= force * f(r, &format!("line_of_action_{m}_y"));
         }
-        assert!((x - f(r, "hjcf_x_n")).abs() < 1e-6 * (1.0 + x.abs()));
-        assert!((y - f(r, "hjcf_y_n")).abs() < 1e-6 * (1.0 + y.abs()));
-        assert!((x.hypot(y) - f(r, "hjcf_n")).abs() < 1e-6 * (1.0 + x.hypot(y)));
+        assert!((x - f(r, "hip_contact_force_x_n")).abs() < 1e-6 * (1.0 + x.abs()));
+        assert!((y - f(r, "hip_contact_force_y_n")).abs() < 1e-6 * (1.0 + y.abs()));
+        assert!((x.hypot(y) - f(r, "hip_contact_force_n")).abs() < 1e-6 * (1.0 + x.hypot(y)));
         // Moments from the muscle forces and the signed moment arms of muscles.json.
         for m in ["vastus", "soleus"] {
             assert!(f(r, &format!("force_{m}_n")) <= f(r, &format!("fmax_{m}_n")) + 1e-9);
@@ -423,4 +423,96 @@ fn sensitivity_bands_are_used_only_for_their_own_study() {
         "the stale run is gone"
     );
     assert!(!out.join("movements_uncertainty.csv").exists());
+}
+
+/// Issue 13, point 6: Fig. 5a draws a sensitivity whisker only for a movement with a nominal
+/// point; the intervals of movements solvable only under some draws are counted, not drawn.
+#[test]
+fn fig5a_draws_whiskers_only_where_there_is_a_nominal_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let o = sitstand(&[
+        "sensitivity",
+        "--trials",
+        "10",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sitstand(&["reproduce", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Movements with an interval, with and without a nominal (J1) point.
+    let feasible: std::collections::HashSet<(String, String)> =
+        csv::Reader::from_path(out.join("movements.csv"))
+            .unwrap()
+            .deserialize::<std::collections::HashMap<String, String>>()
+            .map(|r| r.unwrap())
+            .filter(|r| r["feasible_activation_squared"] == "true")
+            .map(|r| (r["hip_x_cm"].clone(), r["trunk_deg"].clone()))
+            .collect();
+    let (mut with, mut without) = (0, 0);
+    for r in csv::Reader::from_path(out.join("movements_uncertainty.csv"))
+        .unwrap()
+        .deserialize::<std::collections::HashMap<String, String>>()
+    {
+        let r = r.unwrap();
+        if r["objective"] != "activation_squared" || r["peak_hjcf_p025_n_per_kg"].is_empty() {
+            continue;
+        }
+        if feasible.contains(&(r["hip_x_cm"].clone(), r["trunk_deg"].clone())) {
+            with += 1;
+        } else {
+            without += 1;
+        }
+    }
+    assert!(without > 0, "the case the issue names exists");
+    let svg = std::fs::read_to_string(out.join("figures/fig5a_hjcf_vs_seat_off_hip.svg")).unwrap();
+    let band = svg.split("class=\"band\"").nth(1).expect("a band group");
+    let count: usize = band
+        .split("data-count=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(count, with, "whiskers = movements with a nominal point");
+    assert!(svg.contains(&format!("{without} without a point, not drawn")));
+}
+
+/// Issue 13, point 9 (regression): an out-of-grid movement whose unmet moment is negative (the
+/// ankle must pull in dorsiflexion) printed "the ankle plantarflexion moment falls short by
+/// -54.0 N·m"; the printout names the moment's direction by its sign and its size unsigned,
+/// while frames.csv keeps the signed value (docs/outputs.md).
+#[test]
+fn regression_negative_shortfall_is_named_by_its_direction() {
+    let (_dir, out, o) = movement(30.0, 0.0);
+    let s = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(s.contains("not solvable"), "{s}");
+    assert!(!s.contains("by -"), "{s}");
+    let (h, rows) = read_csv(&out.join("frames.csv"));
+    let col = |name: &str| h.iter().position(|x| x == name).unwrap();
+    let m: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("movement.json")).unwrap()).unwrap();
+    let w = &m["worst_shortfall"];
+    let (joint, nm) = (
+        w["joint"].as_str().unwrap(),
+        w["shortfall_nm"].as_f64().unwrap(),
+    );
+    assert!(nm < 0.0, "the case the issue names: {w}");
+    let direction = match joint {
+        "hip" => "hip flexion",
+        "knee" => "knee flexion",
+        _ => "ankle dorsiflexion",
+    };
+    assert!(
+        s.contains(&format!(
+            "the {direction} moment falls short by {:.1} N·m",
+            nm.abs()
+        )),
+        "{s}"
+    );
+    assert!(rows
+        .iter()
+        .any(|r| r[col("unmet_joint")] == joint && r[col("unmet_moment_nm")].starts_with('-')));
 }

@@ -128,7 +128,8 @@ pub fn study_figures(
             ));
         }
     }
-    figs
+    let label = results.scenario.preset_label();
+    figs.into_iter().map(|f| f.labelled(label)).collect()
 }
 
 /// SVG and PNG files of figures, PNGs rendered in parallel (byte-identical whatever the thread
@@ -191,7 +192,21 @@ pub fn movement_files(
     body: &BodyModel,
     details: &[MovementDetail],
 ) -> Result<Vec<OutputFile>, ReportError> {
-    figure_files(&movement_figures(body, details))
+    labelled_movement_files(body, details, None)
+}
+
+/// [`movement_files`] with a model label on each figure ([`Figure::labelled`]; `None` for the
+/// literature default).
+pub fn labelled_movement_files(
+    body: &BodyModel,
+    details: &[MovementDetail],
+    label: Option<&str>,
+) -> Result<Vec<OutputFile>, ReportError> {
+    let figs: Vec<Figure> = movement_figures(body, details)
+        .into_iter()
+        .map(|f| f.labelled(label))
+        .collect();
+    figure_files(&figs)
 }
 
 /// The figures of one movement: `fig4_kinematics` and `fig6_movement` (none without details).

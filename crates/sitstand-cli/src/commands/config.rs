@@ -10,8 +10,16 @@ pub fn run(config: Option<&Path>, limits: bool) -> Result<()> {
         print!("{}", sitstand::api::limits::LIMITS_TEXT);
         return Ok(());
     }
+    let preset = load_scenario(None)?;
     match config {
-        None => print!("{}", sitstand::api::DEFAULT_TOML),
+        None if preset.preset.is_literature() => print!("{}", sitstand::api::DEFAULT_TOML),
+        None => {
+            println!(
+                "# effective scenario: the embedded default under the {} preset",
+                preset.preset.key()
+            );
+            print!("{}", preset.to_toml_string());
+        }
         Some(path) => {
             let s = load_scenario(Some(path))?;
             println!(

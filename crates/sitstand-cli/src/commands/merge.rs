@@ -18,7 +18,8 @@ pub fn sensitivity(a: MergeArgs) -> Result<()> {
     )?;
     let results = api::merge_sensitivity(&shards, &Control::default())?;
     commit(&sitstand_report::files::sensitivity(&results), &dest)?;
-    super::sensitivity::print_summary(&results);
+    let model_line = shards[0].scenario().map_err(Failure::Input)?.model_line();
+    super::sensitivity::print_summary(&results, &model_line);
     Ok(())
 }
 

@@ -3,6 +3,7 @@
 use sitstand::api::{self, MovementRequest, RunId};
 
 use super::print;
+
 use crate::args::MovementArgs;
 use crate::common::{commit, destination, load_scenario, Result};
 
@@ -18,7 +19,6 @@ pub fn run(a: MovementArgs) -> Result<()> {
     let m = api::run_movement(&scenario, &request)?;
     let files = sitstand_report::files::movement(&m)?;
     commit(&files, &dest)?;
-    print::posture_line(&m);
     print::outcome(&m);
     Ok(())
 }

@@ -68,8 +68,8 @@ pub use sensitivity::{
     SensitivityRequest,
 };
 pub use study::{
-    load_scenario, muscle_report, run_study, saved_sensitivity_for, warnings, SensitivityLookup,
-    StudyRequest,
+    load_scenario, load_scenario_with_preset, muscle_report, run_study, saved_sensitivity_for,
+    warnings, SensitivityLookup, StudyRequest,
 };
 
 /// A scenario value possible but implausible ([`warnings`]), with its plausible range.
@@ -116,6 +116,32 @@ pub use crate::config::Objective;
 /// assert!(e.to_string().starts_with("configuration key 'body.height_m' = 9 is out of range"));
 /// ```
 pub use crate::config::ConfigError;
+
+/// A named starting point for a scenario: the literature values (default) or the
+/// paper-calibrated force–length width (see [`load_scenario_with_preset`]).
+///
+/// ```
+/// use sitstand::api::Preset;
+///
+/// assert_eq!(Preset::parse("paper-calibrated"), Some(Preset::PaperCalibrated));
+/// assert_eq!(Preset::default(), Preset::Literature);
+/// ```
+pub use crate::config::Preset;
+
+/// What a shell prints for a study, a sensitivity run and a movement, every abbreviation
+/// explained (the same text in every shell).
+///
+/// ```
+/// use sitstand::api::{self, MovementRequest, Scenario};
+///
+/// let s = Scenario::paper_default();
+/// let m = api::run_movement(&s, &MovementRequest::new(14.0, 11.0))?;
+/// let text = api::text::movement_text(m.first(), &m.body, &s.model_line());
+/// assert!(text.contains("J1 (activations²): peak hip joint contact force"));
+/// assert!(api::text::GLOSSARY.contains("HJCF: hip joint contact force"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::output::text;
 
 /// The embedded default scenario, verbatim with its comments (`sitstand config`).
 ///
@@ -744,6 +770,26 @@ pub use crate::sensitivity::results::uncertainty_table;
 /// # Ok::<(), api::Error>(())
 /// ```
 pub use crate::whatif::output::sweep_table;
+
+/// The table a shell prints for a sweep: the columns explained, a line per point and objective,
+/// why a value has no movements, and how the sweep compares with the literature.
+///
+/// ```
+/// use sitstand::api::{self, Control, Scenario, SweepRequest};
+///
+/// # let small = Scenario::from_overrides_str("[postures]\nhip_x_step_cm = 5\ntrunk_step_deg = 5\n", "doc")?;
+/// let r = api::run_sweep(&small, &SweepRequest::new(&["chair.seat_height_m=0.40:0.50:0.05"]), &Control::default())?;
+/// let text = api::sweep_text(&r);
+/// assert!(text.starts_with("sitstand sweep — seat height (m)"));
+/// assert!(text.contains("J1: muscle forces that minimise the sum of squared activations"));
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::whatif::output::table_text as sweep_text;
+
+/// How a sweep compares with a published finding (see [`SweepResult::literature`]).
+pub use crate::whatif::sweep::literature::{LiteratureCheck, Verdict};
+/// An interval over the random parameter sets with the number of sets behind it.
+pub use crate::whatif::sweep::TrialSpread;
 
 /// The padding of a recording's low-pass filter at its ends.
 ///

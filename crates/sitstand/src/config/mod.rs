@@ -4,12 +4,14 @@ mod defaults;
 mod error;
 mod load;
 mod plausible;
+mod preset;
 mod scenario;
 mod validate;
 
 pub use error::ConfigError;
 pub use load::DEFAULT_TOML;
 pub use plausible::{warnings, Warning};
+pub use preset::{Preset, PAPER_CALIBRATED_WIDTH};
 pub use scenario::*;
 pub use validate::{
     grid_count, posture_count, validate, BMI_RANGE, MAX_FRAMES, MAX_POSTURES, MAX_SEED,

@@ -15,6 +15,7 @@ use super::mapping::{ExportCoordinate, EXPORT_COORDINATES, SIDES};
 use super::osim::model_xml;
 use super::sto::{StoTable, StoWriteError};
 use crate::body::BodyModel;
+use crate::csv_format::decimal;
 use crate::muscle::Muscle;
 use crate::output::OutputSet;
 use crate::study::detail::MovementDetail;
@@ -128,7 +129,7 @@ fn push_both_legs(
             .iter()
             .flat_map(|_| EXPORT_COORDINATES.iter().map(|c| value(c, f)))
             .collect();
-        t.push_row(f.time_s, &row);
+        t.push_row(decimal(f.time_s), &row);
     }
 }
 
@@ -168,7 +169,7 @@ pub fn muscle_forces_table(detail: &MovementDetail, description: &str) -> StoTab
         feasibility_comment(detail),
     ];
     for f in &detail.frames {
-        t.push_row(f.time_s, &f.forces_n);
+        t.push_row(decimal(f.time_s), &f.forces_n);
     }
     t
 }
@@ -179,13 +180,13 @@ pub fn hip_contact_table(detail: &MovementDetail, description: &str) -> StoTable
     let mut t = StoTable::new("Hip joint contact force", Some(false), labels);
     t.comments = vec![
         format!("sitstand hip joint contact force (Inai et al. 2018, Eq. 7), right leg, objective {}: {description}", detail.objective.symbol()),
-        "Convention: force of the pelvis (acetabulum) on the femoral head, in the ground frame (X forward, Y up, Z right), N; it is minus the femoral head's force on the pelvis, which is sitstand's hjcf_x_n and hjcf_y_n (frames.csv): the hip joint force from inverse dynamics (thigh on HAT) minus the pulls of iliopsoas, gluteus maximus, rectus femoris and hamstrings on the pelvis along their lines of action (muscles.json)".into(),
+        "Convention: force of the pelvis (acetabulum) on the femoral head, in the ground frame (X forward, Y up, Z right), N; it is minus the femoral head's force on the pelvis, which is sitstand's hip_contact_force_x_n and hip_contact_force_y_n (frames.csv): the hip joint force from inverse dynamics (thigh on HAT) minus the pulls of iliopsoas, gluteus maximus, rectus femoris and hamstrings on the pelvis along their lines of action (muscles.json)".into(),
         "hip_r_contact_force_magnitude is the paper's HJCF, the norm of the vector; this is not OpenSim's JointReaction analysis".into(),
         feasibility_comment(detail),
     ];
     for f in &detail.frames {
         t.push_row(
-            f.time_s,
+            decimal(f.time_s),
             &[-f.hjcf_n[0], -f.hjcf_n[1], 0.0, f.hjcf_magnitude_n],
         );
     }
@@ -207,7 +208,7 @@ pub fn gait10dof18musc_table(detail: &MovementDetail, description: &str) -> StoT
             .zip(gait10dof18musc::ROTATIONAL)
             .map(|(&v, rot)| if rot { v.to_degrees() } else { v })
             .collect();
-        t.push_row(f.time_s, &row);
+        t.push_row(decimal(f.time_s), &row);
     }
     t
 }

@@ -15,6 +15,7 @@ mod live;
 mod run;
 mod staging;
 mod tables;
+pub mod text;
 
 pub use destination::{Destination, Existing, OutputError};
 pub use live::{exit_if_idle, Live};
@@ -135,4 +136,4 @@ fn slashed(p: &Path) -> String {
         .join("/")
 }
 
-pub use crate::csv_format::{csv_bytes, num};
+pub use crate::csv_format::{csv_bytes, dec, decimal, num};

@@ -18,6 +18,7 @@ pub mod advise;
 pub mod explain;
 pub mod interval;
 pub mod keys;
+pub mod limits;
 pub mod output;
 pub mod refine;
 pub mod search;
@@ -25,7 +26,11 @@ pub mod summary;
 pub mod sweep;
 pub mod sweep_shard;
 
+pub use advice::DEFAULT_ADVICE_TRIALS;
 pub use advise::{advise, Advice, AdviceRequest, StrengthGroup};
 pub use keys::HipOffsetRule;
 pub use search::{Candidate, Evaluator, Lattice};
 pub use sweep::{SweepPlan, SweepResult};
+
+/// The sweeps' comparison with published findings (a part of [`sweep`]).
+pub use sweep::literature;

@@ -71,6 +71,10 @@ pub fn run_shard(
                 .first()
                 .map_or(0, |p| p.scenario.sensitivity.seed),
             base_configuration_digest: plan.base_digest.clone(),
+            preset: plan.preset,
+            model: plan.model.clone(),
+            // Compared with the literature once merged, with the intervals.
+            literature: Vec::new(),
             points,
         },
         metrics,
@@ -126,6 +130,7 @@ pub fn merge(shards: &[SweepShard]) -> Result<SweepResult, String> {
             p.intervals = Some(intervals(trials, &metrics, o));
         }
     }
+    result.literature = super::sweep::literature::checks(&result.parameters, &result.points);
     Ok(result)
 }
 
