@@ -410,3 +410,27 @@ fn advice_from_a_recording() {
     );
     assert!(out.join("advice.json").exists());
 }
+
+#[test]
+fn regression_advise_from_motion_loads_the_configuration_once() {
+    // The scenario was loaded (and its warnings printed) once by advise and again for the
+    // recording's person.
+    let tmp = tempfile::tempdir().unwrap();
+    let config = tmp.path().join("heavy.toml");
+    std::fs::write(&config, "[body]\nmass_kg = 180\n").unwrap();
+    let o = ok(&[
+        "advise",
+        "--from-motion",
+        p(&fixture("opencap.mot")),
+        "--config",
+        p(&config),
+        "--out",
+        p(&tmp.path().join("advice")),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    let warnings: Vec<&str> = stderr
+        .lines()
+        .filter(|l| l.starts_with("sitstand: warning:") && l.contains("body.mass_kg"))
+        .collect();
+    assert_eq!(warnings.len(), 1, "{stderr}");
+}

@@ -79,7 +79,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
     let cancel = interrupt_flag();
     let control = Control::default().with_cancel(&cancel);
     if let Some(path) = &a.from_motion {
-        return from_motion(&a, &dest, path, &request, &control);
+        return from_motion(&a, &base, &dest, path, &request, &control);
     }
     // The person's body (height, mass, strength) is checked for plausibility as a scenario is.
     if let Ok(person) = request.scenario(&base) {
@@ -101,17 +101,14 @@ pub fn run(a: AdviseArgs) -> Result<()> {
 /// and from_motion.json (each rise beside the advice).
 fn from_motion(
     a: &AdviseArgs,
+    base: &sitstand::api::Scenario,
     dest: &Destination,
     path: &std::path::Path,
     request: &AdviceRequest,
     control: &Control,
 ) -> Result<()> {
-    let subject = super::analyze::the_subject(
-        a.config.config.as_deref(),
-        request.height_m,
-        request.mass_kg,
-        a.model.as_deref(),
-    )?;
+    let subject =
+        super::analyze::the_subject(base, request.height_m, request.mass_kg, a.model.as_deref())?;
     let recording = RecordingRequest::of(MotionInput::read(path)?);
     let results = api::advise_from_motion(&subject, &recording, request, control)?;
     for w in &results.warnings {

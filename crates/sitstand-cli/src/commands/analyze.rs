@@ -13,7 +13,7 @@ use rayon::prelude::*;
 
 use sitstand::api::{
     self, Control, Destination, MotionInput, OutputSet, PersonRequest, RecordingOptions,
-    RecordingRequest, RecordingResults, RunId, SeatOffRule, Staging, Subject,
+    RecordingRequest, RecordingResults, RunId, Scenario, SeatOffRule, Staging, Subject,
 };
 use sitstand_report::files::{self, RiseRow};
 
@@ -210,19 +210,19 @@ fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
     Ok(jobs)
 }
 
-/// The person of `--height-m`, `--mass-kg` and `--model` (shared with `advise --from-motion`).
+/// The person of `--height-m`, `--mass-kg` and `--model` on the scenario `base` (shared with
+/// `advise --from-motion`, which has loaded it already).
 pub fn the_subject(
-    config: Option<&Path>,
+    base: &Scenario,
     height_m: Option<f64>,
     mass_kg: Option<f64>,
     model: Option<&Path>,
 ) -> Result<Subject> {
-    let base = load_scenario(config)?;
     let model = model
         .map(|m| MotionInput::read_as(m, "model"))
         .transpose()?;
     Ok(api::subject(
-        &base,
+        base,
         &PersonRequest {
             height_m,
             mass_kg,
@@ -233,7 +233,7 @@ pub fn the_subject(
 
 pub fn run(a: AnalyzeArgs) -> Result<()> {
     let subject = the_subject(
-        a.config.config.as_deref(),
+        &load_scenario(a.config.config.as_deref())?,
         a.height_m,
         a.mass_kg,
         a.model.as_deref(),

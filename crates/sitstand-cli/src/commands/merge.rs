@@ -32,6 +32,6 @@ pub fn sweep(a: MergeArgs) -> Result<()> {
     let dest = destination(&a.out.out, a.out.overwrite, api::merged_sweep_run(&shards)?)?;
     let result = api::merge_sweep(&shards)?;
     commit(&sitstand_report::files::sweep(&result)?, &dest)?;
-    print!("{}", super::sweep::table_text(&result));
+    print!("{}", api::sweep_text(&result));
     Ok(())
 }

@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use sitstand::api::{self, Control, HipOffsetRule, SweepRequest, SweepResult};
+use sitstand::api::{self, Control, HipOffsetRule, SweepRequest};
 
 use crate::args::SweepArgs;
 use crate::common::{
@@ -67,7 +67,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let files = sitstand_report::files::sweep(&result)?;
     check_interrupt(&cancel)?;
     commit(&files, &dest)?;
-    print!("{}", table_text(&result));
+    print!("{}", api::sweep_text(&result));
     eprintln!(
         "{} points{} in {:.2} s",
         result.points.len(),
@@ -77,10 +77,4 @@ pub fn run(a: SweepArgs) -> Result<()> {
         elapsed.as_secs_f64()
     );
     Ok(())
-}
-
-/// The printed table of a sweep (also after a merge): the library's text
-/// ([`api::sweep_text`]).
-pub fn table_text(r: &SweepResult) -> String {
-    api::sweep_text(r)
 }
