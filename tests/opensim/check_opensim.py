@@ -11,7 +11,8 @@ For every export directory given (written by `sitstand export-opensim`):
 3. OpenSim's `InverseDynamicsTool` runs on `model.osim` + `motion.mot` (no filtering) and its
    `<coord>_moment` columns agree with sitstand's `inverse_dynamics.sto` at every frame to within
    --tolerance N·m (the worst difference is printed);
-4. with --gait-model (OpenSim's gait10dof18musc.osim), `motion_gait10dof18musc.mot` plays on it:
+4. with --gait-model (OpenSim's gait10dof18musc.osim), `motion_gait10dof18musc.mot` plays on it
+   with the head-arms-trunk centre of mass leaning as sitstand's trunk (within 0.1 deg):
    every coordinate exists and both tali stay put with the feet flat;
 5. with --sitstand (the binary), `sitstand analyze` reads `motion.mot` as OpenSim rewrites it
    (`Storage.print`: legacy header, space-padded 8-decimal fields; `STOFileAdapter.write`: the
@@ -178,7 +179,17 @@ def check_gait_model(export, gait_model, failures):
     times = table.getIndependentColumn()
     talus = {s: model.getBodySet().get(f"talus_{s}") for s in ("r", "l")}
     calcn = {s: model.getBodySet().get(f"calcn_{s}") for s in ("r", "l")}
-    start, drift, tilt = {}, 0.0, 0.0
+    # The head-arms-trunk centre of mass (every body but the legs') seen from the hip centres
+    # leans as sitstand's HAT does: lean = hip flexion - knee flexion + ankle dorsiflexion of
+    # sitstand's own motion.mot, row by row (docs/opensim.md).
+    legs = ("femur", "tibia", "patella", "talus", "calcn", "toes")
+    hat = [model.getBodySet().get(i) for i in range(model.getBodySet().getSize())
+           if not model.getBodySet().get(i).getName().startswith(legs)]
+    hat_mass = sum(b.getMass() for b in hat)
+    ours = osim.TimeSeriesTable(os.path.join(export, "motion.mot"))
+    ours_labels = list(ours.getColumnLabels())
+    hip_i, knee_i, ankle_i = (ours_labels.index(c) for c in ("hip_flexion_r", "knee_angle_r", "ankle_angle_r"))
+    start, drift, tilt, lean_error = {}, 0.0, 0.0, 0.0
     for i in range(table.getNumRows()):
         row = table.getRowAtIndex(i)
         for j, label in enumerate(labels):
@@ -195,9 +206,23 @@ def check_gait_model(export, gait_model, failures):
             drift = max(drift, max(abs(a - b) for a, b in zip(p, start[s])))
             r = calcn[s].getTransformInGround(state).R()
             tilt = max(tilt, abs(r.convertRotationToBodyFixedXYZ().get(2)))
+        cx = cy = 0.0
+        for b in hat:
+            p = b.findStationLocationInGround(state, b.getMassCenter())
+            cx += b.getMass() * p.get(0)
+            cy += b.getMass() * p.get(1)
+        hr = model.getBodySet().get("femur_r").getPositionInGround(state)
+        hl = model.getBodySet().get("femur_l").getPositionInGround(state)
+        dx = cx / hat_mass - 0.5 * (hr.get(0) + hl.get(0))
+        dy = cy / hat_mass - 0.5 * (hr.get(1) + hl.get(1))
+        q = ours.getRowAtIndex(i)
+        lean = q[hip_i] + q[knee_i] + q[ankle_i]  # knee_angle = -flexion (degrees)
+        lean_error = max(lean_error, abs(math.degrees(math.atan2(dx, dy)) - lean))
     failures.check(drift < 1e-6, f"gait10dof18musc: talus moves by {drift:.2e} m")
     failures.check(tilt < 1e-9, f"gait10dof18musc: foot tilts by {tilt:.2e} rad")
-    return drift, tilt
+    # The fit c + w L behind the constant is linear to within 0.09 deg (check_recordings.py).
+    failures.check(lean_error < 0.1, f"gait10dof18musc: the HAT's centre of mass leans {lean_error:.3f} deg away from sitstand's trunk")
+    return drift, tilt, lean_error
 
 
 def peak_hjcf(outdir):
@@ -253,8 +278,8 @@ def main():
         print(f"  files load in Storage and TimeSeriesTable ({frames['motion.mot']} frames)")
         print(f"  OpenSim inverse dynamics vs sitstand: worst {worst:.3e} N·m ({where[0]} at t = {where[1]:.3f} s)")
         if args.gait_model:
-            drift, tilt = check_gait_model(export, args.gait_model, failures)
-            print(f"  gait10dof18musc: talus drift {drift:.1e} m, foot tilt {tilt:.1e} rad")
+            drift, tilt, lean_error = check_gait_model(export, args.gait_model, failures)
+            print(f"  gait10dof18musc: talus drift {drift:.1e} m, foot tilt {tilt:.1e} rad, HAT centre of mass vs sitstand's lean {lean_error:.3f} deg")
         if args.sitstand:
             worst_rel = check_analyze_reads_opensim_files(export, args.sitstand, failures)
             if worst_rel is not None:

@@ -6,7 +6,8 @@
    orientations in ground for poses differing in one coordinate), the foot flat at all-zero
    coordinates, and the head-arms-trunk centre of mass direction phi = P + w L + c fitted over
    pelvis tilt and lumbar flexion; w and c must equal sitstand's constants
-   (crates/sitstand/src/recording/coordinates.rs) to the printed digits.
+   (crates/sitstand/src/recording/coordinates.rs, and for gait10dof18musc
+   crates/sitstand/src/interop/gait10dof18musc.rs) to the printed digits.
 2. The recording fixtures (tests/fixtures/recordings) regenerate byte for byte with
    make_recordings.py (so the committed files are what OpenSim writes).
 3. A scaled model written by OpenSim (Rajagopal2016 scaled by ScaleTool's Model.scale, 58 kg):
@@ -76,7 +77,12 @@ def rust_constants():
     for name, fam in (("GAIT_FAMILY", "gait"), ("RAJAGOPAL_FAMILY", "rajagopal")):
         block = text[text.index(f"pub const {name}"):]
         w = float(re.search(r"lumbar_weight: ([-0-9.]+)", block).group(1))
-        c = float(re.search(r"offset_rad: ([-0-9.]+) \*", block).group(1))
+        m = re.search(r"offset_rad: ([-0-9.]+) \*", block.split("};")[0])
+        if m is None:  # gait10dof18musc's constant lives beside its export (crate::interop)
+            interop = open(os.path.join(ROOT, "crates/sitstand/src/interop/gait10dof18musc.rs"),
+                           encoding="utf-8").read()
+            m = re.search(r"pub const HAT_COM_LEAN_AT_ZERO_RAD: f64 = ([-0-9.]+) \*", interop)
+        c = float(m.group(1))
         out[fam] = (w, c)
     return out
 

@@ -445,21 +445,15 @@ fn either_header_version_and_the_rajagopal_knee_sign_give_the_same_analysis() {
         std::fs::read(frames_file(&out)).unwrap(),
         std::fs::read(frames_file(&base)).unwrap()
     );
-    // The motion on gait10dof18musc puts the HAT on the pelvis (pelvis_tilt = −lean,
-    // lumbar_extension = 0): read with the pelvis as the HAT's reference it is the same movement;
-    // with the default reference (the HAT's centre of mass, 7° behind the pelvis frame's
-    // vertical in that model) the trunk leans 7° less.
-    let pelvis = write(
-        &tmp.path().join("pelvis.toml"),
-        "[analyze]\nhat_reference = \"pelvis\"\n",
-    );
+    // The motion on gait10dof18musc leans the model's head-arms-trunk centre of mass as sitstand's
+    // HAT leans (pelvis_tilt = c − lean, lumbar_extension = 0, c = −7.04°): read back with the
+    // default reference (the HAT's centre of mass) it is the same movement; with the pelvis as
+    // the reference the trunk leans 7.04° more.
     let out = tmp.path().join("gait");
     ok(&[
         "analyze",
         "--motion",
         p(&export.join("motion_gait10dof18musc.mot")),
-        "--config",
-        p(&pelvis),
         "--out",
         p(&out),
     ]);
@@ -475,13 +469,19 @@ fn either_header_version_and_the_rajagopal_knee_sign_give_the_same_analysis() {
         "{}",
         max_diff(&out, &base, &numeric)
     );
-    let com = tmp.path().join("gait_com");
+    let pelvis = write(
+        &tmp.path().join("pelvis.toml"),
+        "[analyze]\nhat_reference = \"pelvis\"\n",
+    );
+    let by_pelvis = tmp.path().join("gait_pelvis");
     ok(&[
         "analyze",
         "--motion",
         p(&export.join("motion_gait10dof18musc.mot")),
+        "--config",
+        p(&pelvis),
         "--out",
-        p(&com),
+        p(&by_pelvis),
     ]);
     let lean = |d: &Path| {
         movement_json(d)["seat_off_posture"]["trunk_deg"]
@@ -489,7 +489,11 @@ fn either_header_version_and_the_rajagopal_knee_sign_give_the_same_analysis() {
             .unwrap()
     };
     assert!((lean(&out) - 17.0).abs() < 1e-3, "{}", lean(&out));
-    assert!((lean(&com) - (17.0 - 7.04)).abs() < 1e-3, "{}", lean(&com));
+    assert!(
+        (lean(&by_pelvis) - (17.0 + 7.04)).abs() < 1e-3,
+        "{}",
+        lean(&by_pelvis)
+    );
     // Rajagopal's knee_angle_r is positive in flexion.
     let mut t = StoTable::parse(&legacy).unwrap();
     for side in ["r", "l"] {
@@ -606,4 +610,82 @@ fn bad_motion_files_name_line_and_column_and_write_nothing() {
         "--out",
         p(&tmp.path().join("good")),
     ]);
+}
+
+/// Issue 13, point 9: `analyze` called a movement not normal that `movement` called normal. A
+/// movement exported to OpenSim and read back by `analyze` (in sitstand's coordinates and on
+/// gait10dof18musc) has the same seat-off hip flexion as `sitstand movement` gives it, and the
+/// same verdict on the paper's normal window (93 ± 8°): inside it, at its lower edge, outside it,
+/// and for a movement inside the window that the paper's filters do not adopt (balance), which
+/// `movement` therefore does not call normal.
+#[test]
+fn regression_analyze_and_movement_agree_on_the_normal_window() {
+    let tmp = tempfile::tempdir().unwrap();
+    // (hip behind the ankle cm, trunk deg, adopted, in the window): 93.3°, 85.5°, 125.6°, 85.2°.
+    for (x, t, adopted, in_window) in [
+        ("16", "17", true, true),
+        ("14", "11", true, true),
+        ("10", "55", true, false),
+        ("30", "0", false, true),
+    ] {
+        let tag = format!("hip{x}_trunk{t}");
+        let movement = tmp.path().join(format!("{tag}_movement"));
+        ok(&[
+            "movement",
+            "--hip-x-cm",
+            x,
+            "--trunk-deg",
+            t,
+            "--out",
+            p(&movement),
+        ]);
+        let m: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(movement.join("movement.json")).unwrap())
+                .unwrap();
+        assert_eq!(m["adopted"].as_bool(), Some(adopted), "{tag}");
+        assert_eq!(m["normal"].as_bool(), Some(adopted && in_window), "{tag}");
+        let hip = m["seat_off_angles_deg"]["hip"].as_f64().unwrap();
+        let export = tmp.path().join(format!("{tag}_export"));
+        ok(&[
+            "export-opensim",
+            "--hip-x-cm",
+            x,
+            "--trunk-deg",
+            t,
+            "--out",
+            p(&export),
+        ]);
+        for motion in ["motion.mot", "motion_gait10dof18musc.mot"] {
+            let out = tmp.path().join(format!("{tag}_{motion}"));
+            let run = ok(&["analyze", p(&export.join(motion)), "--out", p(&out)]);
+            let mut r = csv::Reader::from_path(out.join("recordings.csv")).unwrap();
+            let h = r.headers().unwrap().clone();
+            let at = |name: &str| h.iter().position(|c| c == name).unwrap();
+            let (ih, iw) = (
+                at("seat_off_hip_flexion_deg"),
+                at("seat_off_in_normal_window"),
+            );
+            let rows: Vec<_> = r.records().map(Result::unwrap).collect();
+            assert_eq!(rows.len(), 2, "{tag} {motion}: one rise, two legs");
+            for row in rows {
+                let measured: f64 = row[ih].parse().unwrap();
+                assert!(
+                    (measured - hip).abs() < 1e-3,
+                    "{tag} {motion}: hip flexion {measured} vs the movement's {hip}"
+                );
+                assert_eq!(
+                    &row[iw],
+                    if in_window { "true" } else { "false" },
+                    "{tag} {motion}"
+                );
+            }
+            let said = String::from_utf8_lossy(&run.stdout).to_string();
+            let verdict = if in_window {
+                "°, in the normal window)"
+            } else {
+                "°, outside the normal window)"
+            };
+            assert!(said.contains(verdict), "{tag} {motion}: {said}");
+        }
+    }
 }

@@ -46,6 +46,7 @@ pub struct RiseRow {
     pub seat_off_hip_flexion_deg: f64,
     pub seat_off_knee_flexion_deg: f64,
     pub seat_off_ankle_dorsiflexion_deg: f64,
+    pub seat_off_in_normal_window: bool,
     pub peak_hip_extension_moment_nm_per_kg: f64,
     pub peak_knee_extension_moment_nm_per_kg: f64,
     pub peak_ankle_plantarflexion_moment_nm_per_kg: f64,
@@ -108,6 +109,10 @@ impl RiseRow {
             (
                 "seat_off_ankle_dorsiflexion_deg",
                 self.seat_off_ankle_dorsiflexion_deg.into(),
+            ),
+            (
+                "seat_off_in_normal_window",
+                self.seat_off_in_normal_window.into(),
             ),
             (
                 "peak_hip_extension_moment_nm_per_kg",
@@ -368,6 +373,7 @@ pub fn rows(results: &RecordingResults) -> Vec<RiseRow> {
                 seat_off_hip_flexion_deg: leg.seat_off.hip_flexion_deg,
                 seat_off_knee_flexion_deg: leg.seat_off.knee_flexion_deg,
                 seat_off_ankle_dorsiflexion_deg: leg.seat_off.ankle_dorsiflexion_deg,
+                seat_off_in_normal_window: leg.seat_off.in_normal_window,
                 peak_hip_extension_moment_nm_per_kg: d.peak_moments_nm[0] / mass,
                 peak_knee_extension_moment_nm_per_kg: d.peak_moments_nm[1] / mass,
                 peak_ankle_plantarflexion_moment_nm_per_kg: d.peak_moments_nm[2] / mass,

@@ -81,8 +81,14 @@ fn describe(r: &RecordingResults) -> String {
         for leg in &rise.legs {
             let o = &leg.detail.outcome;
             line.push_str(&format!(
-                " {} {}",
+                " {} (seat-off hip flexion {:.1}°, {}) {}",
                 leg.side.key(),
+                leg.seat_off.hip_flexion_deg,
+                if leg.seat_off.in_normal_window {
+                    "in the normal window"
+                } else {
+                    "outside the normal window"
+                },
                 if o.feasible {
                     format!("peak HJCF {:.1} N/kg", o.peak_hjcf_n / mass)
                 } else {

@@ -8,9 +8,15 @@
 //! in pelvis, + = extension).
 //!
 //! sitstand's HAT is one rigid segment from the hip up, so `lumbar_extension` = 0 and the pelvis
-//! carries the trunk lean: `pelvis_tilt` = −φ with φ = θ_hip − θ_knee + θ_ankle the forward lean.
-//! Then the femur's absolute angle is −φ + θ_hip = α (thigh inclination), the tibia's α − θ_knee =
-//! −β (shank inclination) and the foot's −β + θ_ankle = 0: flat, as in sitstand.
+//! carries the trunk lean. sitstand's trunk lean φ = θ_hip − θ_knee + θ_ankle is the direction of
+//! the HAT's centre of mass seen from the hips; in gait10dof18musc that direction is
+//! P + c with P = −`pelvis_tilt` and c = [`HAT_COM_LEAN_AT_ZERO_RAD`] (the model's pelvis and torso
+//! put their centre of mass 7.04° behind the pelvis frame's vertical). So `pelvis_tilt` = c − φ
+//! and `hip_flexion` = θ_hip − c: the model's head-arms-trunk mass leans as sitstand's does, and
+//! `sitstand analyze` with its default HAT reference (the centre of mass) reads the motion back as
+//! the exported movement. The femur's absolute angle is `pelvis_tilt` + `hip_flexion` =
+//! θ_hip − φ = α (thigh inclination), the tibia's α − θ_knee = −β (shank inclination) and the
+//! foot's −β + θ_ankle = 0: flat, as in sitstand.
 //!
 //! The pelvis translation keeps the talus (ankle joint centre) fixed where it is in the model's
 //! default standing pose (all coordinates zero, `pelvis_ty` = 0.95 m), using the model's own
@@ -28,6 +34,11 @@ pub const HIP_IN_PELVIS_M: [f64; 2] = [-0.0707, -0.0661];
 pub const ANKLE_IN_TIBIA_M: [f64; 2] = [0.0, -0.43];
 /// `pelvis_ty` of the model's default (standing) pose (m).
 pub const DEFAULT_PELVIS_TY_M: f64 = 0.95;
+/// c: the lean of the head-arms-trunk centre of mass (pelvis and torso with head) seen from the
+/// midpoint of the hip centres, with `pelvis_tilt` and `lumbar_extension` at zero (rad; negative
+/// = behind the hips). Measured in OpenSim 4.6 on the model (`tests/opensim/check_recordings.py`
+/// fits φ = P + w L + c over P, L ∈ {0, 15, 30, 45}°; residual below 0.09°; docs/measured.md).
+pub const HAT_COM_LEAN_AT_ZERO_RAD: f64 = -7.04 * std::f64::consts::PI / 180.0;
 
 // Knot values exactly as in the model file (some are rounded multiples of π; keep them as given).
 #[allow(clippy::approx_constant)]
@@ -74,8 +85,8 @@ pub const ROTATIONAL: [bool; 10] = [true, false, false, true, true, true, true, 
 /// angles `q`, both legs alike, in [`LABELS`] order.
 pub fn coordinates(q: &JointAngles) -> [f64; 10] {
     let lean = q.hip() - q.knee() + q.ankle();
-    let tilt = -lean;
-    let (hip, knee, ankle) = (q.hip(), -q.knee(), q.ankle());
+    let tilt = HAT_COM_LEAN_AT_ZERO_RAD - lean;
+    let (hip, knee, ankle) = (q.hip() - HAT_COM_LEAN_AT_ZERO_RAD, -q.knee(), q.ankle());
     let [tx, ty] = pelvis_translation(tilt, hip, knee);
     [tilt, tx, ty, hip, knee, ankle, hip, knee, ankle, 0.0]
 }
@@ -251,9 +262,13 @@ mod tests {
             assert_relative_eq!(talus[1], standing[1], epsilon = 1e-14);
             // Foot angle = pelvis + hip + knee + ankle = 0.
             assert_relative_eq!(c[0] + c[3] + c[4] + c[5], 0.0, epsilon = 1e-14);
+            // The HAT's centre of mass leans P + c = −pelvis_tilt + c as sitstand's trunk.
+            let lean = q.hip() - q.knee() + q.ankle();
+            assert_relative_eq!(-c[0] + HAT_COM_LEAN_AT_ZERO_RAD, lean, epsilon = 1e-14);
         }
+        // Standing upright, the pelvis tilts back by c so that the HAT's mass is over the hips.
         let c = coordinates(&JointAngles::default());
-        assert_relative_eq!(c[2], DEFAULT_PELVIS_TY_M, epsilon = 1e-15);
-        assert_eq!(c[1], 0.0);
+        assert_relative_eq!(c[0], HAT_COM_LEAN_AT_ZERO_RAD, epsilon = 1e-15);
+        assert_relative_eq!(c[3], -HAT_COM_LEAN_AT_ZERO_RAD, epsilon = 1e-15);
     }
 }

@@ -134,6 +134,10 @@ pub struct MeasuredPosture {
     pub hip_flexion_deg: f64,
     pub knee_flexion_deg: f64,
     pub ankle_dorsiflexion_deg: f64,
+    /// Whether the seat-off hip flexion is in the paper's 'normal' window (93 ± 8°,
+    /// `postures.normal_*`): the same test `sitstand movement` and the study apply
+    /// (`PostureConfig::in_normal_window`).
+    pub in_normal_window: bool,
 }
 
 /// Peak contact force over random parameter sets.
@@ -428,6 +432,9 @@ pub fn analyze_recording(
                 hip_flexion_deg: q.hip().to_degrees(),
                 knee_flexion_deg: q.knee().to_degrees(),
                 ankle_dorsiflexion_deg: q.ankle().to_degrees(),
+                in_normal_window: scenario
+                    .postures
+                    .in_normal_window(q.hip().to_degrees(), 0.0),
             };
             let foot_pitch = leg.foot_pitch_rad.as_ref().map(|f| {
                 let mut v: Vec<f64> = f[f0..=f1].iter().map(|x| x.to_degrees()).collect();

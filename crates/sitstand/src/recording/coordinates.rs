@@ -61,7 +61,7 @@ pub struct HatFamily {
 pub const GAIT_FAMILY: HatFamily = HatFamily {
     model: "gait10dof18musc",
     lumbar_weight: 0.6600,
-    offset_rad: -7.04 * std::f64::consts::PI / 180.0,
+    offset_rad: crate::interop::gait10dof18musc::HAT_COM_LEAN_AT_ZERO_RAD,
     hip_in_pelvis_m: [-0.0707, -0.0661],
     knee_from_hip_m: [-0.0045, -0.39582],
     ankle_from_knee_m: [0.0, -0.43],
