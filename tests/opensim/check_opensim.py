@@ -35,6 +35,8 @@ import tempfile
 
 import opensim as osim
 
+from osim_bodies import hat_com_lean
+
 FILES = [
     "motion.mot",
     "inverse_dynamics.sto",
@@ -182,10 +184,6 @@ def check_gait_model(export, gait_model, failures):
     # The head-arms-trunk centre of mass (every body but the legs') seen from the hip centres
     # leans as sitstand's HAT does: lean = hip flexion - knee flexion + ankle dorsiflexion of
     # sitstand's own motion.mot, row by row (docs/opensim.md).
-    legs = ("femur", "tibia", "patella", "talus", "calcn", "toes")
-    hat = [model.getBodySet().get(i) for i in range(model.getBodySet().getSize())
-           if not model.getBodySet().get(i).getName().startswith(legs)]
-    hat_mass = sum(b.getMass() for b in hat)
     ours = osim.TimeSeriesTable(os.path.join(export, "motion.mot"))
     ours_labels = list(ours.getColumnLabels())
     hip_i, knee_i, ankle_i = (ours_labels.index(c) for c in ("hip_flexion_r", "knee_angle_r", "ankle_angle_r"))
@@ -206,18 +204,9 @@ def check_gait_model(export, gait_model, failures):
             drift = max(drift, max(abs(a - b) for a, b in zip(p, start[s])))
             r = calcn[s].getTransformInGround(state).R()
             tilt = max(tilt, abs(r.convertRotationToBodyFixedXYZ().get(2)))
-        cx = cy = 0.0
-        for b in hat:
-            p = b.findStationLocationInGround(state, b.getMassCenter())
-            cx += b.getMass() * p.get(0)
-            cy += b.getMass() * p.get(1)
-        hr = model.getBodySet().get("femur_r").getPositionInGround(state)
-        hl = model.getBodySet().get("femur_l").getPositionInGround(state)
-        dx = cx / hat_mass - 0.5 * (hr.get(0) + hl.get(0))
-        dy = cy / hat_mass - 0.5 * (hr.get(1) + hl.get(1))
         q = ours.getRowAtIndex(i)
         lean = q[hip_i] + q[knee_i] + q[ankle_i]  # knee_angle = -flexion (degrees)
-        lean_error = max(lean_error, abs(math.degrees(math.atan2(dx, dy)) - lean))
+        lean_error = max(lean_error, abs(math.degrees(hat_com_lean(model, state)) - lean))
     failures.check(drift < 1e-6, f"gait10dof18musc: talus moves by {drift:.2e} m")
     failures.check(tilt < 1e-9, f"gait10dof18musc: foot tilts by {tilt:.2e} rad")
     # The fit c + w L behind the constant is linear to within 0.09 deg (check_recordings.py).

@@ -32,6 +32,8 @@ import tempfile
 
 import opensim as osim
 
+from osim_bodies import body_pitch, hat_com_lean
+
 osim.Logger.setLevelString("error")
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -49,8 +51,7 @@ class Failures:
 
 
 def pitch(model, state, body):
-    r = model.getBodySet().get(body).getTransformInGround(state).R()
-    return math.degrees(math.atan2(r.get(1, 0), r.get(0, 0)))
+    return math.degrees(body_pitch(model, state, body))
 
 
 def zero(model, state):
@@ -95,7 +96,6 @@ def check_conventions(models, failures):
         gen = make_recordings.FAMILIES[fam]
         failures.check((gen["w"], gen["c_deg"]) == (w, c),
                        f"make_recordings.py's {fam} constants {gen} differ from sitstand's ({w}, {c})")
-    exclude = ("femur", "tibia", "patella", "talus", "calcn", "toes")
     for name, fam in (("gait10dof18musc", "gait"), ("Rajagopal2016", "rajagopal"),
                       ("RajagopalLaiUhlrich2023", "rajagopal")):
         m = osim.Model(os.path.join(models, f"{name}.osim"))
@@ -119,9 +119,6 @@ def check_conventions(models, failures):
         failures.check(abs(heel - toe) < 0.005 and abs(base["calcn_r"]) < 0.01,
                        f"{name}: the foot is flat at zero coordinates")
         # HAT centre of mass direction.
-        hat = [m.getBodySet().get(i) for i in range(m.getBodySet().getSize())
-               if not m.getBodySet().get(i).getName().startswith(exclude)]
-        mass = sum(b.getMass() for b in hat)
         rows, leans = [], []
         for P in (0, 15, 30, 45):
             for L in (0, 15, 30, 45):
@@ -129,17 +126,8 @@ def check_conventions(models, failures):
                 cs.get("pelvis_tilt").setValue(s, math.radians(-P), False)
                 cs.get("lumbar_extension").setValue(s, math.radians(-L), False)
                 m.realizePosition(s)
-                cx = cy = 0.0
-                for b in hat:
-                    p = b.findStationLocationInGround(s, b.getMassCenter())
-                    cx += b.getMass() * p.get(0)
-                    cy += b.getMass() * p.get(1)
-                hr = m.getBodySet().get("femur_r").getPositionInGround(s)
-                hl = m.getBodySet().get("femur_l").getPositionInGround(s)
-                dx = cx / mass - 0.5 * (hr.get(0) + hl.get(0))
-                dy = cy / mass - 0.5 * (hr.get(1) + hl.get(1))
                 rows.append((P, L))
-                leans.append(math.degrees(math.atan2(dx, dy)))
+                leans.append(math.degrees(hat_com_lean(m, s)))
         # Least squares for lean = c + a P + w L (normal equations, 3 x 3).
         import numpy as np
         a = np.array([[1.0, P, L] for P, L in rows])
