@@ -1,18 +1,10 @@
 //! The command line as users meet it: outputs, exit codes, determinism, Eq. 7 from the files.
 
+mod common;
+use common::*;
+
 use std::path::Path;
 use std::process::{Command, Output};
-
-fn sitstand(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// Runs `sitstand movement` into a fresh temporary folder (kept alive by the returned guard) and
 /// checks that it succeeded.

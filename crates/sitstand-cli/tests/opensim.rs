@@ -4,31 +4,12 @@
 //! solves with noise added, and refuses bad files with their line and column. (OpenSim itself
 //! checks the exports in tests/opensim/check_opensim.py.)
 
+mod common;
+use common::*;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use sitstand::interop::sto::StoTable;
-
-fn sitstand(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> Output {
-    let o = sitstand(args);
-    assert!(
-        o.status.success(),
-        "sitstand {args:?} failed: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    o
-}
-
-fn p(path: &Path) -> &str {
-    path.to_str().unwrap()
-}
 
 fn write(path: &Path, text: &str) -> PathBuf {
     std::fs::write(path, text).unwrap();

@@ -2,23 +2,10 @@
 //! call for, labelled as calibrated wherever its results appear — printed tables, summary.json's
 //! provenance, report.html, every figure — beside the literature default, which carries no label.
 
+mod common;
+use common::*;
+
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn sitstand(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn json(path: &Path) -> serde_json::Value {
-    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
-}
 
 /// Every SVG under `dir/figures`, with its name.
 fn figures(dir: &Path) -> Vec<(String, String)> {

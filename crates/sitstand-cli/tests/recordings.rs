@@ -1,41 +1,10 @@
 //! `sitstand analyze FILES_OR_FOLDERS… --out DIR` and `advise --from-motion` on the recording
 //! fixtures OpenSim wrote (tests/fixtures/recordings, from tests/opensim/make_recordings.py).
 
+mod common;
+use common::*;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn sitstand(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> Output {
-    let o = sitstand(args);
-    assert!(
-        o.status.success(),
-        "sitstand {args:?} failed: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    o
-}
-
-fn p(path: &Path) -> &str {
-    path.to_str().unwrap()
-}
-
-fn fixtures() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/recordings")
-}
-
-fn fixture(name: &str) -> PathBuf {
-    fixtures().join(name)
-}
-
-fn json(path: &Path) -> serde_json::Value {
-    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
-}
 
 /// Every file under `dir`, relative, sorted, with its bytes.
 fn tree(dir: &Path) -> Vec<(String, Vec<u8>)> {
