@@ -177,6 +177,7 @@ pub fn destination(out: &Path, overwrite: bool, run: RunId) -> Result<Destinatio
 /// or — after an error or Ctrl-C — the folder as it was.
 pub fn commit(files: &OutputSet, dest: &Destination) -> Result<()> {
     let flag = interrupt_flag();
+    check_interrupt(&flag)?;
     let manifest = files.commit(dest, &Control::default().with_cancel(&flag))?;
     eprintln!(
         "wrote {} ({} files and {})",
@@ -232,6 +233,25 @@ pub fn progress_bar(what: &str, quiet: bool) -> ProgressBar {
 }
 
 /// The progress callback of a front-door call that moves `bar`.
+/// `work` under a run control that Ctrl-C, SIGTERM or SIGHUP cancels and whose progress moves a
+/// bar counting `what` ([`progress_bar`]), cleared whatever the outcome.
+pub fn with_progress<T>(
+    what: &str,
+    quiet: bool,
+    work: impl FnOnce(&Control) -> std::result::Result<T, api::Error>,
+) -> Result<T> {
+    let cancel = interrupt_flag();
+    let bar = progress_bar(what, quiet);
+    let progress = bar_progress(&bar);
+    let outcome = work(
+        &Control::default()
+            .with_cancel(&cancel)
+            .with_progress(&progress),
+    );
+    bar.finish_and_clear();
+    Ok(outcome?)
+}
+
 pub fn bar_progress(bar: &ProgressBar) -> impl Fn(u64, u64) + Sync + '_ {
     move |done, total| {
         bar.set_length(total);

@@ -7,8 +7,8 @@ use sitstand::api::{
 
 use crate::args::AdviseArgs;
 use crate::common::{
-    check_interrupt, commit, destination, interrupt_flag, load_scenario, set_threads,
-    warn_implausible, Failure, Result,
+    commit, destination, interrupt_flag, load_scenario, set_threads, warn_implausible, Failure,
+    Result,
 };
 
 /// Parses `GROUP=SCALE`.
@@ -89,7 +89,6 @@ pub fn run(a: AdviseArgs) -> Result<()> {
     }
     let results = api::advise(&base, &request, &control)?;
     let files = sitstand_report::files::advise(&results)?;
-    check_interrupt(&cancel)?;
     commit(&files, &dest)?;
     for line in &results.advice.summary {
         println!("{line}");

@@ -5,9 +5,7 @@ use std::time::Instant;
 use sitstand::api::{self, Control, RunId};
 
 use crate::args::ReproduceArgs;
-use crate::common::{
-    check_interrupt, commit, destination, interrupt_flag, load_scenario, set_threads, Result,
-};
+use crate::common::{commit, destination, interrupt_flag, load_scenario, set_threads, Result};
 
 pub fn run(a: ReproduceArgs) -> Result<()> {
     let out = &a.out.out;
@@ -27,7 +25,6 @@ pub fn run(a: ReproduceArgs) -> Result<()> {
         eprintln!("warning: {w}");
     }
     let files = sitstand_report::files::reproduce(&study, found.sensitivity.as_ref())?;
-    check_interrupt(&cancel)?;
     commit(&files, &dest)?;
 
     print!("{}", api::text::study_text(&study));

@@ -2,12 +2,11 @@
 
 use std::time::Instant;
 
-use sitstand::api::{self, Control, SensitivityRequest};
+use sitstand::api::{self, SensitivityRequest};
 
 use crate::args::SensitivityArgs;
 use crate::common::{
-    bar_progress, check_interrupt, commit, destination, interrupt_flag, load_scenario,
-    progress_bar, set_threads, trials_range, Result,
+    commit, destination, load_scenario, set_threads, trials_range, with_progress, Result,
 };
 
 pub fn run(a: SensitivityArgs) -> Result<()> {
@@ -23,24 +22,12 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
     };
     let dest = destination(&a.out.out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
-    let cancel = interrupt_flag();
     let started = Instant::now();
-    let bar = progress_bar("trials", a.quiet.quiet);
-    let progress = bar_progress(&bar);
     if let Some(range) = range {
-        let outcome = api::run_sensitivity_shard(
-            &scenario,
-            &request,
-            range,
-            &Control::default()
-                .with_cancel(&cancel)
-                .with_progress(&progress),
-        );
-        bar.finish_and_clear();
-        let shard = outcome?;
-        let files = sitstand_report::files::sensitivity_shard(&shard);
-        check_interrupt(&cancel)?;
-        commit(&files, &dest)?;
+        let shard = with_progress("trials", a.quiet.quiet, |control| {
+            api::run_sensitivity_shard(&scenario, &request, range, control)
+        })?;
+        commit(&sitstand_report::files::sensitivity_shard(&shard), &dest)?;
         println!(
             "sitstand sensitivity — trials {range} of {} (seed {}); merge the shards with `sitstand merge-sensitivity`",
             shard.trials,
@@ -53,19 +40,11 @@ pub fn run(a: SensitivityArgs) -> Result<()> {
         );
         return Ok(());
     }
-    let outcome = api::run_sensitivity(
-        &scenario,
-        &request,
-        &Control::default()
-            .with_cancel(&cancel)
-            .with_progress(&progress),
-    );
-    bar.finish_and_clear();
-    let results = outcome?;
+    let results = with_progress("trials", a.quiet.quiet, |control| {
+        api::run_sensitivity(&scenario, &request, control)
+    })?;
     let elapsed = started.elapsed();
-    let files = sitstand_report::files::sensitivity(&results);
-    check_interrupt(&cancel)?;
-    commit(&files, &dest)?;
+    commit(&sitstand_report::files::sensitivity(&results), &dest)?;
     print_summary(&results, &scenario.model_line());
     eprintln!(
         "{} trials in {:.2} s",

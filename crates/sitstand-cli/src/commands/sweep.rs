@@ -2,12 +2,11 @@
 
 use std::time::Instant;
 
-use sitstand::api::{self, Control, HipOffsetRule, SweepRequest};
+use sitstand::api::{self, HipOffsetRule, SweepRequest};
 
 use crate::args::SweepArgs;
 use crate::common::{
-    bar_progress, check_interrupt, commit, destination, interrupt_flag, load_scenario,
-    progress_bar, set_threads, trials_range, Result,
+    commit, destination, load_scenario, set_threads, trials_range, with_progress, Result,
 };
 
 pub fn run(a: SweepArgs) -> Result<()> {
@@ -28,24 +27,12 @@ pub fn run(a: SweepArgs) -> Result<()> {
     };
     let dest = destination(&a.out.out, a.out.overwrite, run)?;
     set_threads(a.threads.threads)?;
-    let cancel = interrupt_flag();
-    let bar = progress_bar("points", a.quiet.quiet);
-    let progress = bar_progress(&bar);
     let started = Instant::now();
     if let Some(range) = range {
-        let outcome = api::run_sweep_shard(
-            &base,
-            &request,
-            range,
-            &Control::default()
-                .with_cancel(&cancel)
-                .with_progress(&progress),
-        );
-        bar.finish_and_clear();
-        let shard = outcome?;
-        let files = sitstand_report::files::sweep_shard(&shard);
-        check_interrupt(&cancel)?;
-        commit(&files, &dest)?;
+        let shard = with_progress("points", a.quiet.quiet, |control| {
+            api::run_sweep_shard(&base, &request, range, control)
+        })?;
+        commit(&sitstand_report::files::sweep_shard(&shard), &dest)?;
         println!(
             "sitstand sweep — trials {range} of {} at {} points; merge the shards with `sitstand merge-sweep`",
             request.trials.unwrap_or(0),
@@ -54,19 +41,11 @@ pub fn run(a: SweepArgs) -> Result<()> {
         eprintln!("in {:.2} s", started.elapsed().as_secs_f64());
         return Ok(());
     }
-    let outcome = api::run_sweep(
-        &base,
-        &request,
-        &Control::default()
-            .with_cancel(&cancel)
-            .with_progress(&progress),
-    );
-    bar.finish_and_clear();
-    let result = outcome?;
+    let result = with_progress("points", a.quiet.quiet, |control| {
+        api::run_sweep(&base, &request, control)
+    })?;
     let elapsed = started.elapsed();
-    let files = sitstand_report::files::sweep(&result)?;
-    check_interrupt(&cancel)?;
-    commit(&files, &dest)?;
+    commit(&sitstand_report::files::sweep(&result)?, &dest)?;
     print!("{}", api::sweep_text(&result));
     eprintln!(
         "{} points{} in {:.2} s",
