@@ -25,166 +25,106 @@ use sitstand::output::{body_json, csv_bytes, frames_csv, movement_json, muscles_
 
 use crate::ReportError;
 
-/// One row of `recordings.csv`: a rise of one leg.
-#[derive(Debug, Clone, PartialEq, Default, Serialize)]
-pub struct RiseRow {
-    pub recording: String,
-    pub motion_file: String,
-    pub coordinate_set: String,
-    pub repetition: usize,
-    pub leg: String,
-    pub seat_off_s: f64,
-    pub end_of_rise_s: f64,
-    pub rise_time_s: f64,
-    pub seat_off_rule: String,
-    pub frames_analysed: usize,
-    pub frames_solved: usize,
-    pub frames_before_seat_off_excluded: usize,
-    pub seat_off_hip_x_cm: f64,
-    pub seat_off_trunk_deg: f64,
-    pub seat_off_hip_height_m: f64,
-    pub seat_off_hip_flexion_deg: f64,
-    pub seat_off_knee_flexion_deg: f64,
-    pub seat_off_ankle_dorsiflexion_deg: f64,
-    pub seat_off_in_normal_window: bool,
-    pub peak_hip_extension_moment_nm_per_kg: f64,
-    pub peak_knee_extension_moment_nm_per_kg: f64,
-    pub peak_ankle_plantarflexion_moment_nm_per_kg: f64,
-    pub feasible: bool,
-    pub peak_hjcf_n: f64,
-    pub peak_hjcf_n_per_kg: f64,
-    pub peak_hjcf_body_weights: f64,
-    pub peak_hjcf_time_s: f64,
-    pub interval_trials: Option<u32>,
-    pub interval_solved_trials: Option<u32>,
-    pub peak_hjcf_p05_n: Option<f64>,
-    pub peak_hjcf_p95_n: Option<f64>,
-    pub asymmetry_peak_hjcf_percent: Option<f64>,
-    pub foot_pitch_median_deg: Option<f64>,
-    pub foot_pitch_range_deg: Option<f64>,
-    pub residual_max_force_body_weights: Option<f64>,
-    pub residual_rms_hip_nm_per_kg: Option<f64>,
-    pub residual_rms_knee_nm_per_kg: Option<f64>,
-    pub residual_rms_ankle_nm_per_kg: Option<f64>,
-    pub synthetic_at_posture_peak_hjcf_n_per_kg: Option<f64>,
-    pub synthetic_at_posture_rejections: Option<String>,
-    pub nearest_synthetic_hip_x_cm: Option<f64>,
-    pub nearest_synthetic_trunk_deg: Option<f64>,
-    pub nearest_synthetic_seat_off_hip_flexion_deg: Option<f64>,
-    pub nearest_synthetic_peak_hjcf_n_per_kg: Option<f64>,
-    pub warnings: usize,
+/// A value as a typed CSV cell (`recordings.csv`'s columns: [`csv_row!`]).
+trait ToCell {
+    fn to_cell(&self) -> Cell;
+}
+
+macro_rules! to_cell_by_value {
+    ($($t:ty),*) => {
+        $(impl ToCell for $t {
+            fn to_cell(&self) -> Cell {
+                (*self).into()
+            }
+        })*
+    };
+}
+to_cell_by_value!(f64, usize, bool, Option<u32>, Option<f64>);
+
+impl ToCell for String {
+    fn to_cell(&self) -> Cell {
+        Cell::from(self.as_str())
+    }
+}
+
+impl ToCell for Option<String> {
+    fn to_cell(&self) -> Cell {
+        self.as_deref().into()
+    }
+}
+
+/// A row struct whose fields are a CSV's columns in order: the struct and its `fields()`
+/// (column names and typed cells) from one list, so that a column cannot be added to one and
+/// not the other.
+macro_rules! csv_row {
+    ($(#[$meta:meta])* pub struct $name:ident { $($field:ident: $ty:ty),* $(,)? }) => {
+        $(#[$meta])*
+        pub struct $name {
+            $(pub $field: $ty),*
+        }
+
+        impl $name {
+            /// Column names and typed values, in order.
+            fn fields(&self) -> Vec<(&'static str, Cell)> {
+                vec![$((stringify!($field), ToCell::to_cell(&self.$field))),*]
+            }
+        }
+    };
+}
+
+csv_row! {
+    /// One row of `recordings.csv`: a rise of one leg.
+    #[derive(Debug, Clone, PartialEq, Default, Serialize)]
+    pub struct RiseRow {
+        recording: String,
+        motion_file: String,
+        coordinate_set: String,
+        repetition: usize,
+        leg: String,
+        seat_off_s: f64,
+        end_of_rise_s: f64,
+        rise_time_s: f64,
+        seat_off_rule: String,
+        frames_analysed: usize,
+        frames_solved: usize,
+        frames_before_seat_off_excluded: usize,
+        seat_off_hip_x_cm: f64,
+        seat_off_trunk_deg: f64,
+        seat_off_hip_height_m: f64,
+        seat_off_hip_flexion_deg: f64,
+        seat_off_knee_flexion_deg: f64,
+        seat_off_ankle_dorsiflexion_deg: f64,
+        seat_off_in_normal_window: bool,
+        peak_hip_extension_moment_nm_per_kg: f64,
+        peak_knee_extension_moment_nm_per_kg: f64,
+        peak_ankle_plantarflexion_moment_nm_per_kg: f64,
+        feasible: bool,
+        peak_hjcf_n: f64,
+        peak_hjcf_n_per_kg: f64,
+        peak_hjcf_body_weights: f64,
+        peak_hjcf_time_s: f64,
+        interval_trials: Option<u32>,
+        interval_solved_trials: Option<u32>,
+        peak_hjcf_p05_n: Option<f64>,
+        peak_hjcf_p95_n: Option<f64>,
+        asymmetry_peak_hjcf_percent: Option<f64>,
+        foot_pitch_median_deg: Option<f64>,
+        foot_pitch_range_deg: Option<f64>,
+        residual_max_force_body_weights: Option<f64>,
+        residual_rms_hip_nm_per_kg: Option<f64>,
+        residual_rms_knee_nm_per_kg: Option<f64>,
+        residual_rms_ankle_nm_per_kg: Option<f64>,
+        synthetic_at_posture_peak_hjcf_n_per_kg: Option<f64>,
+        synthetic_at_posture_rejections: Option<String>,
+        nearest_synthetic_hip_x_cm: Option<f64>,
+        nearest_synthetic_trunk_deg: Option<f64>,
+        nearest_synthetic_seat_off_hip_flexion_deg: Option<f64>,
+        nearest_synthetic_peak_hjcf_n_per_kg: Option<f64>,
+        warnings: usize,
+    }
 }
 
 impl RiseRow {
-    /// Column names and typed values, in order.
-    fn fields(&self) -> Vec<(&'static str, Cell)> {
-        let text = |v: &str| Cell::from(v);
-        vec![
-            ("recording", text(&self.recording)),
-            ("motion_file", text(&self.motion_file)),
-            ("coordinate_set", text(&self.coordinate_set)),
-            ("repetition", self.repetition.into()),
-            ("leg", text(&self.leg)),
-            ("seat_off_s", self.seat_off_s.into()),
-            ("end_of_rise_s", self.end_of_rise_s.into()),
-            ("rise_time_s", self.rise_time_s.into()),
-            ("seat_off_rule", text(&self.seat_off_rule)),
-            ("frames_analysed", self.frames_analysed.into()),
-            ("frames_solved", self.frames_solved.into()),
-            (
-                "frames_before_seat_off_excluded",
-                self.frames_before_seat_off_excluded.into(),
-            ),
-            ("seat_off_hip_x_cm", self.seat_off_hip_x_cm.into()),
-            ("seat_off_trunk_deg", self.seat_off_trunk_deg.into()),
-            ("seat_off_hip_height_m", self.seat_off_hip_height_m.into()),
-            (
-                "seat_off_hip_flexion_deg",
-                self.seat_off_hip_flexion_deg.into(),
-            ),
-            (
-                "seat_off_knee_flexion_deg",
-                self.seat_off_knee_flexion_deg.into(),
-            ),
-            (
-                "seat_off_ankle_dorsiflexion_deg",
-                self.seat_off_ankle_dorsiflexion_deg.into(),
-            ),
-            (
-                "seat_off_in_normal_window",
-                self.seat_off_in_normal_window.into(),
-            ),
-            (
-                "peak_hip_extension_moment_nm_per_kg",
-                self.peak_hip_extension_moment_nm_per_kg.into(),
-            ),
-            (
-                "peak_knee_extension_moment_nm_per_kg",
-                self.peak_knee_extension_moment_nm_per_kg.into(),
-            ),
-            (
-                "peak_ankle_plantarflexion_moment_nm_per_kg",
-                self.peak_ankle_plantarflexion_moment_nm_per_kg.into(),
-            ),
-            ("feasible", self.feasible.into()),
-            ("peak_hjcf_n", self.peak_hjcf_n.into()),
-            ("peak_hjcf_n_per_kg", self.peak_hjcf_n_per_kg.into()),
-            ("peak_hjcf_body_weights", self.peak_hjcf_body_weights.into()),
-            ("peak_hjcf_time_s", self.peak_hjcf_time_s.into()),
-            ("interval_trials", self.interval_trials.into()),
-            ("interval_solved_trials", self.interval_solved_trials.into()),
-            ("peak_hjcf_p05_n", self.peak_hjcf_p05_n.into()),
-            ("peak_hjcf_p95_n", self.peak_hjcf_p95_n.into()),
-            (
-                "asymmetry_peak_hjcf_percent",
-                self.asymmetry_peak_hjcf_percent.into(),
-            ),
-            ("foot_pitch_median_deg", self.foot_pitch_median_deg.into()),
-            ("foot_pitch_range_deg", self.foot_pitch_range_deg.into()),
-            (
-                "residual_max_force_body_weights",
-                self.residual_max_force_body_weights.into(),
-            ),
-            (
-                "residual_rms_hip_nm_per_kg",
-                self.residual_rms_hip_nm_per_kg.into(),
-            ),
-            (
-                "residual_rms_knee_nm_per_kg",
-                self.residual_rms_knee_nm_per_kg.into(),
-            ),
-            (
-                "residual_rms_ankle_nm_per_kg",
-                self.residual_rms_ankle_nm_per_kg.into(),
-            ),
-            (
-                "synthetic_at_posture_peak_hjcf_n_per_kg",
-                self.synthetic_at_posture_peak_hjcf_n_per_kg.into(),
-            ),
-            (
-                "synthetic_at_posture_rejections",
-                self.synthetic_at_posture_rejections.as_deref().into(),
-            ),
-            (
-                "nearest_synthetic_hip_x_cm",
-                self.nearest_synthetic_hip_x_cm.into(),
-            ),
-            (
-                "nearest_synthetic_trunk_deg",
-                self.nearest_synthetic_trunk_deg.into(),
-            ),
-            (
-                "nearest_synthetic_seat_off_hip_flexion_deg",
-                self.nearest_synthetic_seat_off_hip_flexion_deg.into(),
-            ),
-            (
-                "nearest_synthetic_peak_hjcf_n_per_kg",
-                self.nearest_synthetic_peak_hjcf_n_per_kg.into(),
-            ),
-            ("warnings", self.warnings.into()),
-        ]
-    }
-
     /// The CSV header.
     pub fn header() -> Vec<String> {
         RiseRow::default()
