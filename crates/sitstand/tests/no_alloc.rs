@@ -63,6 +63,18 @@ fn the_movement_solver_does_not_allocate() {
             ObjectiveSet::single(s.optimisation.objectives[1]),
         ] {
             for stop in [Stop::Never, Stop::AtFirstFailure] {
+                let (n, _) = allocations(|| {
+                    MovementSolver::new(&s.optimisation, set).solve_bounded(
+                        prepared.frames(k),
+                        &params,
+                        stop,
+                        1000.0,
+                    )
+                });
+                assert_eq!(
+                    n, 0,
+                    "movement {k}, {set:?}, {stop:?}, bounded: {n} allocations"
+                );
                 let mut frames_seen = 0;
                 let (n, out) = allocations(|| {
                     MovementSolver::new(&s.optimisation, set).solve_visiting(
@@ -102,6 +114,18 @@ fn the_what_if_evaluator_does_not_allocate() {
             for rejecting in [Rejecting::Every, Rejecting::UntilFirst] {
                 let (n, c) = allocations(|| eval.evaluate(x, t, &params, rejecting));
                 assert_eq!(n, 0, "posture ({x}, {t}), {rejecting:?}: {n} allocations");
+                // The branch-and-bound searches' solve, given up early or not, and the late
+                // balance check.
+                for bound_n in [500.0, f64::INFINITY] {
+                    let (n, _) =
+                        allocations(|| eval.evaluate_below(x, t, &params, rejecting, bound_n));
+                    assert_eq!(
+                        n, 0,
+                        "posture ({x}, {t}) below {bound_n} N: {n} allocations"
+                    );
+                }
+                let (n, _) = allocations(|| eval.complete(&c));
+                assert_eq!(n, 0, "completing ({x}, {t}): {n} allocations");
                 match c.outcome {
                     None => rejected += 1,
                     Some(o) if o.feasible => solvable += 1,

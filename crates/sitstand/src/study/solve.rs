@@ -326,11 +326,54 @@ impl MovementSolver {
         frames: impl IntoIterator<Item = F>,
         params: &MuscleParameters,
         stop: Stop,
-        mut visit: impl FnMut(FrameVisit),
+        visit: impl FnMut(FrameVisit),
     ) -> Outcomes {
+        self.run(frames, params, stop, f64::INFINITY, visit).0
+    }
+
+    /// [`MovementSolver::solve`] for a search that only wants movements whose peak contact force
+    /// stays at or below `bound_n` (branch and bound): an objective stops as soon as one of its
+    /// frames' ‖Eq. 7‖ exceeds the bound, and its outcome is `None` — the movement, solvable or
+    /// not, cannot peak at or below it. An objective that never exceeds the bound gets exactly
+    /// the outcome [`MovementSolver::solve`] gives (the same frames, in the same order, through
+    /// the same optimiser).
+    #[inline]
+    pub fn solve_bounded<F: Borrow<PreparedFrame>>(
+        &mut self,
+        frames: impl IntoIterator<Item = F>,
+        params: &MuscleParameters,
+        stop: Stop,
+        bound_n: f64,
+    ) -> BoundedOutcomes {
+        let (all, exceeded) = self.run(frames, params, stop, bound_n, |_| {});
+        let mut outcomes = [None; OBJECTIVE_COUNT];
+        for (o, out) in outcomes.iter_mut().enumerate() {
+            if !exceeded[o] {
+                *out = Some(all.outcomes[o]);
+            }
+        }
+        BoundedOutcomes {
+            objectives: self.objectives,
+            outcomes,
+        }
+    }
+
+    /// The loop behind every solve: per objective, frames until it stops (its first unsolvable
+    /// frame under [`Stop::AtFirstFailure`], or a peak above `bound_n`); whether each exceeded
+    /// the bound.
+    #[inline]
+    fn run<F: Borrow<PreparedFrame>>(
+        &mut self,
+        frames: impl IntoIterator<Item = F>,
+        params: &MuscleParameters,
+        stop: Stop,
+        bound_n: f64,
+        mut visit: impl FnMut(FrameVisit),
+    ) -> (Outcomes, [bool; OBJECTIVE_COUNT]) {
         let n = self.objectives.len();
         let mut acc = [OutcomeAccumulator::default(); OBJECTIVE_COUNT];
         let mut running = [false; OBJECTIVE_COUNT];
+        let mut exceeded = [false; OBJECTIVE_COUNT];
         running[..n].fill(true);
         for (i, frame) in frames.into_iter().enumerate() {
             let frame = frame.borrow();
@@ -350,6 +393,10 @@ impl MovementSolver {
                 if !acc[o].push(i, frame.time_s, &s) && stop == Stop::AtFirstFailure {
                     running[o] = false;
                 }
+                if acc[o].0.peak_hjcf_n > bound_n {
+                    running[o] = false;
+                    exceeded[o] = true;
+                }
                 solved[o] = Some(s);
             }
             visit(FrameVisit {
@@ -362,10 +409,32 @@ impl MovementSolver {
                 break;
             }
         }
-        Outcomes {
-            objectives: self.objectives,
-            outcomes: acc.map(|a| a.0),
-        }
+        (
+            Outcomes {
+                objectives: self.objectives,
+                outcomes: acc.map(|a| a.0),
+            },
+            exceeded,
+        )
+    }
+}
+
+/// One outcome per objective of a bounded solve ([`MovementSolver::solve_bounded`]): `None` for
+/// an objective whose contact force exceeded the bound.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundedOutcomes {
+    objectives: ObjectiveSet,
+    outcomes: [Option<MovementOutcome>; OBJECTIVE_COUNT],
+}
+
+impl BoundedOutcomes {
+    pub fn objectives(&self) -> ObjectiveSet {
+        self.objectives
+    }
+
+    /// In the set's order.
+    pub fn as_slice(&self) -> &[Option<MovementOutcome>] {
+        &self.outcomes[..self.objectives.len()]
     }
 }
 

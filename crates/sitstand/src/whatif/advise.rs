@@ -23,6 +23,8 @@ use super::interval::{movement_interval, trial_parameters, MovementInterval};
 use super::limits::advice_limits;
 use super::refine::refine;
 use super::search::{best, Candidate, Evaluator, Lattice, Rejecting};
+use rayon::prelude::*;
+
 use crate::config::Scenario;
 use crate::control::{Cancelled, Control};
 use crate::csv_format::decimal;
@@ -105,9 +107,13 @@ fn typical_normal(
             c.rejections.iter().all(|r| r == Rejection::HipFlexionLimit)
                 && p.in_normal_window(c.hip_flexion_deg(), 0.0)
         })
+        // The grid stopped at the first failing filter: a posture out by the hip-flexion limit
+        // still has its balance to pass.
+        .map(|c| evaluator.complete(c))
+        .filter(|c| c.rejections.iter().all(|r| r == Rejection::HipFlexionLimit))
         .map(|c| match c.outcome {
-            Some(_) => *c,
-            None => evaluator.solve_anyway(c, params, true),
+            Some(_) => c,
+            None => evaluator.solve_anyway(&c, params, true),
         })
         .collect();
     let peak = |c: &Candidate| c.outcome.filter(|o| o.feasible).map(|o| o.peak_hjcf_n);
@@ -155,8 +161,23 @@ pub fn advise_controlled(
     request: &AdviceRequest,
     control: &Control,
 ) -> Result<Advice, Cancelled> {
+    search(scenario, table, request, control, true)
+}
+
+/// The search of [`advise_controlled`]; `prune: false` is the reference it must equal: every
+/// posture through every filter, every movement solved to the end.
+fn search(
+    scenario: &Scenario,
+    table: &MuscleTable,
+    request: &AdviceRequest,
+    control: &Control,
+    prune: bool,
+) -> Result<Advice, Cancelled> {
     control.check()?;
-    let evaluator = Evaluator::new(scenario, table, request.objective);
+    let evaluator = Evaluator {
+        prune,
+        ..Evaluator::new(scenario, table, request.objective)
+    };
     let params = MuscleParameters::from_scenario(scenario);
     let trial_sets = request
         .trials
@@ -180,7 +201,15 @@ pub fn advise_controlled(
         crate::config::MAX_POSTURES,
     )
     .unwrap_or(coarse_lattice);
-    let coarse = ev.evaluate_lattice(&coarse_lattice, &params, Rejecting::Every);
+    // Each posture up to its first failing filter: the balance check of a posture already out is
+    // made later, only where it can change the answer (the limits, the typical movement, the
+    // explanation: Evaluator::complete).
+    let rejecting = if prune {
+        Rejecting::UntilFirst
+    } else {
+        Rejecting::Every
+    };
+    let coarse = ev.evaluate_lattice(&coarse_lattice, &params, rejecting);
     let coarse_best = best(&coarse).copied();
     control.check()?;
     control.report(1, ADVICE_STAGES);
@@ -206,9 +235,10 @@ pub fn advise_controlled(
     let movement = found.as_ref().map(|c| ctx.movement(c));
     control.check()?;
     control.report(3, ADVICE_STAGES);
-    let explanation = found
-        .is_none()
-        .then(|| explain(ev, &params, &coarse, &fine_lattice));
+    let explanation = found.is_none().then(|| {
+        let every: Vec<Candidate> = coarse.par_iter().map(|c| ev.complete(c)).collect();
+        explain(ev, &params, &every, &fine_lattice)
+    });
     let limits = found
         .as_ref()
         .map(|c| advice_limits(ev, &params, &coarse, &fine_lattice, c));
@@ -259,4 +289,73 @@ pub fn advise_controlled(
     advice.summary = advice.summary_lines(weight_n);
     control.report(ADVICE_STAGES, ADVICE_STAGES);
     Ok(advice)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Objective;
+
+    /// The pruned search (filters up to the first failing one, movements given up once they
+    /// cannot win) gives exactly the advice of the exhaustive reference, for people whose advice
+    /// is bound by different constraints, and for people for whom nothing qualifies.
+    #[test]
+    fn the_pruned_advice_equals_the_reference_search() {
+        let paper = Scenario::paper_default();
+        let coarse = Scenario::from_overrides_str(
+            "[postures]\nhip_x_step_cm = 2\ntrunk_step_deg = 2\n",
+            "test",
+        )
+        .unwrap();
+        let table = MuscleTable::embedded_default();
+        let request = |f: &dyn Fn(&mut AdviceRequest)| {
+            let mut r = AdviceRequest {
+                trials: Some(4),
+                ..AdviceRequest::default()
+            };
+            f(&mut r);
+            r
+        };
+        let cases = [
+            (&paper, request(&|_| {})),
+            (&coarse, request(&|r| r.mass_kg = Some(95.0))),
+            (&coarse, request(&|r| r.max_hip_flexion_deg = Some(95.0))),
+            (&coarse, request(&|r| r.max_hip_flexion_deg = Some(70.0))),
+            (
+                &coarse,
+                request(&|r| r.strength = vec![(StrengthGroup::All, 0.25)]),
+            ),
+            (
+                &coarse,
+                request(&|r| r.strength = vec![(StrengthGroup::KneeExtensors, 0.4)]),
+            ),
+            (
+                &coarse,
+                request(&|r| {
+                    r.strength = vec![(StrengthGroup::HipExtensors, 0.5)];
+                    r.max_hip_flexion_deg = Some(100.0);
+                    r.objective = Objective::StressSquared;
+                }),
+            ),
+            (&coarse, request(&|r| r.seat_height_m = Some(0.55))),
+            (&coarse, request(&|r| r.movement_duration_s = Some(0.8))),
+        ];
+        let mut explained = 0;
+        let mut bound = std::collections::BTreeSet::new();
+        for (i, (scenario, r)) in cases.iter().enumerate() {
+            let s = r.scenario(scenario).unwrap();
+            let pruned = search(&s, &table, r, &Control::default(), true).unwrap();
+            let reference = search(&s, &table, r, &Control::default(), false).unwrap();
+            assert_eq!(pruned, reference, "case {i}: {r:?}");
+            explained += usize::from(pruned.explanation.is_some());
+            for b in pruned.limits.iter().flat_map(|l| &l.binding) {
+                bound.insert(format!("{:?}", b.constraint));
+            }
+        }
+        assert!(explained > 0, "a case where nothing qualifies");
+        assert!(
+            bound.len() >= 3,
+            "cases bound by several constraints: {bound:?}"
+        );
+    }
 }

@@ -171,34 +171,54 @@ struct Look<'a> {
 
 impl Look<'_> {
     /// The constraint that alone rules `c` out, with the movement, when it has a lower peak.
+    ///
+    /// `c` may come from a search that stopped at its first failing filter
+    /// ([`Rejecting::UntilFirst`]): its balance, when not yet known, is checked last, and only
+    /// for a movement that is lower. Movements are solved against the peak they must beat
+    /// ([`Evaluator::solve_below`]), so one that cannot is given up after its first frames; an
+    /// adopted candidate's own outcome (solved with the same muscles) is reused.
     fn excluded_alone(
         &self,
         c: &Candidate,
         in_range: bool,
     ) -> Option<(Constraint, ExcludedMovement)> {
         let q = c.angles?;
-        let mut why = failed(c, true, in_range);
-        if why.len() > 1 {
+        let why = failed(c, true, in_range);
+        let lower = |peak: f64, advised: f64| peak < advised * (1.0 - 1e-9);
+        let (only, peak, advised) = match why.as_slice() {
+            // Within every filter and the range: only strength can rule it out.
+            [] => {
+                let solved = c
+                    .outcome
+                    .unwrap_or_else(|| self.evaluator.solve(&q, self.params, true));
+                if solved.feasible {
+                    return None;
+                }
+                let advised = self.advised_strong_peak_n?;
+                let s = self
+                    .evaluator
+                    .solve_below(&q, &self.strong, advised * (1.0 - 1e-9))?;
+                (
+                    Constraint::Strength,
+                    s.feasible.then_some(s.peak_hjcf_n)?,
+                    advised,
+                )
+            }
+            // One test failed: the movement must also be within strength, and lower.
+            [only] => {
+                let advised = self.advised_peak_n;
+                let s = self
+                    .evaluator
+                    .solve_below(&q, self.params, advised * (1.0 - 1e-9))?;
+                (*only, s.feasible.then_some(s.peak_hjcf_n)?, advised)
+            }
+            _ => return None,
+        };
+        if !lower(peak, advised) || self.evaluator.complete(c).rejections != c.rejections {
             return None;
         }
-        let solved = self.evaluator.solve(&q, self.params, true);
-        if !solved.feasible {
-            why.push(Constraint::Strength);
-        }
-        let [only] = why.as_slice() else {
-            return None;
-        };
-        let (peak, advised) = if solved.feasible {
-            (solved.peak_hjcf_n, self.advised_peak_n)
-        } else {
-            let s = self.evaluator.solve(&q, &self.strong, true);
-            (
-                s.feasible.then_some(s.peak_hjcf_n)?,
-                self.advised_strong_peak_n?,
-            )
-        };
-        (peak < advised * (1.0 - 1e-9)).then_some((
-            *only,
+        Some((
+            only,
             ExcludedMovement {
                 hip_x_cm: c.hip_x_cm,
                 trunk_deg: c.trunk_deg,
@@ -226,7 +246,8 @@ impl Look<'_> {
 }
 
 /// What limits the advised movement `advised` (a qualifying candidate of `evaluator`'s scenario):
-/// `coarse` is the evaluated scenario grid (every filter recorded), `fine` the search lattice.
+/// `coarse` is the evaluated scenario grid (with every filter, or up to the first failing one:
+/// [`Evaluator::complete`] is applied where it matters), `fine` the search lattice.
 pub fn advice_limits(
     evaluator: &Evaluator,
     params: &MuscleParameters,

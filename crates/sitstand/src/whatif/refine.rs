@@ -12,6 +12,11 @@
 //!
 //! Determinism: points are visited in lattice order, evaluated in parallel and collected in
 //! order, and candidates are ranked by a total order ([`Candidate::better_than`]).
+//!
+//! Cost: each round's points are solved against the best peak found before the round (branch
+//! and bound, [`Evaluator::evaluate_below`]). The peak of a rise comes within its first frames,
+//! so a point that cannot win is given up after a few of its 156 frames; the rounds, the points
+//! they visit and the best found are exactly those of solving every point to the end.
 
 use std::collections::{BTreeSet, HashSet};
 
@@ -33,6 +38,8 @@ pub struct Refinement {
     /// Fine points evaluated (not counting coarse points).
     pub evaluated: usize,
     pub rounds: usize,
+    /// The fine points evaluated, in order. An adopted point whose contact force exceeded the
+    /// best peak found before its round is left unsolved (`outcome: None`): it could not win.
     #[serde(skip)]
     pub fine: Vec<Candidate>,
 }
@@ -112,7 +119,14 @@ pub fn refine(
         rounds += 1;
         let points: Vec<(f64, f64)> = todo.iter().map(|&(i, j)| fine.at(i, j)).collect();
         seen.extend(todo);
-        let evaluated = evaluator.evaluate_all(&points, params, Rejecting::UntilFirst);
+        // Branch and bound: a point whose contact force exceeds the best peak so far at some
+        // frame cannot be better than it (nor be this round's best if that is better), so it is
+        // left unsolved from that frame on; the round's best, hence every result, is unchanged.
+        let bound_n = current
+            .and_then(|c| c.peak_hjcf_n())
+            .unwrap_or(f64::INFINITY);
+        let evaluated =
+            evaluator.evaluate_all_below(&points, params, Rejecting::UntilFirst, bound_n);
         let round_best = best(&evaluated).copied();
         found.extend(evaluated);
         let improved = match (round_best, current) {

@@ -191,6 +191,10 @@ pub struct Evaluator<'a> {
     pub body: BodyModel,
     pub contact: HipContactModel,
     pub objective: Objective,
+    /// Whether the searches give up a movement as soon as it cannot beat the best so far
+    /// ([`Evaluator::solve_below`]; on by default). Off, every movement is solved to the end:
+    /// the reference the tests compare the pruned searches with.
+    pub prune: bool,
 }
 
 impl<'a> Evaluator<'a> {
@@ -201,6 +205,7 @@ impl<'a> Evaluator<'a> {
             body: BodyModel::from_scenario(scenario),
             contact: HipContactModel::from_scenario(scenario),
             objective,
+            prune: true,
         }
     }
 
@@ -241,6 +246,43 @@ impl<'a> Evaluator<'a> {
         c
     }
 
+    /// [`Evaluator::evaluate`] for a search that only wants movements peaking at or below
+    /// `bound_n` (N): an adopted posture whose contact force exceeds the bound at some frame is
+    /// left unsolved (`outcome: None`, see [`Evaluator::solve_below`]); every other candidate is
+    /// exactly [`Evaluator::evaluate`]'s.
+    pub fn evaluate_below(
+        &self,
+        hip_x_cm: f64,
+        trunk_deg: f64,
+        params: &MuscleParameters,
+        rejecting: Rejecting,
+        bound_n: f64,
+    ) -> Candidate {
+        let mut c = self.posture(hip_x_cm, trunk_deg, rejecting);
+        if c.rejections.is_empty() {
+            let q = c.angles.expect("adopted postures are reachable");
+            c.outcome = self.solve_below(&q, params, bound_n);
+        }
+        c
+    }
+
+    /// A candidate evaluated with [`Rejecting::UntilFirst`] with every filter it fails, as
+    /// [`Rejecting::Every`] would have found them: the balance check, skipped for a posture the
+    /// cheaper filters already reject, is made now. (On a candidate evaluated with
+    /// [`Rejecting::Every`] it changes nothing.)
+    pub fn complete(&self, candidate: &Candidate) -> Candidate {
+        let mut c = *candidate;
+        if let Some(q) = c.angles {
+            if !c.rejections.is_empty()
+                && !c.rejections.contains(Rejection::Balance)
+                && !is_balanced(self.scenario, &self.body, &q)
+            {
+                c.rejections.insert(Rejection::Balance);
+            }
+        }
+        c
+    }
+
     /// `candidate` solved whatever its rejections (a reachable posture), e.g. to learn whether a
     /// posture ruled out by one filter would otherwise be solvable.
     pub fn solve_anyway(
@@ -269,6 +311,20 @@ impl<'a> Evaluator<'a> {
             .collect()
     }
 
+    /// [`Evaluator::evaluate_below`] of many postures in parallel, results in input order.
+    pub fn evaluate_all_below(
+        &self,
+        points: &[(f64, f64)],
+        params: &MuscleParameters,
+        rejecting: Rejecting,
+        bound_n: f64,
+    ) -> Vec<Candidate> {
+        points
+            .par_iter()
+            .map(|&(x, t)| self.evaluate_below(x, t, params, rejecting, bound_n))
+            .collect()
+    }
+
     /// Evaluates every point of a lattice in parallel, in lattice order.
     pub fn evaluate_lattice(
         &self,
@@ -294,12 +350,48 @@ impl<'a> Evaluator<'a> {
         params: &MuscleParameters,
         stop_at_first_failure: bool,
     ) -> MovementOutcome {
+        let stop = if stop_at_first_failure {
+            Stop::AtFirstFailure
+        } else {
+            Stop::Never
+        };
+        let (mut solver, frames) = self.movement(q0);
+        solver.solve(frames, params, stop).as_slice()[0]
+    }
+
+    /// [`Evaluator::solve`] (stopping at the first unsolvable frame) that gives up as soon as a
+    /// frame's peak hip contact force exceeds `bound_n` (N): `None` then, for the movement —
+    /// solvable or not — cannot peak at or below the bound. Otherwise exactly
+    /// `solve(q0, params, true)` (see [`MovementSolver::solve_bounded`]). The searches use it to
+    /// skip, after a few frames, movements that cannot beat the best one found (the peak comes
+    /// early in the rise). Without [`Evaluator::prune`] the bound is ignored.
+    pub fn solve_below(
+        &self,
+        q0: &JointAngles,
+        params: &MuscleParameters,
+        bound_n: f64,
+    ) -> Option<MovementOutcome> {
+        let bound_n = if self.prune { bound_n } else { f64::INFINITY };
+        let (mut solver, frames) = self.movement(q0);
+        solver
+            .solve_bounded(frames, params, Stop::AtFirstFailure, bound_n)
+            .as_slice()[0]
+    }
+
+    /// A fresh solver and the frames of the movement from `q0`, computed as they are taken.
+    fn movement<'s>(
+        &'s self,
+        q0: &JointAngles,
+    ) -> (
+        MovementSolver,
+        impl Iterator<Item = crate::study::prepare::PreparedFrame> + 's,
+    ) {
         let movement = Movement::new(*q0, &self.scenario.movement);
-        let mut solver = MovementSolver::new(
+        let solver = MovementSolver::new(
             &self.scenario.optimisation,
             ObjectiveSet::single(self.objective),
         );
-        let frames = (0..movement.frames()).map(|i| {
+        let frames = (0..movement.frames()).map(move |i| {
             prepare_frame(
                 &self.body,
                 &self.contact,
@@ -307,12 +399,7 @@ impl<'a> Evaluator<'a> {
                 &movement.joint_state(i),
             )
         });
-        let stop = if stop_at_first_failure {
-            Stop::AtFirstFailure
-        } else {
-            Stop::Never
-        };
-        solver.solve(frames, params, stop).as_slice()[0]
+        (solver, frames)
     }
 }
 
@@ -362,6 +449,66 @@ mod tests {
         for (c, p) in all.iter().zip(&prepared.postures) {
             assert_eq!(c.rejections, p.rejections);
         }
+    }
+
+    /// Branch and bound is exact: a bounded solve either gives exactly the unbounded outcome, or
+    /// gives up on a movement whose unbounded peak does exceed the bound.
+    #[test]
+    fn a_bounded_solve_is_the_solve_or_a_movement_above_the_bound() {
+        let s = Scenario::paper_default();
+        let table = MuscleTable::embedded_default();
+        let params = MuscleParameters::from_scenario(&s);
+        let eval = Evaluator::new(&s, &table, Objective::ActivationSquared);
+        let (mut same, mut given_up) = (0, 0);
+        for (x, t) in [
+            (14.0, 11.0),
+            (10.0, 30.0),
+            (18.0, 40.0),
+            (22.0, 5.0),
+            (6.0, 50.0),
+        ] {
+            let q = eval.posture(x, t, Rejecting::Every).angles.unwrap();
+            let full = eval.solve(&q, &params, true);
+            for f in [0.5, 0.9, 0.99, 1.0, 1.01, 2.0] {
+                let bound = f * full.peak_hjcf_n;
+                match eval.solve_below(&q, &params, bound) {
+                    Some(o) => {
+                        assert_eq!(o, full, "({x}, {t}) below {bound}");
+                        same += 1;
+                    }
+                    None => {
+                        assert!(full.peak_hjcf_n > bound, "({x}, {t}) below {bound}");
+                        given_up += 1;
+                    }
+                }
+            }
+            let unpruned = Evaluator {
+                prune: false,
+                ..eval.clone()
+            };
+            assert_eq!(unpruned.solve_below(&q, &params, 0.0), Some(full));
+        }
+        assert!(same > 0 && given_up > 0);
+    }
+
+    /// Completing a candidate evaluated up to its first failing filter gives every filter's
+    /// verdict.
+    #[test]
+    fn completed_candidates_have_every_rejection() {
+        let s = Scenario::paper_default();
+        let table = MuscleTable::embedded_default();
+        let eval = Evaluator::new(&s, &table, Objective::ActivationSquared);
+        let lattice = Lattice::of(&s.postures);
+        let mut differ = 0;
+        for k in (0..lattice.len()).step_by(7) {
+            let (x, t) = lattice.point(k);
+            let first = eval.posture(x, t, Rejecting::UntilFirst);
+            let every = eval.posture(x, t, Rejecting::Every);
+            differ += usize::from(first.rejections != every.rejections);
+            assert_eq!(eval.complete(&first), every, "({x}, {t})");
+            assert_eq!(eval.complete(&every), every, "({x}, {t})");
+        }
+        assert!(differ > 0, "some postures' balance was left unchecked");
     }
 
     #[test]
