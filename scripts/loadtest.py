@@ -59,6 +59,18 @@ def body(kind, i, distinct):
     return "/api/study", {"mass_kg": mass}
 
 
+def cpu_s(pid):
+    """Processor time (user + system, every thread) the process has used so far, s."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def load_average():
+    with open("/proc/loadavg") as f:
+        return float(f.read().split()[0])
+
+
 def percentile(xs, q):
     xs = sorted(xs)
     if not xs:
@@ -126,11 +138,13 @@ def run_profile(binary, name, clients, seconds):
         sampler.start()
         threads = [threading.Thread(target=client, args=(c,)) for c in range(clients)]
         t_start = time.monotonic()
+        cpu_start, load_start = cpu_s(server.pid), load_average()
         for t in threads:
             t.start()
         for t in threads:
             t.join()
         elapsed = time.monotonic() - t_start
+        cpu_used, load_end = cpu_s(server.pid) - cpu_start, load_average()
         sampling.set()
         sampler.join()
     finally:
@@ -139,8 +153,11 @@ def run_profile(binary, name, clients, seconds):
             server.wait(timeout=20)
         except subprocess.TimeoutExpired:
             server.kill()
+    # The server's processor time per answer (every thread): what bounds how many answers the
+    # cores give per second, whatever else the machine runs (the load averages say how much).
     out = {"profile": name, "clients": clients, "seconds": round(elapsed, 1), "pace_s": pace,
-           "kinds": {}}
+           "server_cpu_ms_per_request": round(1000 * cpu_used / max(len(results), 1), 1),
+           "load_average": [load_start, load_end], "kinds": {}}
     for kind in kinds:
         rs = [r for r in results if r[0] == kind]
         ok = [r[2] for r in rs if r[1] == 200]
@@ -191,6 +208,8 @@ def main():
             if k["error_count"] or k["ok"] == 0:
                 print(f"  FAILED: {kind} errors {k['errors']}")
                 failed = True
+        print(f"  server processor time {r['server_cpu_ms_per_request']} ms per request; "
+              f"load average {r['load_average'][0]:.2f} at the start, {r['load_average'][1]:.2f} at the end")
         m = r["rss_mb"]
         print(f"  server memory (RSS, max per third): {m['first_third_max']} / {m['middle_third_max']} / "
               f"{m['last_third_max']} MB — {'flat' if r['memory_flat'] else 'GROWING'}")

@@ -1,5 +1,8 @@
-//! Where one advice's time goes: the stages of `api::advise` timed one by one (least of N runs,
-//! each with a different mass so nothing is shared between runs), and the whole call.
+//! Where one advice's time goes: the stages of `api::advise` timed one by one (least of RUNS runs,
+//! each with a different mass so nothing is shared between runs), then the whole call as the
+//! server makes it (`POST /api/advice` asks for a 10-trial interval): least and median wall time,
+//! and the processor time it takes (all threads, from `getrusage`), which is what bounds how many
+//! advices two cores answer per second.
 //!
 //!     cargo run --release -p sitstand --example advice_stages -- [RUNS] [TRIALS]
 
@@ -81,4 +84,30 @@ fn main() {
     for (n, t) in names.iter().zip(best_ms) {
         println!("  {n:<28} {t:8.1} ms");
     }
+    let mut wall = Vec::new();
+    let cpu_before = cpu_s();
+    for r in 0..runs {
+        let request = AdviceRequest {
+            mass_kg: Some(60.0 + 0.001 * r as f64),
+            trials: Some(trials),
+            ..AdviceRequest::default()
+        };
+        wall.push(ms(|| api::advise(&base, &request, &Control::default()).unwrap()).0);
+    }
+    let cpu_ms = 1e3 * (cpu_s() - cpu_before) / runs as f64;
+    wall.sort_by(f64::total_cmp);
+    println!(
+        "api::advise alone, {runs} calls: wall least {:.1} ms, median {:.1} ms; processor time {cpu_ms:.1} ms per advice",
+        wall[0],
+        wall[wall.len() / 2]
+    );
+}
+
+/// Processor time of the process so far (user + system, every thread), s.
+fn cpu_s() -> f64 {
+    // SAFETY: getrusage only fills the struct it is given.
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) };
+    let t = |v: libc::timeval| v.tv_sec as f64 + 1e-6 * v.tv_usec as f64;
+    t(u.ru_utime) + t(u.ru_stime)
 }
