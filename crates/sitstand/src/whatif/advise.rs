@@ -214,7 +214,12 @@ fn search(
     control.check()?;
     control.report(1, ADVICE_STAGES);
     let (found, fine_evaluated, rounds) = if request.exhaustive {
-        let fine = ev.evaluate_lattice(&fine_lattice, &params, Rejecting::UntilFirst);
+        // Branch and bound: a point above the best grid movement's peak cannot be the best.
+        let bound_n = coarse_best
+            .and_then(|c| c.peak_hjcf_n())
+            .unwrap_or(f64::INFINITY);
+        let fine =
+            ev.evaluate_lattice_below(&fine_lattice, &params, Rejecting::UntilFirst, bound_n);
         let b = best(fine.iter().chain(&coarse)).copied();
         (b, fine.len(), 1)
     } else {
@@ -339,6 +344,15 @@ mod tests {
             ),
             (&coarse, request(&|r| r.seat_height_m = Some(0.55))),
             (&coarse, request(&|r| r.movement_duration_s = Some(0.8))),
+            (
+                &coarse,
+                request(&|r| {
+                    r.exhaustive = true;
+                    r.fine_step_cm = Some(0.5);
+                    r.fine_step_deg = Some(0.5);
+                    r.mass_kg = Some(60.0);
+                }),
+            ),
         ];
         let mut explained = 0;
         let mut bound = std::collections::BTreeSet::new();

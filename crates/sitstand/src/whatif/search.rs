@@ -332,11 +332,22 @@ impl<'a> Evaluator<'a> {
         params: &MuscleParameters,
         rejecting: Rejecting,
     ) -> Vec<Candidate> {
+        self.evaluate_lattice_below(lattice, params, rejecting, f64::INFINITY)
+    }
+
+    /// [`Evaluator::evaluate_below`] of every point of a lattice in parallel, in lattice order.
+    pub fn evaluate_lattice_below(
+        &self,
+        lattice: &Lattice,
+        params: &MuscleParameters,
+        rejecting: Rejecting,
+        bound_n: f64,
+    ) -> Vec<Candidate> {
         (0..lattice.len())
             .into_par_iter()
             .map(|k| {
                 let (x, t) = lattice.point(k);
-                self.evaluate(x, t, params, rejecting)
+                self.evaluate_below(x, t, params, rejecting, bound_n)
             })
             .collect()
     }
