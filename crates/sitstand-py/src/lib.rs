@@ -47,6 +47,27 @@ fn range(r: Option<(i64, i64)>) -> PyResult<Option<TrialsRange>> {
     .transpose()
 }
 
+/// The person of a recording, as the command line's `--height-m`, `--mass-kg` and `--model`
+/// give it (the model file read here, named by its path as given).
+fn subject(
+    s: &api::Scenario,
+    height_m: Option<f64>,
+    mass_kg: Option<f64>,
+    model: Option<&std::path::Path>,
+) -> Result<api::Subject, api::Error> {
+    let model = model
+        .map(|m| api::MotionInput::read_as(m, "model"))
+        .transpose()?;
+    api::subject(
+        s,
+        &api::PersonRequest {
+            height_m,
+            mass_kg,
+            model,
+        },
+    )
+}
+
 /// The paper's whole study.
 #[pyfunction]
 #[pyo3(signature = (scenario=None, progress=None))]
@@ -210,11 +231,14 @@ fn merge_sweep(shards: Vec<PyRef<'_, SweepShardHandle>>) -> PyResult<SweepHandle
     })
 }
 
-/// The movement of least hip contact force for one person.
+/// The movement of least hip contact force for one person (`sitstand advise`), or, with
+/// `from_motion`, for the person of a recording and its seat, beside each of its rises
+/// (`sitstand advise --from-motion FILE [--model FILE]`).
 #[pyfunction]
 #[pyo3(signature = (height_m=None, mass_kg=None, seat_height_m=None, max_hip_flexion_deg=None,
     movement_duration_s=None, strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=None,
-    fine_step_deg=None, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None))]
+    fine_step_deg=None, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None,
+    from_motion=None, model=None))]
 #[allow(clippy::too_many_arguments)]
 fn advise(
     py: Python<'_>,
@@ -232,7 +256,9 @@ fn advise(
     fixed_hip_offset: bool,
     scenario: Option<&PyScenario>,
     progress: Option<&Bound<'_, PyAny>>,
-) -> PyResult<AdviceHandle> {
+    from_motion: Option<std::path::PathBuf>,
+    model: Option<std::path::PathBuf>,
+) -> PyResult<Py<PyAny>> {
     let s = or_default(scenario);
     let strength = strength
         .into_iter()
@@ -258,7 +284,12 @@ fn advise(
         movement_duration_s,
         strength,
         objective: self::objective(objective)?,
-        trials,
+        // As the command line: the default interval unless `trials` says otherwise, none for 0.
+        trials: match trials {
+            None => AdviceRequest::default().trials,
+            Some(0) => None,
+            n => n,
+        },
         fine_step_cm,
         fine_step_deg,
         exhaustive,
@@ -268,11 +299,47 @@ fn advise(
             HipOffsetRule::ScaleWithHeight
         },
     };
-    let r = run_long(py, progress, |c| api::advise(&s, &request, c))?;
-    Ok(AdviceHandle {
-        inner: Arc::new(r),
-        run: RunId::new("advise", &s, &request),
-    })
+    let Some(motion) = from_motion else {
+        if model.is_some() {
+            return Err(argument(
+                "model",
+                "a model describes the person of a recording: give from_motion too",
+            ));
+        }
+        let r = run_long(py, progress, |c| api::advise(&s, &request, c))?;
+        let run = RunId::new("advise", &s, &request);
+        return Ok(Py::new(
+            py,
+            AdviceHandle {
+                inner: Arc::new(r),
+                run,
+            },
+        )?
+        .into_any());
+    };
+    // The run as `sitstand advise --from-motion FILE` names it (paths as given).
+    let run = RunId::new(
+        "advise",
+        &s,
+        &serde_json::json!({
+            "advice": &request,
+            "from_motion": motion.display().to_string(),
+            "model": model.as_ref().map(|m| m.display().to_string()),
+        }),
+    );
+    let r = run_long(py, progress, |c| {
+        let subject = subject(&s, request.height_m, request.mass_kg, model.as_deref())?;
+        let recording = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
+        api::advise_from_motion(&subject, &recording, &request, c)
+    })?;
+    Ok(Py::new(
+        py,
+        MotionAdviceHandle {
+            inner: Arc::new(r),
+            run,
+        },
+    )?
+    .into_any())
 }
 
 /// One recording (`sitstand analyze --motion FILE`).
@@ -318,18 +385,7 @@ fn analyze(
     });
     let (r, run) = py
         .detach(|| {
-            let model = model
-                .as_deref()
-                .map(|m| api::MotionInput::read_as(m, "model"))
-                .transpose()?;
-            let subject = api::subject(
-                &s,
-                &api::PersonRequest {
-                    height_m,
-                    mass_kg,
-                    model,
-                },
-            )?;
+            let subject = subject(&s, height_m, mass_kg, model.as_deref())?;
             let run = RunId::new("analyze", &subject.person.scenario, &request);
             let mut recording = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
             recording.grf = grf
@@ -372,6 +428,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<SweepHandle>()?;
     m.add_class::<SweepShardHandle>()?;
     m.add_class::<AdviceHandle>()?;
+    m.add_class::<MotionAdviceHandle>()?;
     m.add_class::<AnalysisHandle>()?;
     m.add_function(wrap_pyfunction!(reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(movement, m)?)?;

@@ -26,6 +26,7 @@ from ._native import (
 )
 from ._api import (
     advise,
+    advise_from_motion,
     analyze,
     merge_sensitivity,
     merge_sweep,
@@ -39,6 +40,7 @@ from ._api import (
 from ._results import (
     Advice,
     Analysis,
+    MotionAdvice,
     Movement,
     Muscles,
     Sensitivity,
@@ -55,6 +57,7 @@ __all__ = [
     "ArgumentError",
     "ConfigError",
     "InputError",
+    "MotionAdvice",
     "Movement",
     "Muscles",
     "Scenario",
@@ -65,6 +68,7 @@ __all__ = [
     "SweepShard",
     "__version__",
     "advise",
+    "advise_from_motion",
     "analyze",
     "merge_sensitivity",
     "merge_sweep",

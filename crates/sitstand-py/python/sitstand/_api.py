@@ -13,6 +13,7 @@ from ._progress import callback
 from ._results import (
     Advice,
     Analysis,
+    MotionAdvice,
     Movement,
     Muscles,
     Sensitivity,
@@ -186,31 +187,58 @@ def advise(
 ) -> Advice:
     """The movement of least hip contact force one person can perform (``sitstand advise``):
     body height (m) and mass (kg), seat height (m), the most hip flexion they reach (deg), the
-    movement time from seat-off to standing (s; default the scenario's 1.55), and ``strength`` scales by group (``{"hip_extensors": 0.6}``; groups: all, hip_extensors,
-    knee_extensors, plantarflexors, or one muscle). ``trials``: random parameter sets for the
-    interval of the peak force; ``fine_step_cm``/``fine_step_deg``: the fine search's steps
-    (default 0.25 cm and 0.25°, or the grid's step when finer; allowed: 1/10 of the grid's
-    step up to that step).
-    Progress counts the search's stages."""
-    pairs = [(str(k), float(v)) for k, v in (strength or {}).items()]
-    return Advice(
-        _native.advise(
-            height_m,
-            mass_kg,
-            seat_height_m,
-            max_hip_flexion_deg,
-            movement_duration_s,
-            pairs,
-            objective,
-            trials,
-            fine_step_cm,
-            fine_step_deg,
-            exhaustive,
-            fixed_hip_offset,
-            scenario,
-            callback(progress),
-        )
-    )
+    movement time from seat-off to standing (s; default the scenario's 1.55), and ``strength``
+    scales by group (``{"hip_extensors": 0.6}``; groups: all, hip_extensors, knee_extensors,
+    plantarflexors, or one muscle). ``trials``: random parameter sets for the interval of the
+    peak force (default: 100, as the command line; 0: none); ``fine_step_cm``/``fine_step_deg``:
+    the fine search's steps (default 0.25 cm and 0.25°, or the grid's step when finer; allowed:
+    1/10 of the grid's step up to that step). Progress counts the search's stages."""
+    return Advice(_native.advise(**_advice_arguments(locals())))
+
+
+def _advice_arguments(arguments: Dict[str, Any]) -> Dict[str, Any]:
+    """The native ``advise``'s keywords from the arguments of :func:`advise` or
+    :func:`advise_from_motion` (``motion`` is the native ``from_motion``)."""
+    kw = dict(arguments)
+    kw["strength"] = [(str(k), float(v)) for k, v in (kw["strength"] or {}).items()]
+    kw["progress"] = callback(kw["progress"])
+    if "motion" in kw:
+        kw["from_motion"] = _path(kw.pop("motion"))
+        kw["model"] = _path(kw["model"])
+    return kw
+
+
+def _path(p: Optional[Union[str, "os.PathLike[str]"]]) -> Optional[str]:
+    return None if p is None else os.fspath(p)
+
+
+def advise_from_motion(
+    motion: Union[str, "os.PathLike[str]"],
+    model: Optional[Union[str, "os.PathLike[str]"]] = None,
+    height_m: Optional[float] = None,
+    mass_kg: Optional[float] = None,
+    seat_height_m: Optional[float] = None,
+    max_hip_flexion_deg: Optional[float] = None,
+    movement_duration_s: Optional[float] = None,
+    strength: Optional[Mapping[str, float]] = None,
+    objective: str = "activation_squared",
+    trials: Optional[int] = None,
+    fine_step_cm: Optional[float] = None,
+    fine_step_deg: Optional[float] = None,
+    exhaustive: bool = False,
+    fixed_hip_offset: bool = False,
+    scenario: Optional[Scenario] = None,
+    progress: Progress = None,
+) -> MotionAdvice:
+    """The advice for the person of a recording (``sitstand advise --from-motion FILE``): the
+    recording (as :func:`analyze` reads it) is analysed without intervals, the seat taken from
+    its seat-off hip heights (unless ``seat_height_m`` is given), and the advice for that body
+    and seat set beside each measured rise. The person: ``height_m`` (m) and ``mass_kg`` (kg),
+    or a scaled OpenSim ``model`` (``--model``). The other arguments are :func:`advise`'s.
+    As on the command line, it takes no force file and no time window: every rise found is
+    set beside the advice, seat-off from the hip's speed (:func:`analyze` takes ``grf``,
+    ``from_s`` and ``to_s``)."""
+    return MotionAdvice(_native.advise(**_advice_arguments(locals())))
 
 
 def analyze(
@@ -232,10 +260,9 @@ def analyze(
     both legs, with intervals over ``trials`` random parameter sets (default: the scenario's;
     0: none). For many recordings, call it for each (the command line's
     ``analyze FILES_OR_FOLDERS…`` also writes ``recordings.html``)."""
-    path = lambda p: None if p is None else os.fspath(p)
     return Analysis(
         _native.analyze(
-            path(motion), path(grf), height_m, mass_kg, path(model), from_s, to_s, trials, objective, scenario
+            _path(motion), _path(grf), height_m, mass_kg, _path(model), from_s, to_s, trials, objective, scenario
         )
     )
 

@@ -336,7 +336,23 @@ class SweepShard(_Result):
         return cls(_native.SweepShardHandle.read(os.fspath(path)))
 
 
-class Advice(_Result):
+class _AdviceMovements(_Result):
+    """The advised and the typical movement of an advice, frame by frame."""
+
+    @cached_property
+    def advised(self) -> Optional[pd.DataFrame]:
+        """Frames of the advised movement (the columns of :attr:`Movement.frames`), if any."""
+        c = self._h.frames("advised")
+        return None if c is None else frame(c)
+
+    @cached_property
+    def typical(self) -> Optional[pd.DataFrame]:
+        """Frames of the typical normal movement it is compared with, if any."""
+        c = self._h.frames("typical")
+        return None if c is None else frame(c)
+
+
+class Advice(_AdviceMovements):
     """The movement of least hip contact force for one person (``sitstand advise``)."""
 
     @cached_property
@@ -351,17 +367,6 @@ class Advice(_Result):
         """The advice in plain language, line by line (what the command line prints)."""
         return list(self.advice["summary"])
 
-    @cached_property
-    def advised(self) -> Optional[pd.DataFrame]:
-        """Frames of the advised movement (the columns of :attr:`Movement.frames`), if any."""
-        c = self._h.frames("advised")
-        return None if c is None else frame(c)
-
-    @cached_property
-    def typical(self) -> Optional[pd.DataFrame]:
-        """Frames of the typical normal movement it is compared with, if any."""
-        c = self._h.frames("typical")
-        return None if c is None else frame(c)
 
     @property
     def scenario(self) -> "_native.Scenario":
@@ -376,13 +381,70 @@ class Advice(_Result):
         return list(self._h.write(os.fspath(dir), overwrite))
 
 
-class Analysis:
-    """One recording analysed (``sitstand analyze --motion FILE``): :func:`sitstand.analyze`.
-    Every rise found, both legs (docs/measured.md). Not picklable in this version (run
-    ``analyze`` where the results are needed)."""
+class MotionAdvice(_AdviceMovements):
+    """The advice for the person of a recording, beside each of its rises (``sitstand advise
+    --from-motion FILE``): :func:`sitstand.advise_from_motion`."""
 
-    def __init__(self, handle: Any) -> None:
-        self._h = handle
+    @cached_property
+    def from_motion(self) -> Dict[str, Any]:
+        """``from_motion.json``: the recording's seat-off hip height and the seat it implies (m;
+        ``seat_from_recording``), the advice (as ``advice.json``), each rise beside it and the
+        plain-language comparison."""
+        return json.loads(self._h.motion_advice_json())
+
+    @cached_property
+    def advice(self) -> Dict[str, Any]:
+        """``advice.json``: the advice for the recording's person and seat (see
+        :attr:`Advice.advice`)."""
+        return json.loads(self._h.advice_json())
+
+    @property
+    def summary(self) -> List[str]:
+        """What the command line prints after the seat: each rise beside the advice, then the
+        advice, line by line."""
+        return list(self.from_motion["summary"]) + list(self.advice["summary"])
+
+    @cached_property
+    def rises(self) -> pd.DataFrame:
+        """``from_motion.json``'s rises, one row per rise and leg: ``rise``, ``leg``
+        (category), the measured seat-off posture ``seat_off_hip_x_cm`` (hip behind the ankle,
+        cm), ``seat_off_trunk_deg`` (forward lean, deg), ``seat_off_hip_height_m`` (m),
+        ``seat_off_{hip_flexion,knee_flexion,ankle_dorsiflexion}_deg``; ``peak_hjcf_n`` (the
+        measured rise's peak hip contact force, N, missing when a frame was not solved); and
+        the advised minus the measured ``ankles_forward_cm`` (cm, positive: feet further
+        forward), ``trunk_more_deg`` (deg, positive: lean further forward) and
+        ``peak_hjcf_change_n`` (N), missing without an advised movement."""
+        return frame(self._h.rises())
+
+
+    @property
+    def scenario(self) -> "_native.Scenario":
+        """The scenario the advice was computed in (the person's body, the recording's seat)."""
+        return self._h.scenario()
+
+    @property
+    def warnings(self) -> List[str]:
+        """The recording's warnings (what the command line prints on stderr)."""
+        return list(self._h.warnings())
+
+    def figures(self) -> Dict[str, str]:
+        """The advice figures, name → SVG text (as written under ``figures/``)."""
+        return dict(self._h.figures())
+
+    def write(self, dir: PathLike, overwrite: bool = False) -> List[str]:
+        """Writes ``sitstand advise --from-motion FILE``'s files as the result folder ``dir``
+        (byte-identical: ``advice.json``, ``from_motion.json``, the figures and
+        ``manifest.json``; the command line's folder policy)."""
+        return list(self._h.write(os.fspath(dir), overwrite))
+
+    def __repr__(self) -> str:
+        m = self.from_motion
+        return f"<sitstand.MotionAdvice: {len(m['rises'])} rise(s) and legs, seat {m['seat_height_m']:.3f} m>"
+
+
+class Analysis(_Result):
+    """One recording analysed (``sitstand analyze --motion FILE``): :func:`sitstand.analyze`.
+    Every rise found, both legs (docs/measured.md)."""
 
     @cached_property
     def recording(self) -> Dict[str, Any]:

@@ -700,6 +700,11 @@ pub use crate::table::Column;
 /// ```
 pub use crate::table::Values;
 
+/// The rises of an advice from a motion (`from_motion.json`'s `rises`, one row per rise and
+/// leg) as a table: the measured seat-off posture and peak contact force, and the advised
+/// change of each ([`MotionAdviceResults::from_motion`]).
+pub use crate::recording::advice::rises_table as from_motion_rises_table;
+
 /// `movement.json` of one movement (forces and moments per kg of `mass_kg`; `source` added
 /// under its key).
 ///

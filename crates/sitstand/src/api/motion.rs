@@ -6,7 +6,7 @@
 //! model, and the muscle table), then any number of recordings are analysed for them. No file is
 //! read here: a shell reads files (or receives uploads) into [`MotionInput`]s.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::advice::{advised_details, AdviceResults};
 use super::{inputs, Error};
@@ -180,7 +180,7 @@ impl Default for RecordingOptions {
 }
 
 /// Where a recording came from.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RecordingSource {
     pub name: String,
     pub motion_file: String,
@@ -190,8 +190,9 @@ pub struct RecordingSource {
     pub in_degrees: Option<bool>,
 }
 
-/// A recording analysed, with every parameter as used.
-#[derive(Debug, Clone, PartialEq)]
+/// A recording analysed, with every parameter as used. Serialises (and deserialises) whole:
+/// the Python package pickles it as MessagePack.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RecordingResults {
     pub source: RecordingSource,
     pub person: Person,
@@ -353,8 +354,9 @@ pub fn analyze_motion(
     })
 }
 
-/// The advice for the person of a recording, beside each of its rises.
-#[derive(Debug, Clone, PartialEq)]
+/// The advice for the person of a recording, beside each of its rises. Serialises (and
+/// deserialises) whole, as the other results do.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MotionAdviceResults {
     /// Each measured rise beside the advice, and the seat the recording implies.
     pub from_motion: MotionAdvice,

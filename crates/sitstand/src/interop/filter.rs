@@ -38,7 +38,7 @@ use std::f64::consts::PI;
 use thiserror::Error;
 
 /// How the signal is extended beyond its ends before filtering.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Padding {
     /// x(−k) = x(k): zero end velocity (recordings from rest to rest).
     Even,
@@ -47,7 +47,7 @@ pub enum Padding {
 }
 
 /// A zero-lag Butterworth low-pass filter.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LowPass {
     /// Cutoff f_c (Hz), where the composite gain is ½.
     pub cutoff_hz: f64,

@@ -21,7 +21,7 @@ use thiserror::Error;
 use super::sto::{Layout, StoTable};
 
 /// Which foot a plate is under.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PlateSide {
     Right,

@@ -21,7 +21,7 @@ use thiserror::Error;
 use super::gait10dof18musc::SimmSpline;
 
 /// The model's geometry as sitstand uses it (m, kg; sagittal x forward, y up, body frames).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OsimBody {
     /// The `Model` element's name.
     pub model_name: String,

@@ -7,17 +7,18 @@
 //! terms) is compared with the advised one: how much further forward the ankles go relative to
 //! the hips, how much more the trunk leans, and the change of peak contact force.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::analysis::{MeasuredPosture, RecordingAnalysis};
 use super::coordinates::Side;
 use super::paper_map::seat_scenario;
 use super::person::Person;
 use crate::muscle::table::MuscleTable;
+use crate::table::{Cell, Table};
 use crate::whatif::{advise, Advice, AdviceRequest};
 
 /// One measured rise (one leg) beside the advised movement.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RiseBesideAdvice {
     pub rise: usize,
     pub leg: Side,
@@ -34,7 +35,7 @@ pub struct RiseBesideAdvice {
 }
 
 /// The advice for a recording's person.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MotionAdvice {
     pub seat_off_hip_height_m: f64,
     pub seat_height_m: f64,
@@ -157,4 +158,48 @@ pub fn advise_from_recording(
         rises,
         summary,
     })
+}
+
+/// `from_motion.json`'s rises as a table (the Python package's DataFrame): one row per rise and
+/// leg, the measured seat-off posture under the names `recordings.csv` gives it
+/// (`seat_off_hip_x_cm` hip behind the ankle, cm; `seat_off_trunk_deg` forward lean, deg;
+/// `seat_off_hip_height_m`, m; joint angles, deg), the measured peak contact force
+/// (`peak_hjcf_n`, N; missing when a frame was not solved), and the advised minus the measured
+/// ankle position (`ankles_forward_cm`, cm), trunk lean (`trunk_more_deg`, deg) and peak
+/// contact force (`peak_hjcf_change_n`, N), missing without an advised movement.
+pub fn rises_table(advice: &MotionAdvice) -> Table {
+    let header = [
+        "rise",
+        "leg",
+        "seat_off_hip_x_cm",
+        "seat_off_trunk_deg",
+        "seat_off_hip_height_m",
+        "seat_off_hip_flexion_deg",
+        "seat_off_knee_flexion_deg",
+        "seat_off_ankle_dorsiflexion_deg",
+        "peak_hjcf_n",
+        "ankles_forward_cm",
+        "trunk_more_deg",
+        "peak_hjcf_change_n",
+    ]
+    .map(String::from)
+    .to_vec();
+    let rows = advice.rises.iter().map(|b| {
+        let m = &b.measured;
+        vec![
+            Cell::from(b.rise),
+            Cell::from(b.leg.key()),
+            Cell::from(m.hip_x_cm),
+            Cell::from(m.trunk_deg),
+            Cell::from(m.hip_height_m),
+            Cell::from(m.hip_flexion_deg),
+            Cell::from(m.knee_flexion_deg),
+            Cell::from(m.ankle_dorsiflexion_deg),
+            Cell::from(b.measured_peak_hjcf_n),
+            Cell::from(b.ankles_forward_cm),
+            Cell::from(b.trunk_more_deg),
+            Cell::from(b.peak_hjcf_change_n),
+        ]
+    });
+    Table::from_rows(header, rows)
 }

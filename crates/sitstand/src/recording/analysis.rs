@@ -3,7 +3,7 @@
 //! flat, out-of-plane angles), compared with the measured ground reaction when there is one,
 //! and put back on the paper's map.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::coordinates::{mapping, Mapping, MappingError, Side};
 use super::paper_map::{synthetic_twin, SyntheticTwin};
@@ -110,7 +110,7 @@ impl RecordingError {
 }
 
 /// The foot's pitch over a rise (deg, toes up positive).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FootPitch {
     pub median_deg: f64,
     pub min_deg: f64,
@@ -118,14 +118,14 @@ pub struct FootPitch {
 }
 
 /// The largest out-of-plane angle of a coordinate over a rise.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OutOfPlane {
     pub column: String,
     pub max_abs_deg: f64,
 }
 
 /// The measured seat-off posture of one leg, in the paper's terms.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MeasuredPosture {
     /// Hip joint centre behind the ankle (cm) and the HAT's lean (deg).
     pub hip_x_cm: f64,
@@ -137,7 +137,7 @@ pub struct MeasuredPosture {
 }
 
 /// Peak contact force over random parameter sets.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PeakInterval {
     pub trials: u32,
     pub solved_trials: u32,
@@ -145,7 +145,7 @@ pub struct PeakInterval {
 }
 
 /// One leg over one rise.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LegRise {
     pub side: Side,
     pub detail: MovementDetail,
@@ -157,14 +157,14 @@ pub struct LegRise {
 }
 
 /// Right minus left over their mean magnitude (%).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Asymmetry {
     pub peak_moments_percent: [Option<f64>; 3],
     pub peak_hjcf_percent: Option<f64>,
 }
 
 /// One rise.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RiseAnalysis {
     /// 1-based.
     pub index: usize,
@@ -179,7 +179,7 @@ pub struct RiseAnalysis {
 }
 
 /// A recording analysed.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RecordingAnalysis {
     pub mapping: Mapping,
     pub settings: ReadSettings,
@@ -187,7 +187,7 @@ pub struct RecordingAnalysis {
     pub body: BodyModel,
     pub rises: Vec<RiseAnalysis>,
     /// The force file's plates (prefix, side, how the side was decided).
-    pub plates: Vec<(String, PlateSide, &'static str)>,
+    pub plates: Vec<(String, PlateSide, String)>,
     pub warnings: Vec<String>,
 }
 
@@ -344,7 +344,7 @@ pub fn analyze_recording(
             plates_info = g
                 .plates
                 .iter()
-                .map(|p| (p.prefix.clone(), p.side, p.side_rule))
+                .map(|p| (p.prefix.clone(), p.side, p.side_rule.to_string()))
                 .collect();
             Some(resample(&g, l, settings.filter.as_ref(), time)?)
         }

@@ -26,7 +26,7 @@
 //! [`crate::interop::grf`]).
 
 use nalgebra::Vector2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::body::kinematics::Pose;
 use crate::body::BodyModel;
@@ -71,7 +71,7 @@ pub fn bottom_up(
 }
 
 /// One frame's residual: bottom-up minus top-down.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Residual {
     pub time_s: f64,
     /// Bottom-up hip extension, knee extension, ankle plantarflexion moments (N·m).
@@ -85,7 +85,7 @@ pub struct Residual {
 }
 
 /// Summary of a leg's residuals over a rise.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ResidualSummary {
     pub frames: usize,
     /// Largest |unbalanced force| (N) and relative to body weight.

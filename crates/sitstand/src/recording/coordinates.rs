@@ -19,13 +19,13 @@
 //! 3. otherwise `pelvis_tilt` or `lumbar_extension`: **gait10dof18musc**;
 //! 4. otherwise hip, knee and ankle only: **legs** (sitstand's own exports).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::{AnalyzeConfig, CoordinateSetChoice, Scenario};
 use crate::joint::Joint;
 
 /// A recognised coordinate set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CoordinateSet {
     Legs,
@@ -180,14 +180,14 @@ impl CoordinateSet {
 }
 
 /// A column and the sign turning it into sitstand's convention (value = sign × column).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Column {
     pub column: String,
     pub sign: f64,
 }
 
 /// A leg: right or left.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Side {
     Right,
@@ -214,18 +214,18 @@ impl Side {
 
 /// The columns of one leg: hip flexion, knee flexion, ankle dorsiflexion (indexed by
 /// [`Joint::index`]).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LegColumns {
     pub side: Side,
     pub joints: [Column; 3],
 }
 
 /// Everything read from a recording's columns.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Mapping {
     pub set: CoordinateSet,
     /// How the set was chosen: "recognised from the column names" or "analyze.coordinate_set".
-    pub chosen_by: &'static str,
+    pub chosen_by: String,
     /// Pelvis forward tilt P = −`pelvis_tilt` and lumbar flexion L = −`lumbar_extension`
     /// (full-body sets).
     pub pelvis_forward_tilt: Option<Column>,
@@ -356,7 +356,7 @@ pub fn mapping(labels: &[String], analyze: &AnalyzeConfig) -> Result<Mapping, Ma
     };
     Ok(Mapping {
         set,
-        chosen_by,
+        chosen_by: chosen_by.to_string(),
         pelvis_forward_tilt: trunk(
             "pelvis_tilt",
             "the pelvis orientation, which every segment's starts from",
@@ -451,7 +451,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            (m.set, m.chosen_by),
+            (m.set, m.chosen_by.as_str()),
             (CoordinateSet::Opencap, "analyze.coordinate_set")
         );
         assert_eq!(m.legs[0].joints[1].sign, 1.0);

@@ -12,7 +12,7 @@
 //!   every filter and whose every frame the muscles can produce: the nearest movement the paper's
 //!   Fig. 5 would show.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::{Objective, Scenario};
 use crate::muscle::table::MuscleTable;
@@ -21,7 +21,7 @@ use crate::whatif::keys::SEAT_HEIGHT;
 use crate::whatif::search::{Candidate, Evaluator, Lattice, Rejecting};
 
 /// A synthetic movement as the map shows it.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TwinMovement {
     pub hip_x_cm: f64,
     pub trunk_deg: f64,
@@ -34,7 +34,7 @@ pub struct TwinMovement {
 }
 
 /// The synthetic movements beside a measured rise.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SyntheticTwin {
     pub seat_height_m: f64,
     /// The measured posture as a synthetic movement, and the filters it fails (`+`-joined keys).

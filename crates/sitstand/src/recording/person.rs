@@ -9,14 +9,14 @@
 //! usual, and the thigh and shank length fractions are set so that the two lengths are the
 //! model's exactly. `chair.hip_above_seat_m` scales with height (as `advise` does).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::{ConfigError, Scenario};
 use crate::interop::osim_read::OsimBody;
 use crate::whatif::keys::{self, HipOffsetRule};
 
 /// Where the body came from.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", tag = "kind")]
 pub enum BodySource {
     /// The scenario's body (no height, mass or model given).
@@ -35,7 +35,7 @@ pub enum BodySource {
 }
 
 /// A person: their scenario and how it was made.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Person {
     pub scenario: Scenario,
     pub source: BodySource,

@@ -34,7 +34,7 @@
 //! a seat unloading linearly). When S never exceeds the threshold in the second before, the
 //! kinematic seat-off stands and the rise says so.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Upward hip speed bounding a rise (m/s; OpenCap's threshold).
 pub const RISE_SPEED_M_PER_S: f64 = 0.1;
@@ -48,7 +48,7 @@ pub const MAX_HESITATION_SINK_M: f64 = 0.03;
 pub const SEAT_SHARE_THRESHOLD: f64 = 0.05;
 
 /// How a rise's seat-off was found.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SeatOffRule {
     /// The hip's upward speed (kinematics).
@@ -60,7 +60,7 @@ pub enum SeatOffRule {
 }
 
 /// One rise.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Rise {
     pub seat_off_s: f64,
     pub end_s: f64,
@@ -78,7 +78,7 @@ pub struct Rise {
 }
 
 /// The largest upward movement of the hip in a recording without a rise (for the message).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct NoRise {
     pub largest_hip_rise_m: f64,
     pub peak_hip_speed_m_per_s: f64,

@@ -5,7 +5,7 @@
 //! [`crate::interop::grf`]) are low-pass filtered at the force file's own rate with the
 //! kinematics' filter and interpolated linearly to the motion's frames.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::bottom_up::{bottom_up, Residual, ResidualSummary};
 use super::coordinates::{HatFamily, Side};
@@ -21,7 +21,7 @@ use crate::interop::sto::Layout;
 use crate::study::detail::MovementDetail;
 
 /// Bottom-up inverse dynamics of one leg over a rise.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LegResidual {
     pub plate: String,
     /// The plate carried both feet: this leg took half its load.

@@ -23,7 +23,7 @@
 //! rotations (pelvis list and rotation, hip adduction and rotation, lumbar bending and rotation,
 //! subtalar) are ignored, and reported when large.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::coordinates::{Column, CoordinateSet, HatFamily, Mapping, Side};
 use crate::body::kinematics::pose;
@@ -38,7 +38,7 @@ use crate::joint::{Joint, JointAngles};
 use crate::trajectory::JointState;
 
 /// One leg's kinematics over every frame of the recording.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LegKinematics {
     pub side: Side,
     /// sitstand's joint states (filtered angles, velocities, accelerations).
@@ -57,7 +57,7 @@ pub struct LegKinematics {
 }
 
 /// A recording's kinematics.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Kinematics {
     pub time_s: Vec<f64>,
     pub sample_rate_hz: f64,
@@ -77,11 +77,10 @@ pub struct Kinematics {
 }
 
 /// How a recording is read.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ReadSettings {
     pub hat_reference: HatReference,
     /// `None`: no filtering.
-    #[serde(skip)]
     pub filter: Option<LowPass>,
 }
 

@@ -32,7 +32,7 @@ impl CosineProfile {
 }
 
 /// Joint angles, velocities and accelerations at one frame of a movement.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct JointState {
     pub time_s: f64,
     pub angles: JointAngles,
