@@ -251,6 +251,84 @@ test('sitstand serve: advice, shared URL, keyboard, explore, recording — all l
   assert.ok(await page.locator('#map svg').count() >= 2, 'the rises on the paper\'s map');
   assert.ok(await page.locator('#advice-summary li').count() > 2, 'the advice for this person');
   await page.screenshot({ path: path.join(tmp, 'recording.png'), fullPage: true });
+
+  // 6. The paper-calibrated preset: chosen on the advice form, kept in the URL, labelled as the
+  // CLI labels it, the numbers those of `sitstand advise --preset paper-calibrated`.
+  await page.goto(origin + '/?height_m=1.62&trials=5');
+  await page.waitForFunction(() => document.querySelector('#results').dataset.ready === 'true'
+    && window.sitstandAdvice.last().advice.effective.height_m === 1.62, null, { timeout: 20000 });
+  assert.equal(await page.getAttribute('#model-label', 'data-preset'), 'literature');
+  assert.ok(!(await page.getAttribute('#model-label', 'class')).includes('calibrated'));
+  await page.click('details summary');
+  await page.selectOption('#preset', 'paper-calibrated');
+  await page.click('#advise');
+  await page.waitForFunction(() => document.querySelector('#results').dataset.ready === 'true'
+    && window.sitstandAdvice.last().advice.preset === 'paper-calibrated', null, { timeout: 20000 });
+  assert.match(page.url(), /preset=paper-calibrated/);
+  cli(['advise', '--preset', 'paper-calibrated', '--height-m', '1.62', '--trials', '5', '--out', 'calibrated'], tmp);
+  const cal = JSON.parse(fs.readFileSync(path.join(tmp, 'calibrated', 'advice.json'), 'utf8'));
+  const calShown = await page.evaluate(() => ({
+    label: document.querySelector('#model-label').textContent,
+    cls: document.querySelector('#model-label').className,
+    ankle: document.querySelector('#feet-ankle-cm').textContent,
+    peak: document.querySelector('#peak-n').textContent,
+    summary: Array.from(document.querySelectorAll('#summary li')).map((li) => li.textContent),
+    figures: Array.from(document.querySelectorAll('#fig-posture svg, #fig-movement svg')).map((s) => s.outerHTML),
+    command: document.querySelector('#command').textContent,
+  }));
+  assert.equal(calShown.label, cal.model);
+  assert.match(calShown.label, /^Model: PAPER-CALIBRATED preset/);
+  assert.match(calShown.cls, /\bcalibrated\b/);
+  assert.equal(calShown.ankle, fixed(cal.movement.ankle_in_front_of_hip_cm, 1));
+  assert.equal(calShown.peak, fixed(cal.movement.peak_hjcf_n, 0));
+  assert.deepEqual(calShown.summary, cal.summary);
+  assert.equal(calShown.figures.length, 2);
+  for (const svg of calShown.figures) assert.match(svg, /class="model-label"[^>]*>[^<]*PAPER-CALIBRATED/);
+  assert.match(calShown.command, /^sitstand advise --preset paper-calibrated /);
+  await page.emulateMedia({ media: 'print' });
+  assert.match(await page.locator('#sheet-model').innerText(), /PAPER-CALIBRATED/);
+  await page.emulateMedia({ media: 'screen' });
+  // Reopened from its URL: the same preset, the same advice.
+  const calURL = page.url();
+  const reopened = await context.newPage();
+  watch(reopened);
+  await reopened.goto(calURL);
+  await reopened.waitForFunction(() => document.querySelector('#results').dataset.ready === 'true', null, { timeout: 20000 });
+  assert.equal(await reopened.inputValue('#preset'), 'paper-calibrated');
+  assert.equal(await reopened.locator('#peak-n').textContent(), calShown.peak);
+  await reopened.close();
+
+  // … and on the explore page: the width slider follows the preset, Fig. 5 is labelled.
+  await page.goto(origin + '/explore?grid=coarse');
+  await page.waitForFunction(() => document.querySelector('#results').dataset.ready === 'true', null, { timeout: 30000 });
+  assert.equal(await page.getAttribute('#model-label', 'data-preset'), 'literature');
+  assert.doesNotMatch(await page.locator('#fig5').innerHTML(), /model-label/);
+  const litGen = await page.evaluate(() => document.querySelector('#results').dataset.generation);
+  await page.selectOption('#preset', 'paper-calibrated');
+  assert.equal(await page.inputValue('#force_length_width'), '0.8');
+  await page.waitForFunction((g) => {
+    const r = document.querySelector('#results');
+    return r.dataset.ready === 'true' && r.dataset.generation !== g
+      && window.sitstandExplore.answer().summary.provenance.preset === 'paper-calibrated';
+  }, litGen, { timeout: 30000 });
+  const ex = await page.evaluate(() => ({
+    label: document.querySelector('#model-label').textContent,
+    cls: document.querySelector('#model-label').className,
+    fig: document.querySelector('#fig5').innerHTML,
+    width: window.sitstandExplore.answer().conditions.force_length_width,
+  }));
+  assert.match(ex.label, /^Model: PAPER-CALIBRATED preset/);
+  assert.match(ex.cls, /\bcalibrated\b/);
+  assert.match(ex.fig, /PAPER-CALIBRATED/);
+  assert.equal(ex.width, 0.8);
+  assert.match(page.url(), /preset=paper-calibrated/);
+  assert.doesNotMatch(page.url(), /force_length_width/, "the preset's width is not an override");
+  await page.reload();
+  await page.waitForFunction(() => document.querySelector('#results').dataset.ready === 'true'
+    && window.sitstandExplore.answer().summary.provenance.preset === 'paper-calibrated', null, { timeout: 30000 });
+  assert.equal(await page.inputValue('#preset'), 'paper-calibrated');
+  assert.equal(await page.inputValue('#force_length_width'), '0.8');
+  await page.screenshot({ path: path.join(tmp, 'explore-calibrated.png'), fullPage: true });
   console.log(`screenshots in ${tmp}`);
 
   // The one 400 is the bad height typed on purpose (Chromium logs every failed response).

@@ -395,6 +395,190 @@ fn the_api_answers_what_the_cli_writes() {
 }
 
 #[test]
+fn the_paper_calibrated_preset_answers_what_the_cli_writes_under_it() {
+    let server = Server::start(&[]);
+    let a = &server.addr;
+    let dir = tempfile::tempdir().unwrap();
+    let ok = |out: std::process::Output| {
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+    };
+
+    // Advice: `--preset paper-calibrated` and `"preset": "paper-calibrated"`.
+    ok(cli(
+        &[
+            "advise",
+            "--preset",
+            "paper-calibrated",
+            "--height-m",
+            "1.62",
+            "--trials",
+            "5",
+            "--out",
+            "cal",
+        ],
+        dir.path(),
+    ));
+    let r = post(
+        a,
+        "/api/advice",
+        &json!({"preset": "paper-calibrated", "height_m": 1.62, "trials": 5}),
+    );
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let answer = r.json();
+    let advice = read_json(&dir.path().join("cal/advice.json"));
+    assert_eq!(answer["advice"], advice);
+    assert_eq!(advice["preset"], "paper-calibrated");
+    assert!(advice["model"]
+        .as_str()
+        .unwrap()
+        .starts_with("Model: PAPER-CALIBRATED preset"));
+    for fig in ["advice_posture", "advice_movement"] {
+        let svg =
+            std::fs::read_to_string(dir.path().join(format!("cal/figures/{fig}.svg"))).unwrap();
+        assert!(svg.contains("class=\"model-label\"") && svg.contains("PAPER-CALIBRATED"));
+        assert_eq!(answer["figures"][fig].as_str().unwrap(), svg, "{fig}");
+    }
+    let command = answer["command"].as_str().unwrap();
+    assert!(
+        command.starts_with("sitstand advise --preset paper-calibrated --height-m 1.62"),
+        "{command}"
+    );
+    // The literature preset named is the default, unlabelled.
+    let lit = post(
+        a,
+        "/api/advice",
+        &json!({"preset": "literature", "height_m": 1.62, "trials": 5}),
+    )
+    .json();
+    let default = post(a, "/api/advice", &json!({"height_m": 1.62, "trials": 5})).json();
+    assert_eq!(lit["advice"], default["advice"]);
+    assert_eq!(lit["advice"]["preset"], "literature");
+    assert!(!lit["figures"]["advice_posture"]
+        .as_str()
+        .unwrap()
+        .contains("model-label"));
+    assert_ne!(
+        lit["advice"], answer["advice"],
+        "the preset changes the advice"
+    );
+
+    // The study (the explore page): `--preset paper-calibrated reproduce` on the coarse grid.
+    std::fs::write(
+        dir.path().join("coarse.toml"),
+        "[postures]\nhip_x_step_cm = 2.0\ntrunk_step_deg = 2.0\n",
+    )
+    .unwrap();
+    ok(cli(
+        &[
+            "--preset",
+            "paper-calibrated",
+            "reproduce",
+            "--config",
+            "coarse.toml",
+            "--out",
+            "study",
+        ],
+        dir.path(),
+    ));
+    let r = post(
+        a,
+        "/api/study",
+        &json!({"preset": "paper-calibrated", "grid": "coarse"}),
+    );
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let answer = r.json();
+    let summary = read_json(&dir.path().join("study/summary.json"));
+    assert_eq!(answer["summary"], summary);
+    assert_eq!(summary["provenance"]["preset"], "paper-calibrated");
+    assert_eq!(
+        answer["comparison"],
+        read_json(&dir.path().join("study/comparison.json"))
+    );
+    assert_eq!(answer["conditions"]["force_length_width"], json!(0.8));
+    for fig in [
+        "fig5a_hjcf_vs_seat_off_hip",
+        "fig5b_hjcf_vs_hip_moment",
+        "fig5c_extensor_force_vs_seat_off_hip",
+        "fig5d_hip_moment_vs_seat_off_hip",
+    ] {
+        let svg =
+            std::fs::read_to_string(dir.path().join(format!("study/figures/{fig}.svg"))).unwrap();
+        assert!(svg.contains("PAPER-CALIBRATED"), "{fig}");
+        assert_eq!(answer["figures"][fig].as_str().unwrap(), svg, "{fig}");
+    }
+    // A width given overrides the preset's, as in a configuration file; still labelled.
+    let r = post(
+        a,
+        "/api/study",
+        &json!({"preset": "paper-calibrated", "grid": "coarse", "force_length_width": 0.6}),
+    )
+    .json();
+    assert_eq!(r["conditions"]["force_length_width"], json!(0.6));
+    assert_eq!(r["summary"]["provenance"]["preset"], "paper-calibrated");
+
+    // The form's presets, and an unknown one: 400 naming the field and the allowed values.
+    let d = request(a, "GET", "/api/defaults", b"").json();
+    assert_eq!(d["presets"][1]["preset"], "paper-calibrated");
+    assert_eq!(d["presets"][1]["force_length_width"], json!(0.8));
+    for path in ["/api/advice", "/api/study"] {
+        let r = post(a, path, &json!({"preset": "tuned"}));
+        assert_eq!(r.status, 400, "{path}");
+        let e = r.json();
+        assert_eq!(e["argument"], "preset");
+        let m = e["error"].as_str().unwrap();
+        assert!(
+            m.starts_with("preset: ")
+                && m.contains("`literature`")
+                && m.contains("`paper-calibrated`"),
+            "{m}"
+        );
+    }
+    let doc = request(a, "GET", "/api/openapi.json", b"").json();
+    for schema in ["AdviceInput", "StudyInput"] {
+        assert_eq!(
+            doc["components"]["schemas"][schema]["properties"]["preset"]["enum"],
+            json!(["literature", "paper-calibrated", null]),
+            "{schema}"
+        );
+    }
+}
+
+/// Regression: `"trials": 0` (the advice form's "0 = none") answered 400 (`sensitivity.trials`
+/// = 0 out of range), and a request without `trials` had no interval where `sitstand advise`
+/// has its default one.
+#[test]
+fn regression_advice_trials_zero_and_left_out_are_the_clis() {
+    let server = Server::start(&[]);
+    let a = &server.addr;
+    let dir = tempfile::tempdir().unwrap();
+    for (args, body, dirname) in [
+        (vec!["--trials", "0"], json!({"trials": 0}), "none"),
+        (vec![], json!({}), "default"),
+    ] {
+        let mut argv = vec!["advise"];
+        argv.extend(args);
+        argv.extend(["--out", dirname]);
+        let out = cli(&argv, dir.path());
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let r = post(a, "/api/advice", &body);
+        assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+        assert_eq!(
+            r.json()["advice"],
+            read_json(&dir.path().join(format!("{dirname}/advice.json"))),
+            "{body}"
+        );
+    }
+}
+
+#[test]
 fn bad_input_answers_4xx_with_the_clis_message() {
     let server = Server::start(&[]);
     let a = &server.addr;

@@ -285,11 +285,7 @@ fn advise(
         strength,
         objective: self::objective(objective)?,
         // As the command line: the default interval unless `trials` says otherwise, none for 0.
-        trials: match trials {
-            None => AdviceRequest::default().trials,
-            Some(0) => None,
-            n => n,
-        },
+        trials: api::advice_trials(trials),
         fine_step_cm,
         fine_step_deg,
         exhaustive,

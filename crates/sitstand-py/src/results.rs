@@ -184,16 +184,7 @@ fn advice_frames<'py>(
 /// An advice's figures as its files hold them (labelled with a preset other than the
 /// literature's).
 fn advice_figures(py: Python<'_>, r: &AdviceResults) -> BTreeMap<String, String> {
-    py.detach(|| {
-        let figs = sitstand_report::figures::advice::advice_figures(
-            &r.body,
-            &r.advice,
-            r.advised.as_ref(),
-            r.typical.as_ref(),
-        );
-        let label = r.scenario.preset_label();
-        svgs(figs.into_iter().map(|f| f.labelled(label)).collect())
-    })
+    py.detach(|| svgs(sitstand_report::advice_figures(r)))
 }
 
 handle! {

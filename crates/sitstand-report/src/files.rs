@@ -161,17 +161,7 @@ pub fn sweep(results: &SweepResult) -> Result<OutputSet, ReportError> {
 pub fn advise(results: &AdviceResults) -> Result<OutputSet, ReportError> {
     let mut files = OutputSet::new();
     files.add_json("advice.json", &results.advice);
-    let label = results.scenario.preset_label();
-    let figures: Vec<crate::figures::Figure> = crate::figures::advice::advice_figures(
-        &results.body,
-        &results.advice,
-        results.advised.as_ref(),
-        results.typical.as_ref(),
-    )
-    .into_iter()
-    .map(|f| f.labelled(label))
-    .collect();
-    add_all(&mut files, figure_files(&figures)?);
+    add_all(&mut files, figure_files(&crate::advice_figures(results))?);
     Ok(files)
 }
 

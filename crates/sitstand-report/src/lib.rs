@@ -30,7 +30,9 @@ pub mod svg;
 pub mod view;
 
 use rayon::prelude::*;
-use sitstand::api::{FeaturedMovement, MovementDetail, SavedSensitivity, StudyResults};
+use sitstand::api::{
+    AdviceResults, FeaturedMovement, MovementDetail, SavedSensitivity, StudyResults,
+};
 use sitstand::body::BodyModel;
 
 pub use figures::Figure;
@@ -130,6 +132,33 @@ pub fn study_figures(
     }
     let label = results.scenario.preset_label();
     figs.into_iter().map(|f| f.labelled(label)).collect()
+}
+
+/// Figs 5a–d of a study as `sitstand reproduce` draws them (with `sensitivity`'s intervals when
+/// given), labelled under a preset other than the literature's as every figure of the report is.
+pub fn fig5_figures(results: &StudyResults, sensitivity: Option<&SavedSensitivity>) -> Vec<Figure> {
+    let none = SavedSensitivity::default();
+    let view = StudyView::of(results);
+    let label = results.scenario.preset_label();
+    figures::fig5::figures(&view, &results.summary, sensitivity.unwrap_or(&none))
+        .into_iter()
+        .map(|f| f.labelled(label))
+        .collect()
+}
+
+/// The advice figures (`advice_posture`, `advice_movement`) as `sitstand advise` writes them,
+/// labelled under a preset other than the literature's.
+pub fn advice_figures(results: &AdviceResults) -> Vec<Figure> {
+    let label = results.scenario.preset_label();
+    figures::advice::advice_figures(
+        &results.body,
+        &results.advice,
+        results.advised.as_ref(),
+        results.typical.as_ref(),
+    )
+    .into_iter()
+    .map(|f| f.labelled(label))
+    .collect()
 }
 
 /// SVG and PNG files of figures, PNGs rendered in parallel (byte-identical whatever the thread

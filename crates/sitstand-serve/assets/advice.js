@@ -69,6 +69,15 @@
     figure($('#fig-posture'), answer.figures.advice_posture, 'The advised seat-off posture beside a typical one');
     figure($('#fig-movement'), answer.figures.advice_movement, 'The advised movement, frame by frame, with its forces');
     $('#command').textContent = answer.command;
+    // The model the advice was computed with, as the CLI prints it; the calibrated preset's
+    // results carry its label here, on the sheet and in the figures (as in the CLI's files).
+    const calibrated = a.preset === 'paper-calibrated';
+    const label = $('#model-label');
+    label.textContent = a.model;
+    label.classList.toggle('calibrated', calibrated);
+    label.dataset.preset = a.preset;
+    $('#sheet-model').hidden = !calibrated;
+    $('#sheet-model').textContent = calibrated ? a.model : '';
     // The patient's sheet.
     const e = a.effective;
     $('#sheet-for').textContent = `For a person of ${fmt(e.height_m, 2)} m and ${fmt(e.mass_kg, 1)} kg, on a seat ${fmt(e.seat_height_m, 2)} m high.`;
@@ -126,6 +135,7 @@
   $('#reset').addEventListener('click', () => {
     for (const el of form.querySelectorAll('input')) el.value = el.name === 'trials' ? '10' : '';
     $('#objective').value = 'activation_squared';
+    $('#preset').value = '';
     advise();
   });
   $('#print').addEventListener('click', () => window.print());

@@ -3,7 +3,7 @@
 'use strict';
 
 (() => {
-  const { $, post, fmt, formValues, fillFromURL, writeURL, showError, figure } = sitstand;
+  const { $, post, getJSON, fmt, formValues, fillFromURL, writeURL, showError, figure } = sitstand;
   const form = $('#explore-form');
   const STRENGTH = ['hip_extensors', 'knee_extensors', 'plantarflexors'];
   const DEFAULTS = {};
@@ -14,6 +14,14 @@
     ['fig5c_extensor_force_vs_seat_off_hip', '5c extensor force'],
     ['fig5d_hip_moment_vs_seat_off_hip', '5d hip moment'],
   ];
+  // Each preset's force–length width (/api/defaults): the slider's value under it, sent only when
+  // moved away from it (a width given overrides the preset's, as in a configuration file).
+  const PRESET_WIDTH = { '': DEFAULTS.force_length_width };
+  const presetWidth = () => String(PRESET_WIDTH[$('#preset').value] ?? PRESET_WIDTH['']);
+  function followPreset() {
+    DEFAULTS.force_length_width = presetWidth();
+    $('#force_length_width').value = DEFAULTS.force_length_width;
+  }
   let shown = FIGS[0][0];
   let answer = null;
   let inflight = null;
@@ -114,6 +122,12 @@
       drawFigure();
       drawTable();
       const s = a.summary;
+      // The model, as the CLI prints it; the calibrated preset's results are labelled (here and
+      // in each figure), the literature default is named.
+      const label = $('#model-label');
+      label.textContent = s.provenance.model;
+      label.dataset.preset = s.provenance.preset;
+      label.classList.toggle('calibrated', s.provenance.preset === 'paper-calibrated');
       const objs = Object.entries(s.objectives).map(([k, o]) => `${k === 'activation_squared' ? 'J1' : 'J2'}: ${o.movements_feasible} solvable`).join(', ');
       $('#counts').textContent = `${s.postures_generated} seat-off postures, ${s.movements_adopted} movements adopted, ${s.movements_normal} normal; ${objs}.`;
       $('#status').textContent = `Recomputed in ${Math.round(performance.now() - t0)} ms.`;
@@ -134,16 +148,31 @@
     clearTimeout(timer);
     timer = setTimeout(recompute, 250);
   }
+  // A preset chosen by the user moves the width slider to the preset's width (filling the form
+  // from the URL dispatches only `input`, so a shared width is kept).
+  $('#preset').addEventListener('change', followPreset);
   form.addEventListener('input', schedule);
   form.addEventListener('change', schedule);
   form.addEventListener('submit', (e) => { e.preventDefault(); recompute(); });
   $('#reset').addEventListener('click', () => {
+    $('#preset').value = '';
+    DEFAULTS.force_length_width = PRESET_WIDTH[''];
     for (const el of form.querySelectorAll('input[name], select[name]')) el.value = DEFAULTS[el.name];
     schedule();
   });
-  fillFromURL(form);
-  showOutputs();
-  clearTimeout(timer);
-  recompute();
   window.sitstandExplore = { answer: () => answer };
+  (async () => {
+    try {
+      for (const p of (await getJSON('/api/defaults')).presets) {
+        PRESET_WIDTH[p.preset === 'literature' ? '' : p.preset] = String(p.force_length_width);
+      }
+    } catch (_) { /* the literature width only: the page still works */ }
+    const given = new URLSearchParams(window.location.search);
+    fillFromURL(form);
+    DEFAULTS.force_length_width = presetWidth();
+    if (!given.has('force_length_width')) $('#force_length_width').value = DEFAULTS.force_length_width;
+    showOutputs();
+    clearTimeout(timer);
+    recompute();
+  })();
 })();

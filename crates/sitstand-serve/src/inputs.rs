@@ -8,8 +8,8 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 use sitstand::api::{
-    AdviceRequest, HipOffsetRule, MotionInput, Objective, PersonRequest, RecordingOptions,
-    RecordingRequest, StrengthGroup, StudyRequest,
+    self, AdviceRequest, HipOffsetRule, MotionInput, Objective, PersonRequest, Preset,
+    RecordingOptions, RecordingRequest, StrengthGroup, StudyRequest,
 };
 
 use crate::error::ApiError;
@@ -64,6 +64,8 @@ pub struct AdviceInput {
     pub trials: Option<u32>,
     #[serde(default)]
     pub fixed_hip_offset: bool,
+    /// The scenario's preset, as `--preset` (`literature`, the default, or `paper-calibrated`).
+    pub preset: Option<Preset>,
 }
 
 /// `POST /api/study`: the paper's study under other conditions (the explore page).
@@ -83,6 +85,9 @@ pub struct StudyInput {
     pub grid: Option<Grid>,
     #[serde(default)]
     pub fixed_hip_offset: bool,
+    /// As [`AdviceInput::preset`]; `force_length_width` overrides the preset's width, as a
+    /// configuration file's does.
+    pub preset: Option<Preset>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
@@ -233,7 +238,8 @@ impl AdviceInput {
                 .objective
                 .unwrap_or(ObjectiveName::ActivationSquared)
                 .into(),
-            trials: trials(self.trials)?,
+            // As `sitstand advise --trials`: left out, the default interval; 0, none.
+            trials: api::advice_trials(trials(self.trials)?),
             hip_offset: hip_offset(self.fixed_hip_offset),
             ..AdviceRequest::default()
         })
@@ -242,6 +248,9 @@ impl AdviceInput {
     /// The same advice on the command line.
     pub fn command(&self) -> String {
         let mut c = vec!["sitstand advise".to_string()];
+        if let Some(p) = self.preset {
+            c.push(format!("--preset {}", p.key()));
+        }
         for (flag, v) in [
             ("--height-m", self.height_m),
             ("--mass-kg", self.mass_kg),

@@ -4,7 +4,7 @@
 //! every request it allows without a server error and as it says.
 
 use serde_json::{json, Value};
-use sitstand::api::StrengthGroup;
+use sitstand::api::{Preset, StrengthGroup};
 
 use crate::inputs::MAX_TRIALS;
 use crate::Limits;
@@ -29,6 +29,16 @@ fn strength() -> Value {
 fn objective() -> Value {
     json!({"type": "string", "nullable": true, "enum": ["activation_squared", "stress_squared", null],
            "description": "Static-optimisation objective: J1 = Σ (F/F_MAX)² (default) or J2 = Σ (F/PCSA)²."})
+}
+
+fn preset() -> Value {
+    let names: Vec<Value> = Preset::ALL
+        .iter()
+        .map(|p| json!(p.key()))
+        .chain([Value::Null])
+        .collect();
+    json!({"type": "string", "nullable": true, "enum": names,
+           "description": format!("The scenario's preset (--preset): `literature` (default: literature parameter values, force–length width 0.45) or `paper-calibrated` (the force–length width {} fitted to reproduce the paper's contact forces, not a published value; its results are labelled so: advice.json's and summary.json's `preset` and `model`, the figures' model label).", sitstand::api::PAPER_CALIBRATED_WIDTH)})
 }
 
 fn trials(what: &str) -> Value {
@@ -136,8 +146,9 @@ pub fn document(limits: &Limits) -> Value {
                         "movement_duration_s": number("Movement time from seat-off to standing, s (--movement-duration-s; default 1.55)."),
                         "strength": strength(),
                         "objective": objective(),
-                        "trials": trials("the interval of the expected peak force"),
-                        "fixed_hip_offset": {"type": "boolean", "description": "Keep chair.hip_above_seat_m when the height changes (--fixed-hip-offset)."}
+                        "trials": trials("the interval of the expected peak force (default 100, as `sitstand advise`; 0: no interval)"),
+                        "fixed_hip_offset": {"type": "boolean", "description": "Keep chair.hip_above_seat_m when the height changes (--fixed-hip-offset)."},
+                        "preset": preset()
                     },
                     "example": {"height_m": 1.62, "mass_kg": 68, "seat_height_m": 0.45, "max_hip_flexion_deg": 100, "strength": {"hip_extensors": 0.8}, "trials": 10}
                 },
@@ -150,12 +161,13 @@ pub fn document(limits: &Limits) -> Value {
                         "seat_height_m": number("Seat height, m."),
                         "movement_duration_s": number("Movement time, s."),
                         "strength": strength(),
-                        "force_length_width": number("Width of the Gaussian active force–length curve (muscles.force_length.width; default 0.45)."),
+                        "force_length_width": number("Width of the Gaussian active force–length curve (muscles.force_length.width; default 0.45, or the preset's); given, it overrides the preset's width."),
                         "objective": {"type": "string", "nullable": true, "enum": ["activation_squared", "stress_squared", "both", null],
                                       "description": "One objective, or both (default, as the paper)."},
                         "grid": {"type": "string", "nullable": true, "enum": ["paper", "coarse", null],
                                  "description": "Seat-off grid: `paper` 1 cm × 1° (default) or `coarse` 2 cm × 2° (a quarter of the work)."},
-                        "fixed_hip_offset": {"type": "boolean"}
+                        "fixed_hip_offset": {"type": "boolean"},
+                        "preset": preset()
                     },
                     "example": {"seat_height_m": 0.45, "force_length_width": 0.6, "grid": "coarse"}
                 },

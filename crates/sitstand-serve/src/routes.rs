@@ -21,7 +21,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::Router;
 use serde_json::json;
-use sitstand::api::{self, Scenario, StrengthGroup};
+use sitstand::api::{self, Preset, Scenario, StrengthGroup};
 
 use crate::assets;
 use crate::cache::Cache;
@@ -43,8 +43,10 @@ pub struct AppState {
     /// Computations running now, by request: a second identical request waits for the first's
     /// answer instead of computing it again.
     in_flight: std::sync::Mutex<std::collections::HashMap<String, InFlight>>,
-    /// The scenario every request starts from: the paper's.
+    /// The scenario every request starts from: the paper's (the literature preset).
     pub base: Scenario,
+    /// … or, with `"preset": "paper-calibrated"`, that preset's (`--preset paper-calibrated`).
+    pub calibrated: Scenario,
 }
 
 impl AppState {
@@ -54,7 +56,17 @@ impl AppState {
             cache: Cache::new(limits.cache_bytes),
             in_flight: std::sync::Mutex::new(std::collections::HashMap::new()),
             base: Scenario::paper_default(),
+            calibrated: api::load_scenario_with_preset(None, Some(Preset::PaperCalibrated))
+                .expect("the embedded default loads under every preset"),
             limits,
+        }
+    }
+
+    /// The scenario a request under `preset` starts from, as the CLI's under `--preset`.
+    pub fn base_for(&self, preset: Option<Preset>) -> &Scenario {
+        match preset.unwrap_or_default() {
+            Preset::Literature => &self.base,
+            Preset::PaperCalibrated => &self.calibrated,
         }
     }
 }
@@ -182,6 +194,11 @@ async fn defaults(State(st): Shared) -> Response {
         "force_length_width": s.muscles.force_length.width,
         "trials": s.sensitivity.trials,
         "objectives": ["activation_squared", "stress_squared"],
+        "presets": Preset::ALL.map(|p| json!({
+            "preset": p.key(),
+            "force_length_width": st.base_for(Some(p)).muscles.force_length.width,
+            "model": st.base_for(Some(p)).model_line(),
+        })),
         "strength_groups": StrengthGroup::names(),
         "limits": {
             "workers": l.workers,
@@ -258,7 +275,7 @@ async fn advice(State(st): Shared, body: Body) -> Result<Response, ApiError> {
 async fn advice_answer(st: &AppState, input: AdviceInput) -> Result<Bytes, ApiError> {
     let request = input.request()?;
     let command = input.command();
-    let base = st.base.clone();
+    let base = st.base_for(input.preset).clone();
     cached(st, key("advice", &input), move |control| {
         let r = api::advise(&base, &request, control)?;
         to_json(&AdviceAnswer::of(&r, command))
@@ -272,7 +289,7 @@ async fn study(State(st): Shared, body: Body) -> Result<Response, ApiError> {
 }
 
 async fn study_answer(st: &AppState, input: StudyInput) -> Result<Bytes, ApiError> {
-    let scenario = input.request()?.scenario(&st.base)?;
+    let scenario = input.request()?.scenario(st.base_for(input.preset))?;
     cached(st, key("study", &input), move |control| {
         let r = api::run_study(&scenario, control)?;
         to_json(&StudyAnswer::of(&r))

@@ -11,12 +11,12 @@ use serde::Serialize;
 use serde_json::Value;
 use sitstand::api::{
     self, Advice, AdviceResults, ComparisonRow, MotionAdviceResults, MovementDetail,
-    RecordingResults, SavedSensitivity, StudyResults, Summary,
+    RecordingResults, StudyResults, Summary,
 };
 use sitstand::body::BodyModel;
 use sitstand_report::files::RiseRow;
 use sitstand_report::stick::Stick;
-use sitstand_report::{Figure, StudyView};
+use sitstand_report::Figure;
 
 /// A movement to play: per frame its time, stick figure (heel, toe, ankle, knee, hip, head; m,
 /// x forward from the ankle, y up) and hip contact force (N, per hip).
@@ -81,12 +81,7 @@ impl<'a> AdviceAnswer<'a> {
             command,
             advised: r.advised.as_ref().map(|d| Player::of(&r.body, d)),
             typical: r.typical.as_ref().map(|d| Player::of(&r.body, d)),
-            figures: svgs(sitstand_report::figures::advice::advice_figures(
-                &r.body,
-                &r.advice,
-                r.advised.as_ref(),
-                r.typical.as_ref(),
-            )),
+            figures: svgs(sitstand_report::advice_figures(r)),
         }
     }
 }
@@ -124,7 +119,6 @@ pub struct Conditions {
 impl<'a> StudyAnswer<'a> {
     pub fn of(r: &'a StudyResults) -> StudyAnswer<'a> {
         let s = &r.scenario;
-        let view = StudyView::of(r);
         StudyAnswer {
             summary: &r.summary,
             comparison: &r.comparison,
@@ -144,11 +138,7 @@ impl<'a> StudyAnswer<'a> {
                     .collect(),
                 study_digest: s.study_digest(),
             },
-            figures: svgs(sitstand_report::figures::fig5::figures(
-                &view,
-                &r.summary,
-                &SavedSensitivity::default(),
-            )),
+            figures: svgs(sitstand_report::fig5_figures(r, None)),
         }
     }
 }
@@ -199,12 +189,7 @@ impl RecordingAnswer {
             .collect::<Result<Vec<_>, _>>()?;
         let rows = sitstand_report::files::recording_rows(r);
         let figures = svgs(sitstand_report::recordings_page::figures(&rows));
-        let advice_figures = sitstand_report::figures::advice::advice_figures(
-            &a.advice.body,
-            &a.advice.advice,
-            a.advice.advised.as_ref(),
-            a.advice.typical.as_ref(),
-        );
+        let advice_figures = sitstand_report::advice_figures(&a.advice);
         Ok(RecordingAnswer {
             recording: json_file(&files, "recording.json")?,
             rises,

@@ -48,11 +48,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             .map(|s| strength(s))
             .collect::<Result<Vec<_>>>()?,
         objective: a.objective.objective.into(),
-        trials: match a.trials {
-            None => AdviceRequest::default().trials,
-            Some(0) => None,
-            n => n,
-        },
+        trials: api::advice_trials(a.trials),
         fine_step_cm: a.fine_step_cm,
         fine_step_deg: a.fine_step_deg,
         exhaustive: a.exhaustive,

@@ -38,6 +38,25 @@ pub struct AdviceResults {
     pub typical: Option<MovementDetail>,
 }
 
+/// [`AdviceRequest::trials`] from a shell's `--trials` (`trials=` in Python, `"trials"` in the
+/// API): left out, the default interval ([`AdviceRequest::default`]'s 100 parameter sets); 0, no
+/// interval; else that many sets.
+///
+/// ```
+/// use sitstand::api::{advice_trials, AdviceRequest};
+///
+/// assert_eq!(advice_trials(None), AdviceRequest::default().trials);
+/// assert_eq!(advice_trials(Some(0)), None);
+/// assert_eq!(advice_trials(Some(7)), Some(7));
+/// ```
+pub fn advice_trials(given: Option<u32>) -> Option<u32> {
+    match given {
+        None => AdviceRequest::default().trials,
+        Some(0) => None,
+        n => n,
+    }
+}
+
 /// A fine step given by the request: from [`FINEST_STEP_FRACTION`] of the grid's step
 /// (`grid_key`) up to that step.
 fn fine_step(argument: &'static str, v: f64, coarse: f64, grid_key: &str) -> Result<f64, Error> {

@@ -51,7 +51,7 @@ mod sensitivity;
 mod study;
 mod sweep;
 
-pub use advice::{advise, AdviceResults};
+pub use advice::{advice_trials, advise, AdviceResults};
 pub use error::{Error, ErrorKind};
 pub use motion::{
     advise_from_motion, analyze_motion, subject, MotionAdviceResults, MotionInput, PersonRequest,
@@ -127,6 +127,17 @@ pub use crate::config::ConfigError;
 /// assert_eq!(Preset::default(), Preset::Literature);
 /// ```
 pub use crate::config::Preset;
+
+/// The force–length width of [`Preset::PaperCalibrated`] (γ = 0.8, VALIDATION.md §3).
+///
+/// ```
+/// use sitstand::api::{self, Preset, PAPER_CALIBRATED_WIDTH};
+///
+/// let s = api::load_scenario_with_preset(None, Some(Preset::PaperCalibrated))?;
+/// assert_eq!(s.muscles.force_length.width, PAPER_CALIBRATED_WIDTH);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::config::PAPER_CALIBRATED_WIDTH;
 
 /// What a shell prints for a study, a sensitivity run and a movement, every abbreviation
 /// explained (the same text in every shell).
