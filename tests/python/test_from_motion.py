@@ -93,10 +93,9 @@ def test_errors_are_the_clis(tmp_path):
     assert str(e.value) == cli_error("advise", "--from-motion", bad, "--out", tmp_path / "o")
     with pytest.raises(sitstand.InputError) as e:
         sitstand.advise_from_motion(tmp_path / "missing.mot")
-    # The same message after the argument's name (`motion: …` here, the CLI prefixes its flag).
+    # The CLI's message after the argument's name (the CLI names the file alone).
     cli = cli_error("advise", "--from-motion", tmp_path / "missing.mot", "--out", tmp_path / "o")
-    assert str(e.value).startswith("motion: cannot read motion file")
-    assert cli.endswith(str(e.value)[len("motion"):])
+    assert str(e.value) == f"motion: {cli}"
     with pytest.raises(sitstand.InputError) as e:
         sitstand.advise_from_motion(FIXTURES / "legs_rise.mot", model=tmp_path / "missing.osim")
     assert "missing.osim" in str(e.value)

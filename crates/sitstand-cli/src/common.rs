@@ -90,7 +90,8 @@ impl From<api::Error> for Failure {
             // A file that cannot be read is named by its path (it may come from --motion,
             // --from-motion, --grf, --model or a folder given to analyze: no one flag fits).
             api::Error::Argument { argument, message }
-                if message.starts_with(&format!("{argument} file '")) =>
+                if message.starts_with(&format!("{argument} file '"))
+                    || message.starts_with(&format!("cannot read {argument} file '")) =>
             {
                 message.clone()
             }

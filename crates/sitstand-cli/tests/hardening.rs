@@ -924,6 +924,34 @@ fn a_bad_force_or_model_file_is_named_by_its_path_not_by_a_flag_that_does_not_ex
     assert!(!e.contains("--motion:"), "the flag is --from-motion: {e}");
 }
 
+/// Regression: `advise --from-motion MISSING` said "--motion: cannot read motion file …", a flag
+/// `advise` does not have; a file that cannot be read is named by its path alone, whichever flag
+/// gave it.
+#[test]
+fn regression_a_missing_motion_file_is_named_without_a_wrong_flag() {
+    let d = folder(&[]);
+    for args in [
+        &["advise", "--from-motion", "missing.mot", "--out", "a"][..],
+        &["analyze", "--motion", "missing.mot", "--out", "a"][..],
+        &[
+            "analyze",
+            "--motion",
+            "m.mot",
+            "--model",
+            "missing.osim",
+            "--out",
+            "a",
+        ][..],
+    ] {
+        let e = refused(
+            d.path(),
+            args,
+            &["sitstand: error: cannot read ", " file 'missing."],
+        );
+        assert!(!e.contains("--motion:"), "{args:?}: {e}");
+    }
+}
+
 #[test]
 fn hip_flexion_of_350_degrees_is_refused_by_analyze_and_advise_from_motion() {
     let d = folder(&[("m.mot", &motion(300, 0.01, true, |_| 350.0))]);
