@@ -34,6 +34,9 @@ def check_rises(a, from_motion):
         ("opencap.mot", ["--height-m", "1.7", "--mass-kg", "70"], dict(height_m=1.7, mass_kg=70)),
         ("legs_rise.mot", ["--max-hip-flexion-deg", "95", "--strength", "hip_extensors=0.8"],
          dict(max_hip_flexion_deg=95, strength={"hip_extensors": 0.8})),
+        ("legs_timeline.mot", ["--grf", FIXTURES / "legs_timeline_grf.mot"], dict(grf=FIXTURES / "legs_timeline_grf.mot")),
+        ("opencap.mot", ["--height-m", "1.7", "--mass-kg", "70", "--from-s", "5.6", "--to-s", "7.15"],
+         dict(height_m=1.7, mass_kg=70, from_s=5.6, to_s=7.15)),
     ],
 )
 def test_advice_from_a_motion_is_the_clis(tmp_path, motion, person, kw):
@@ -99,6 +102,10 @@ def test_errors_are_the_clis(tmp_path):
     with pytest.raises(sitstand.InputError) as e:
         sitstand.advise_from_motion(FIXTURES / "legs_rise.mot", model=tmp_path / "missing.osim")
     assert "missing.osim" in str(e.value)
+    with pytest.raises(sitstand.ArgumentError) as e:
+        sitstand.advise_from_motion(FIXTURES / "legs_rise.mot", from_s=float("nan"))
+    cli = cli_error("advise", "--from-motion", FIXTURES / "legs_rise.mot", "--from-s", "NaN", "--out", tmp_path / "o")
+    assert str(e.value) == cli.replace("--from-s", "from_s", 1)
     assert not (tmp_path / "o").exists()
 
 

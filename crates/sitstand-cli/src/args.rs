@@ -294,6 +294,16 @@ pub struct AdviseArgs {
     /// With --from-motion: a scaled OpenSim model of the person (mass, thigh and shank).
     #[arg(long, requires = "from_motion")]
     pub model: Option<PathBuf>,
+    /// With --from-motion: the recording's ground reactions (as `analyze --grf`), for seat-off
+    /// from the force.
+    #[arg(long, requires = "from_motion")]
+    pub grf: Option<PathBuf>,
+    /// With --from-motion: one rise from this time (s) instead of every rise found.
+    #[arg(long, requires = "from_motion", allow_hyphen_values = true)]
+    pub from_s: Option<f64>,
+    /// … to this time (s).
+    #[arg(long, requires = "from_motion", allow_hyphen_values = true)]
+    pub to_s: Option<f64>,
     /// Body height, m (default: the scenario's, 1.74).
     #[arg(long, allow_hyphen_values = true)]
     pub height_m: Option<f64>,

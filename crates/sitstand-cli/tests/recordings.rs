@@ -411,6 +411,115 @@ fn advice_from_a_recording() {
     assert!(out.join("advice.json").exists());
 }
 
+/// `advise --from-motion` reads the recording as `analyze` does: `--from-s`/`--to-s` keep one
+/// rise, `--grf` puts seat-off where the force says; each rise beside the advice is the one
+/// `analyze` finds with the same flags. Runs without them keep their manifest's request.
+#[test]
+fn advice_from_a_recording_takes_a_window_and_a_force_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = |n: &str| tmp.path().join(n);
+    let opencap = fixture("opencap.mot");
+    let (window, window_analysis) = (dir("window"), dir("window_analysis"));
+    let person = ["--height-m", "1.7", "--mass-kg", "70", "--trials", "0"];
+    // The recording's second rise (seat-off 5.60 s, end 7.15 s), given as `analyze` takes it.
+    let span = ["--from-s", "5.6", "--to-s", "7.15"];
+    let mut args = vec!["advise", "--from-motion", p(&opencap)];
+    args.extend(person.iter().chain(&span));
+    args.extend(["--out", p(&window)]);
+    ok(&args);
+    let m = json(&window.join("from_motion.json"));
+    let rises: Vec<_> = m["rises"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["rise"].as_u64())
+        .collect();
+    assert_eq!(rises, vec![Some(1), Some(1)], "one rise, both legs: {m}");
+    let mut args = vec!["analyze", "--motion", p(&opencap), "--no-figures"];
+    args.extend(person.iter().chain(&span));
+    args.extend(["--out", p(&window_analysis)]);
+    ok(&args);
+    let rise = json(&window_analysis.join("rise_1/movement.json"));
+    let seat_off = rise["phase"]["seat_off_s"].as_f64().unwrap();
+    assert!(
+        (seat_off - 5.6).abs() < 0.05,
+        "the recording's second rise: {seat_off}"
+    );
+    for (r, leg) in m["rises"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(rise["legs"].as_array().unwrap())
+    {
+        assert_eq!(r["measured"], leg["seat_off_posture"], "{}", r["leg"]);
+    }
+    let manifest = json(&window.join("manifest.json"));
+    assert_eq!(manifest["request"]["from_s"], 5.6);
+    assert_eq!(manifest["request"]["to_s"], 7.15);
+
+    // With the force file: the seat-off postures of `analyze --grf`.
+    let (motion, grf) = (
+        fixture("legs_timeline.mot"),
+        fixture("legs_timeline_grf.mot"),
+    );
+    ok(&[
+        "advise",
+        "--from-motion",
+        p(&motion),
+        "--grf",
+        p(&grf),
+        "--trials",
+        "0",
+        "--out",
+        p(&dir("grf")),
+    ]);
+    ok(&[
+        "analyze",
+        "--motion",
+        p(&motion),
+        "--grf",
+        p(&grf),
+        "--trials",
+        "0",
+        "--no-figures",
+        "--out",
+        p(&dir("grf_analysis")),
+    ]);
+    let m = json(&dir("grf/from_motion.json"));
+    let rise = json(&dir("grf_analysis/rise_1/movement.json"));
+    assert_eq!(
+        rise["phase"]["rule"], "seat_share",
+        "seat-off from the force: {rise}"
+    );
+    let rises = m["rises"].as_array().unwrap();
+    assert_eq!(rises.len(), 2);
+    for (r, leg) in rises.iter().zip(rise["legs"].as_array().unwrap()) {
+        assert_eq!(r["leg"], leg["leg"]);
+        assert_eq!(r["measured"], leg["seat_off_posture"], "{}", r["leg"]);
+    }
+    assert_eq!(json(&dir("grf/manifest.json"))["request"]["grf"], p(&grf));
+    // Without them, the request names neither (the identity of earlier runs).
+    ok(&[
+        "advise",
+        "--from-motion",
+        p(&motion),
+        "--trials",
+        "0",
+        "--out",
+        p(&dir("plain")),
+    ]);
+    let request = &json(&dir("plain/manifest.json"))["request"];
+    for k in ["grf", "from_s", "to_s"] {
+        assert!(request.get(k).is_none(), "{k}: {request}");
+    }
+    assert!(request.get("model").is_some_and(|m| m.is_null()));
+    // They belong to --from-motion.
+    let x = dir("x");
+    let o = sitstand(&["advise", "--grf", p(&grf), "--out", p(&x)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--from-motion"));
+}
+
 #[test]
 fn regression_advise_from_motion_loads_the_configuration_once() {
     // The scenario was loaded (and its warnings printed) once by advise and again for the

@@ -344,6 +344,8 @@ fn the_api_answers_what_the_cli_writes() {
             "advise",
             "--from-motion",
             "legs_rise.mot",
+            "--grf",
+            "legs_rise_grf.mot",
             "--height-m",
             "1.74",
             "--out",

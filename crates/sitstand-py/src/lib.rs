@@ -238,7 +238,7 @@ fn merge_sweep(shards: Vec<PyRef<'_, SweepShardHandle>>) -> PyResult<SweepHandle
 #[pyo3(signature = (height_m=None, mass_kg=None, seat_height_m=None, max_hip_flexion_deg=None,
     movement_duration_s=None, strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=None,
     fine_step_deg=None, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None,
-    from_motion=None, model=None))]
+    from_motion=None, model=None, grf=None, from_s=None, to_s=None))]
 #[allow(clippy::too_many_arguments)]
 fn advise(
     py: Python<'_>,
@@ -258,6 +258,9 @@ fn advise(
     progress: Option<&Bound<'_, PyAny>>,
     from_motion: Option<std::path::PathBuf>,
     model: Option<std::path::PathBuf>,
+    grf: Option<std::path::PathBuf>,
+    from_s: Option<f64>,
+    to_s: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
     let s = or_default(scenario);
     let strength = strength
@@ -296,11 +299,18 @@ fn advise(
         },
     };
     let Some(motion) = from_motion else {
-        if model.is_some() {
-            return Err(argument(
-                "model",
-                "a model describes the person of a recording: give from_motion too",
-            ));
+        for (name, given) in [
+            ("model", model.is_some()),
+            ("grf", grf.is_some()),
+            ("from_s", from_s.is_some()),
+            ("to_s", to_s.is_some()),
+        ] {
+            if given {
+                return Err(argument(
+                    name,
+                    "belongs to a recording: give from_motion too",
+                ));
+            }
         }
         let r = run_long(py, progress, |c| api::advise(&s, &request, c))?;
         let run = RunId::new("advise", &s, &request);
@@ -314,19 +324,24 @@ fn advise(
         .into_any());
     };
     // The run as `sitstand advise --from-motion FILE` names it (paths as given).
-    let run = RunId::new(
-        "advise",
+    let shown = |p: &std::path::PathBuf| p.display().to_string();
+    let window = api::RiseWindow { from_s, to_s };
+    let run = api::motion_advice_run(
         &s,
-        &serde_json::json!({
-            "advice": &request,
-            "from_motion": motion.display().to_string(),
-            "model": model.as_ref().map(|m| m.display().to_string()),
-        }),
+        &request,
+        &shown(&motion),
+        model.as_ref().map(shown).as_deref(),
+        grf.as_ref().map(shown).as_deref(),
+        &window,
     );
     let r = run_long(py, progress, |c| {
         let subject = subject(&s, request.height_m, request.mass_kg, model.as_deref())?;
-        let recording = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
-        api::advise_from_motion(&subject, &recording, &request, c)
+        let mut recording = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
+        recording.grf = grf
+            .as_deref()
+            .map(|g| api::MotionInput::read_as(g, "force"))
+            .transpose()?;
+        api::advise_from_motion(&subject, &recording, &request, &window, c)
     })?;
     Ok(Py::new(
         py,

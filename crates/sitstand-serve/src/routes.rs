@@ -318,12 +318,15 @@ async fn recording(State(st): Shared, body: Body) -> Result<Response, ApiError> 
         control.check()?;
         let r = api::analyze_motion(&subject, &recording, &options)?;
         control.check()?;
-        // As `advise --from-motion` (which takes no force file): the motion alone.
-        let motion_only = api::RecordingRequest {
-            grf: None,
-            ..recording.clone()
-        };
-        let a = api::advise_from_motion(&subject, &motion_only, &advice, control)?;
+        // As `advise --from-motion FILE [--grf FILE]`: every rise, seat-off from the force file
+        // when there is one (as the analysis's).
+        let a = api::advise_from_motion(
+            &subject,
+            &recording,
+            &advice,
+            &api::RiseWindow::default(),
+            control,
+        )?;
         to_json(&RecordingAnswer::of(&r, &a, command)?)
     })
     .await?;

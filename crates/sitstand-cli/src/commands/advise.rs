@@ -1,8 +1,8 @@
 //! `sitstand advise`: the movement of least hip contact force for one person, in plain language.
 
 use sitstand::api::{
-    self, AdviceRequest, Control, Destination, HipOffsetRule, MotionInput, RecordingRequest, RunId,
-    StrengthGroup,
+    self, AdviceRequest, Control, Destination, HipOffsetRule, MotionInput, RecordingRequest,
+    RiseWindow, RunId, StrengthGroup,
 };
 
 use crate::args::AdviseArgs;
@@ -58,16 +58,20 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             HipOffsetRule::ScaleWithHeight
         },
     };
+    let shown = |p: &std::path::PathBuf| p.display().to_string();
+    let window = RiseWindow {
+        from_s: a.from_s,
+        to_s: a.to_s,
+    };
     let run = match &a.from_motion {
         None => RunId::new("advise", &base, &request),
-        Some(path) => RunId::new(
-            "advise",
+        Some(path) => api::motion_advice_run(
             &base,
-            &serde_json::json!({
-                "advice": &request,
-                "from_motion": path.display().to_string(),
-                "model": a.model.as_ref().map(|m| m.display().to_string()),
-            }),
+            &request,
+            &shown(path),
+            a.model.as_ref().map(shown).as_deref(),
+            a.grf.as_ref().map(shown).as_deref(),
+            &window,
         ),
     };
     let dest = destination(&a.out.out, a.out.overwrite, run)?;
@@ -75,7 +79,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
     let cancel = interrupt_flag();
     let control = Control::default().with_cancel(&cancel);
     if let Some(path) = &a.from_motion {
-        return from_motion(&a, &base, &dest, path, &request, &control);
+        return from_motion(&a, &base, &dest, path, &request, &window, &control);
     }
     // The person's body (height, mass, strength) is checked for plausibility as a scenario is.
     if let Ok(person) = request.scenario(&base) {
@@ -101,12 +105,18 @@ fn from_motion(
     dest: &Destination,
     path: &std::path::Path,
     request: &AdviceRequest,
+    window: &RiseWindow,
     control: &Control,
 ) -> Result<()> {
     let subject =
         super::analyze::the_subject(base, request.height_m, request.mass_kg, a.model.as_deref())?;
-    let recording = RecordingRequest::of(MotionInput::read(path)?);
-    let results = api::advise_from_motion(&subject, &recording, request, control)?;
+    let mut recording = RecordingRequest::of(MotionInput::read(path)?);
+    recording.grf = a
+        .grf
+        .as_deref()
+        .map(|g| MotionInput::read_as(g, "force"))
+        .transpose()?;
+    let results = api::advise_from_motion(&subject, &recording, request, window, control)?;
     for w in &results.warnings {
         eprintln!("sitstand: warning: {}: {w}", recording.name);
     }

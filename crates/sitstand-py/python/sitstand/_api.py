@@ -205,6 +205,7 @@ def _advice_arguments(arguments: Dict[str, Any]) -> Dict[str, Any]:
     if "motion" in kw:
         kw["from_motion"] = _path(kw.pop("motion"))
         kw["model"] = _path(kw["model"])
+        kw["grf"] = _path(kw["grf"])
     return kw
 
 
@@ -215,6 +216,9 @@ def _path(p: Optional[Union[str, "os.PathLike[str]"]]) -> Optional[str]:
 def advise_from_motion(
     motion: Union[str, "os.PathLike[str]"],
     model: Optional[Union[str, "os.PathLike[str]"]] = None,
+    grf: Optional[Union[str, "os.PathLike[str]"]] = None,
+    from_s: Optional[float] = None,
+    to_s: Optional[float] = None,
     height_m: Optional[float] = None,
     mass_kg: Optional[float] = None,
     seat_height_m: Optional[float] = None,
@@ -234,10 +238,10 @@ def advise_from_motion(
     recording (as :func:`analyze` reads it) is analysed without intervals, the seat taken from
     its seat-off hip heights (unless ``seat_height_m`` is given), and the advice for that body
     and seat set beside each measured rise. The person: ``height_m`` (m) and ``mass_kg`` (kg),
-    or a scaled OpenSim ``model`` (``--model``). The other arguments are :func:`advise`'s.
-    As on the command line, it takes no force file and no time window: every rise found is
-    set beside the advice, seat-off from the hip's speed (:func:`analyze` takes ``grf``,
-    ``from_s`` and ``to_s``)."""
+    or a scaled OpenSim ``model`` (``--model``); ``grf``: the recording's ground reactions
+    (``--grf``: seat-off from the force); ``from_s``/``to_s`` (s): one rise between these times
+    instead of every rise found (``--from-s``/``--to-s``). The other arguments are
+    :func:`advise`'s."""
     return MotionAdvice(_native.advise(**_advice_arguments(locals())))
 
 

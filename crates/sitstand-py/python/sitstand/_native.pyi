@@ -157,5 +157,8 @@ def advise(
     progress: ProgressFn = None,
     from_motion: Optional[str] = None,
     model: Optional[str] = None,
+    grf: Optional[str] = None,
+    from_s: Optional[float] = None,
+    to_s: Optional[float] = None,
 ) -> Union[AdviceHandle, MotionAdviceHandle]: ...
 def muscles(scenario: Optional[Scenario] = None) -> Tuple[str, str]: ...

@@ -213,6 +213,29 @@ impl RecordingResults {
     }
 }
 
+/// One rise between two times instead of the rises found (`--from-s`, `--to-s`; either may be
+/// left out: the recording's start or end).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct RiseWindow {
+    pub from_s: Option<f64>,
+    pub to_s: Option<f64>,
+}
+
+impl RiseWindow {
+    /// An input error naming `from_s` or `to_s` when it is not a finite time.
+    fn check(&self) -> Result<(), Error> {
+        for (argument, v) in [("from_s", self.from_s), ("to_s", self.to_s)] {
+            if let Some(v) = v.filter(|v| !v.is_finite()) {
+                return Err(Error::Argument {
+                    argument,
+                    message: format!("{v} must be a finite time in seconds"),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Most random parameter sets per rise for a peak's interval.
 pub const MAX_RECORDING_TRIALS: u32 = 10_000;
 
@@ -311,14 +334,11 @@ pub fn analyze_motion(
             allowed: format!("[0, {MAX_RECORDING_TRIALS}]"),
         });
     }
-    for (argument, v) in [("from_s", options.from_s), ("to_s", options.to_s)] {
-        if let Some(v) = v.filter(|v| !v.is_finite()) {
-            return Err(Error::Argument {
-                argument,
-                message: format!("{v} must be a finite time in seconds"),
-            });
-        }
+    RiseWindow {
+        from_s: options.from_s,
+        to_s: options.to_s,
     }
+    .check()?;
     let motion_table_name;
     let in_degrees;
     {
@@ -367,22 +387,25 @@ pub struct MotionAdviceResults {
 }
 
 /// What `advise` would change for the person of a recording: the recording is analysed (no
-/// intervals, no map), the seat taken from its seat-off hip heights unless `request` names one,
-/// and the advice for that body and seat is set beside each rise.
+/// intervals, no map; seat-off from the force file when the recording has one; every rise found,
+/// or the one in `window`), the seat taken from its seat-off hip heights unless `request` names
+/// one, and the advice for that body and seat is set beside each rise.
 pub fn advise_from_motion(
     subject: &Subject,
     recording: &RecordingRequest,
     request: &AdviceRequest,
+    window: &RiseWindow,
     control: &Control,
 ) -> Result<MotionAdviceResults, Error> {
+    window.check()?;
     let a = analysis(
         subject,
         recording,
         &AnalysisOptions {
             objective: request.objective,
             trials: 0,
-            from_s: None,
-            to_s: None,
+            from_s: window.from_s,
+            to_s: window.to_s,
             paper_map: false,
         },
     )?;
@@ -429,4 +452,43 @@ pub fn advise_from_motion(
         from_motion,
         warnings,
     })
+}
+
+/// The run of `advise --from-motion` (its result folder's manifest): the advice request and the
+/// files as the user named them; the force file and the window only when given, so that a run
+/// without them keeps the identity it had before they could be given.
+///
+/// ```
+/// use sitstand::api::{self, AdviceRequest, RiseWindow, Scenario};
+///
+/// let s = Scenario::paper_default();
+/// let run = api::motion_advice_run(&s, &AdviceRequest::default(), "a.mot", None, None, &RiseWindow::default());
+/// assert_eq!(run.request["from_motion"], "a.mot");
+/// assert!(run.request.get("grf").is_none() && run.request["model"].is_null());
+/// let window = RiseWindow { from_s: Some(1.0), to_s: None };
+/// let run = api::motion_advice_run(&s, &AdviceRequest::default(), "a.mot", None, Some("a_grf.mot"), &window);
+/// assert_eq!((run.request["grf"].as_str(), run.request["from_s"].as_f64()), (Some("a_grf.mot"), Some(1.0)));
+/// ```
+pub fn motion_advice_run(
+    base: &Scenario,
+    request: &AdviceRequest,
+    motion: &str,
+    model: Option<&str>,
+    grf: Option<&str>,
+    window: &RiseWindow,
+) -> crate::output::RunId {
+    let mut r = serde_json::json!({
+        "advice": request,
+        "from_motion": motion,
+        "model": model,
+    });
+    if let Some(g) = grf {
+        r["grf"] = g.into();
+    }
+    for (k, v) in [("from_s", window.from_s), ("to_s", window.to_s)] {
+        if let Some(v) = v {
+            r[k] = v.into();
+        }
+    }
+    crate::output::RunId::new("advise", base, &r)
 }
