@@ -51,12 +51,12 @@ mod sensitivity;
 mod study;
 mod sweep;
 
-pub use advice::{advise, AdviceResults};
+pub use advice::{advice_trials, advise, AdviceResults};
 pub use error::{Error, ErrorKind};
 pub use motion::{
-    advise_from_motion, analyze_motion, subject, MotionAdviceResults, MotionInput, PersonRequest,
-    RecordingOptions, RecordingRequest, RecordingResults, RecordingSource, Subject,
-    MAX_RECORDING_TRIALS,
+    advise_from_motion, analyze_motion, motion_advice_run, subject, MotionAdviceResults,
+    MotionInput, PersonRequest, RecordingOptions, RecordingRequest, RecordingResults,
+    RecordingSource, RiseWindow, Subject, MAX_RECORDING_TRIALS,
 };
 pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,
@@ -127,6 +127,17 @@ pub use crate::config::ConfigError;
 /// assert_eq!(Preset::default(), Preset::Literature);
 /// ```
 pub use crate::config::Preset;
+
+/// The force–length width of [`Preset::PaperCalibrated`] (γ = 0.8, VALIDATION.md §3).
+///
+/// ```
+/// use sitstand::api::{self, Preset, PAPER_CALIBRATED_WIDTH};
+///
+/// let s = api::load_scenario_with_preset(None, Some(Preset::PaperCalibrated))?;
+/// assert_eq!(s.muscles.force_length.width, PAPER_CALIBRATED_WIDTH);
+/// # Ok::<(), api::Error>(())
+/// ```
+pub use crate::config::PAPER_CALIBRATED_WIDTH;
 
 /// What a shell prints for a study, a sensitivity run and a movement, every abbreviation
 /// explained (the same text in every shell).
@@ -699,6 +710,11 @@ pub use crate::table::Column;
 /// assert_eq!(t.columns[0].values, Values::Category { codes: vec![0, -1], categories: vec!["hip".into()] });
 /// ```
 pub use crate::table::Values;
+
+/// The rises of an advice from a motion (`from_motion.json`'s `rises`, one row per rise and
+/// leg) as a table: the measured seat-off posture and peak contact force, and the advised
+/// change of each ([`MotionAdviceResults::from_motion`]).
+pub use crate::recording::advice::rises_table as from_motion_rises_table;
 
 /// `movement.json` of one movement (forces and moments per kg of `mass_kg`; `source` added
 /// under its key).
