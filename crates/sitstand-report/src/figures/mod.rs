@@ -54,7 +54,8 @@ impl Figure {
         let (Some(w), Some(h)) = (attr("width"), attr("height")) else {
             return self;
         };
-        let h2 = h + 22.0;
+        let lines = wrap_words(&text, label_chars_per_line(w));
+        let h2 = h + 8.0 + LABEL_LINE_PX * lines.len() as f64;
         let (ws, hs, h2s) = (crate::svg::px(w), crate::svg::px(h), crate::svg::px(h2));
         let root = self.svg[..first_end]
             .replacen(
@@ -74,25 +75,119 @@ impl Figure {
         );
         let body = rest.trim_end().trim_end_matches("</svg>").to_string();
         let mut svg = crate::svg::Svg::new(w, h2);
-        svg.text(
-            10.0,
-            h + 15.0,
-            &text,
-            10.0,
-            crate::svg::Anchor::Start,
-            &crate::svg::Attrs::class("model-label")
-                .set("fill", crate::style::VERMILLION)
-                .set("font-weight", "bold"),
-        );
+        for (i, line) in lines.iter().enumerate() {
+            svg.text(
+                LABEL_MARGIN_PX,
+                h + 15.0 + LABEL_LINE_PX * i as f64,
+                line,
+                LABEL_FONT_PX,
+                crate::svg::Anchor::Start,
+                &crate::svg::Attrs::class("model-label")
+                    .set("fill", crate::style::VERMILLION)
+                    .set("font-weight", "bold"),
+            );
+        }
         let label_svg = svg.finish(&crate::svg::Attrs::new());
-        let label_element = label_svg
+        let label_elements: String = label_svg
             .lines()
-            .find(|l| l.contains("model-label"))
-            .expect("the label element")
-            .to_string();
-        self.svg = format!("{root}{body}{label_element}\n</svg>\n");
+            .filter(|l| l.contains("model-label"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        assert_eq!(
+            label_elements.lines().count(),
+            lines.len(),
+            "one text element per label line"
+        );
+        self.svg = format!("{root}{body}{label_elements}</svg>\n");
         self.caption = format!("{} {text}.", self.caption);
         self
+    }
+}
+
+/// The model label's font size, line pitch and left margin (px).
+const LABEL_FONT_PX: f64 = 10.0;
+const LABEL_LINE_PX: f64 = 14.0;
+const LABEL_MARGIN_PX: f64 = 10.0;
+
+/// How many characters of the bold label fit on a line of a figure `width_px` wide, margins on
+/// both sides: an average bold sans-serif character is about 0.62 of the font size wide (a
+/// conservative figure for DejaVu Sans Bold, the renderer's fallback, whose widest lower-case
+/// average is ≈ 0.6 em).
+fn label_chars_per_line(width_px: f64) -> usize {
+    (((width_px - 2.0 * LABEL_MARGIN_PX) / (0.62 * LABEL_FONT_PX)).floor() as usize).max(16)
+}
+
+/// `text` broken at spaces into lines of at most `max_chars` characters (a longer word stands on
+/// its own line).
+fn wrap_words(text: &str, max_chars: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split(' ') {
+        match lines.last_mut() {
+            Some(line) if line.chars().count() + 1 + word.chars().count() <= max_chars => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    lines
+}
+
+#[cfg(test)]
+mod label_tests {
+    use super::*;
+
+    /// The calibrated label was cut off at the figure's width (one line of ~100 characters on
+    /// figures 480–640 px wide): it now wraps at spaces, every line within the width.
+    #[test]
+    fn regression_a_long_model_label_wraps_within_the_figure() {
+        let label = "PAPER-CALIBRATED preset (force–length γ = 0.8 fitted to the paper, not a published value)";
+        for width in [320.0, 480.0, 560.0, 640.0, 1200.0] {
+            let fig = Figure {
+                name: "t".into(),
+                label: "Fig. t".into(),
+                caption: "A figure.".into(),
+                svg: format!(
+                    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"200\" viewBox=\"0 0 {w} 200\">\n<rect x=\"0\" y=\"0\" width=\"{w}\" height=\"200\" fill=\"#ffffff\"/>\n</svg>\n",
+                    w = crate::svg::px(width)
+                ),
+            }
+            .labelled(Some(label));
+            let texts: Vec<String> = fig
+                .svg
+                .lines()
+                .filter(|l| l.contains("model-label"))
+                .map(|l| {
+                    let start = l.find('>').unwrap() + 1;
+                    let end = l.rfind("</text>").unwrap();
+                    l[start..end].to_string()
+                })
+                .collect();
+            let max = label_chars_per_line(width);
+            assert!(!texts.is_empty());
+            for t in &texts {
+                assert!(
+                    t.chars().count() <= max,
+                    "{width} px: {t:?} longer than {max}"
+                );
+                assert!(
+                    (t.chars().count() as f64) * 0.62 * LABEL_FONT_PX + 2.0 * LABEL_MARGIN_PX
+                        <= width,
+                    "{width} px: {t:?}"
+                );
+            }
+            assert_eq!(
+                texts.join(" "),
+                format!("Model: {label}").replace('&', "&amp;")
+            );
+            let whole = format!("Model: {label}").chars().count();
+            assert_eq!(texts.len() > 1, whole > max, "{width} px: {texts:?}");
+            let height = 200.0 + 8.0 + LABEL_LINE_PX * texts.len() as f64;
+            assert!(fig
+                .svg
+                .contains(&format!("height=\"{}\"", crate::svg::px(height))));
+            assert!(fig.caption.ends_with(&format!("Model: {label}.")));
+        }
     }
 }
 
