@@ -133,6 +133,14 @@ fn wrap_words(text: &str, max_chars: usize) -> Vec<String> {
     lines
 }
 
+/// Root attributes of a figure's SVG element.
+pub(crate) fn root_attrs(name: &str, label: &str) -> crate::svg::Attrs {
+    crate::svg::Attrs::class("figure")
+        .set("data-figure", name)
+        .set("role", "img")
+        .set("aria-label", label)
+}
+
 #[cfg(test)]
 mod label_tests {
     use super::*;
@@ -189,12 +197,4 @@ mod label_tests {
             assert!(fig.caption.ends_with(&format!("Model: {label}.")));
         }
     }
-}
-
-/// Root attributes of a figure's SVG element.
-pub(crate) fn root_attrs(name: &str, label: &str) -> crate::svg::Attrs {
-    crate::svg::Attrs::class("figure")
-        .set("data-figure", name)
-        .set("role", "img")
-        .set("aria-label", label)
 }
