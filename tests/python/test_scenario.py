@@ -6,13 +6,38 @@ import pickle
 import pytest
 
 import sitstand
-from conftest import cli_error, run_cli
+from conftest import assert_same_files, cli_error, run_cli
 
 
 def test_the_default_is_the_clis_effective_scenario():
     s = sitstand.Scenario.default()
     assert s.get("body.mass_kg") == 73.8
     assert "[postures]" in sitstand.DEFAULT_TOML
+
+
+def test_the_paper_calibrated_preset_is_the_clis(tmp_path):
+    """`Scenario.default(preset=...)` is `--preset`: the same scenario and, through a movement
+    and an advice, the same files, labelled as calibrated."""
+    cal = sitstand.Scenario.default(preset="paper-calibrated")
+    assert cal.preset == "paper-calibrated" and sitstand.Scenario.default().preset == "literature"
+    assert cal.get("muscles.force_length.width") == 0.8
+    assert sitstand.Scenario.default(preset="literature") == sitstand.Scenario.default()
+    assert cal == sitstand.Scenario.from_toml('preset = "paper-calibrated"\n')
+    sitstand.movement_results(16, 17, scenario=cal).write(tmp_path / "py")
+    run_cli("movement", "--hip-x-cm", "16", "--trunk-deg", "17", "--preset", "paper-calibrated",
+            "--out", tmp_path / "cli")
+    assert_same_files(tmp_path / "py", tmp_path / "cli")
+    assert "PAPER-CALIBRATED" in (tmp_path / "py" / "figures" / "fig6_movement.svg").read_text()
+    sitstand.advise(scenario=cal, trials=0).write(tmp_path / "py_advice")
+    run_cli("advise", "--preset", "paper-calibrated", "--trials", "0", "--out", tmp_path / "cli_advice")
+    assert_same_files(tmp_path / "py_advice", tmp_path / "cli_advice")
+
+
+def test_an_unknown_preset_names_the_argument_and_the_allowed_names():
+    with pytest.raises(sitstand.ArgumentError, match=r"preset: unknown preset 'paper'|preset: unknown preset \"paper\""):
+        sitstand.Scenario.default(preset="paper")
+    with pytest.raises(ValueError, match="literature, paper-calibrated"):
+        sitstand.Scenario.default(preset="paper")
 
 
 def test_from_toml_reads_a_path_or_text_and_round_trips(tmp_path):

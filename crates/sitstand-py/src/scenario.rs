@@ -4,7 +4,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString, PyTuple};
 use sitstand::api::{self, Scenario};
 
-use crate::errors::{config, to_py};
+use crate::errors::{argument, config, to_py};
 
 /// A scenario: every parameter of a study (body, chair, postures, movement, muscles,
 /// optimisation, contact, sensitivity, analysis). Immutable: `with_` returns a new scenario.
@@ -22,12 +22,34 @@ fn looks_like_toml(s: &str) -> bool {
 
 #[pymethods]
 impl PyScenario {
-    /// The paper's study (the embedded default scenario).
+    /// The paper's study (the embedded default scenario), or it under a named preset
+    /// (`"literature"`, the default, or `"paper-calibrated"`: the CLI's `--preset`, labelled as
+    /// calibrated in every result and file). An unknown name is an `ArgumentError` naming
+    /// `preset` and the allowed names.
     #[staticmethod]
-    fn default() -> Self {
-        PyScenario {
-            inner: Scenario::paper_default(),
-        }
+    #[pyo3(signature = (preset=None))]
+    fn default(preset: Option<&str>) -> PyResult<Self> {
+        let Some(name) = preset else {
+            return Ok(PyScenario {
+                inner: Scenario::paper_default(),
+            });
+        };
+        let preset = api::Preset::parse(name).ok_or_else(|| {
+            let allowed: Vec<&str> = api::Preset::ALL.iter().map(|p| p.key()).collect();
+            argument(
+                "preset",
+                format!("unknown preset {name:?}; allowed: {}", allowed.join(", ")),
+            )
+        })?;
+        Ok(PyScenario {
+            inner: api::load_scenario_with_preset(None, Some(preset)).map_err(to_py)?,
+        })
+    }
+
+    /// The preset the scenario starts from (`"literature"` or `"paper-calibrated"`).
+    #[getter]
+    fn preset(&self) -> &'static str {
+        self.inner.preset.key()
     }
 
     /// A scenario from a TOML file (a `str` or `os.PathLike` path) or from TOML text (a `str`
