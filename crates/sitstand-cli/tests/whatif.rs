@@ -1,22 +1,7 @@
 //! `sitstand sweep` and `sitstand advise` as users meet them: files, exit codes, messages.
 
-use std::path::Path;
-use std::process::{Command, Output};
-
-fn sitstand(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn json(path: &Path) -> serde_json::Value {
-    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
-}
+mod common;
+use common::*;
 
 #[test]
 fn sweep_writes_csv_json_and_a_figure_per_parameter() {
