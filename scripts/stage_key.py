@@ -25,7 +25,7 @@ a stage that creates its virtual environment is skipped by the next run only if 
 environment is still the same.
 
 Prints the hex SHA-256. Fails (exit 2) if an artefact is missing: a stage that has nothing to run
-cannot have passed.
+cannot have passed. Outside a git checkout it prints a key never seen before, so every stage runs.
 """
 import argparse
 import hashlib
@@ -80,9 +80,15 @@ def main():
             out = b""
         put("tool", tool, out if out else b"missing")
     if args.files:
-        listed = subprocess.run(
-            ["git", "ls-files", "-z", "-co", "--exclude-standard", "--", *args.files],
-            capture_output=True, check=True).stdout
+        try:
+            listed = subprocess.run(
+                ["git", "ls-files", "-z", "-co", "--exclude-standard", "--", *args.files],
+                capture_output=True, check=True).stdout
+        except (OSError, subprocess.CalledProcessError):
+            # Not a git checkout (or no git): the files cannot be listed, so no pass can be
+            # matched; a key never seen before makes the stage run.
+            print("unlisted-" + os.urandom(16).hex())
+            return 0
         for path in sorted(set(p.decode() for p in listed.split(b"\0") if p)):
             if under(path, args.excluded):
                 continue
