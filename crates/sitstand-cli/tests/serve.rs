@@ -729,3 +729,43 @@ fn another_bind_address_warns_and_bad_limits_are_refused() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--time-limit-s"));
 }
+
+/// Seen in a fresh-clone run of the test command started as a background job: the server did
+/// not stop on SIGINT. A background job inherits SIGINT ignored, and the server installed its
+/// handler only when it began waiting for the signal, after printing its URL; a SIGINT sent as
+/// soon as the URL was read was ignored. The handlers are now installed before the URL is
+/// printed. Here SIGINT is ignored by the parent (as for a background job) and sent the moment
+/// the URL is read, many times over.
+#[test]
+fn regression_sigint_right_after_the_url_stops_a_server_started_with_sigint_ignored() {
+    for _ in 0..10 {
+        let mut child = Command::new("sh")
+            .args(["-c", "trap '' INT; exec \"$0\" serve --port 0", BIN])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("sh starts sitstand serve");
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        assert!(line.contains("http://"), "{line:?}");
+        let status = Command::new("kill")
+            .args(["-INT", &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let deadline = Instant::now() + Duration::from_secs(10);
+        let exit = loop {
+            if let Some(s) = child.try_wait().unwrap() {
+                break s;
+            }
+            if Instant::now() > deadline {
+                let _ = child.kill();
+                panic!("the server did not stop on SIGINT");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        };
+        assert!(exit.success(), "{exit:?}");
+    }
+}

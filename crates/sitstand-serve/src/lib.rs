@@ -153,6 +153,10 @@ pub fn run(config: &ServeConfig) -> Result<(), ServeError> {
         .enable_all()
         .build()?;
     let exposed = config.is_exposed();
+    let shutdown = {
+        let _inside = runtime.enter();
+        shutdown_signal()?
+    };
     runtime.block_on(serve_until(
         config,
         |addr| {
@@ -176,29 +180,33 @@ pub fn run(config: &ServeConfig) -> Result<(), ServeError> {
                 addr.port()
             );
         },
-        shutdown_signal(),
+        shutdown,
     ))?;
     eprintln!("sitstand serve: stopped");
     Ok(())
 }
 
-async fn shutdown_signal() {
-    let ctrl_c = async {
-        let _ = tokio::signal::ctrl_c().await;
-    };
-    #[cfg(unix)]
-    let term = async {
-        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
-            Ok(mut s) => {
-                s.recv().await;
-            }
-            Err(_) => std::future::pending::<()>().await,
+/// Ctrl-C (SIGINT) or SIGTERM, its handlers installed now (inside the runtime), before the
+/// server prints its URL: a signal sent as soon as the URL is read then stops the server. (A
+/// handler installed at the future's first poll left a window in which the signal took its
+/// inherited disposition — ignored, for a server started as a background job of a script, so
+/// the server never stopped.)
+#[cfg(unix)]
+fn shutdown_signal() -> std::io::Result<impl std::future::Future<Output = ()> + Send + 'static> {
+    use tokio::signal::unix::{signal, SignalKind};
+    let mut interrupt = signal(SignalKind::interrupt())?;
+    let mut terminate = signal(SignalKind::terminate())?;
+    Ok(async move {
+        tokio::select! {
+            _ = interrupt.recv() => {},
+            _ = terminate.recv() => {},
         }
-    };
-    #[cfg(not(unix))]
-    let term = std::future::pending::<()>();
-    tokio::select! {
-        _ = ctrl_c => {},
-        _ = term => {},
-    }
+    })
+}
+
+#[cfg(not(unix))]
+fn shutdown_signal() -> std::io::Result<impl std::future::Future<Output = ()> + Send + 'static> {
+    Ok(async {
+        let _ = tokio::signal::ctrl_c().await;
+    })
 }
