@@ -76,6 +76,9 @@ def test_the_gil_is_released_while_a_call_runs():
 CTRL_C = textwrap.dedent(
     """
     import os, signal, threading, time, sitstand
+    # Python's own Ctrl-C handler, as in a terminal; a process started from a background job
+    # inherits SIGINT ignored, and then Python installs none.
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
     t0 = time.monotonic()
     try:
@@ -100,6 +103,7 @@ CTRL_C_WRITE = textwrap.dedent(
     """
     import os, signal, sys, threading, sitstand
     out = sys.argv[1]
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a terminal (see CTRL_C)
     threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
     try:
         sitstand.sensitivity(100000).write(out)
