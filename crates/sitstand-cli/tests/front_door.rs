@@ -2,29 +2,17 @@
 //! results give through `sitstand_report::files` (what the Python package and the web server will
 //! call), file for file, for each command.
 
+mod common;
+use common::*;
+
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::process::Command;
 
 use sitstand::api::{
     self, AdviceRequest, Control, ExportRequest, MotionInput, MovementRequest, Objective,
     OutputSet, RunId, Scenario, SensitivityRequest, SweepRequest,
 };
 use sitstand_report::files;
-
-fn cli(dir: &Path, args: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    assert!(
-        o.status.success(),
-        "sitstand {}: {}",
-        args.join(" "),
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
 
 /// Every file under `dir`, relative path → bytes.
 fn read_tree(dir: &Path, prefix: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
@@ -65,7 +53,7 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
     let s = Scenario::paper_default();
     let none = Control::default();
 
-    cli(d, &["reproduce", "--out", "reproduce"]);
+    ok_in(d, &["reproduce", "--out", "reproduce"]);
     let study = api::run_study(&s, &none).unwrap();
     assert_same(
         d,
@@ -74,7 +62,7 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         RunId::new("reproduce", &s, &()),
     );
 
-    cli(
+    ok_in(
         d,
         &[
             "movement",
@@ -97,7 +85,7 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         RunId::new("movement", &s, &request),
     );
 
-    cli(
+    ok_in(
         d,
         &[
             "sensitivity",
@@ -122,7 +110,7 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         RunId::new("sensitivity", &s, &request),
     );
 
-    cli(
+    ok_in(
         d,
         &[
             "sweep",
@@ -142,7 +130,7 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         RunId::new("sweep", &s, &request),
     );
 
-    cli(
+    ok_in(
         d,
         &[
             "advise",
@@ -170,7 +158,7 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
         RunId::new("advise", &s, &request),
     );
 
-    cli(
+    ok_in(
         d,
         &[
             "export-opensim",
@@ -197,7 +185,7 @@ fn the_cli_writes_exactly_the_front_doors_file_sets() {
     );
 
     // A measured motion: the exported one, read back.
-    cli(
+    ok_in(
         d,
         &[
             "analyze",

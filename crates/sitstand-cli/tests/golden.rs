@@ -8,29 +8,15 @@
 //!
 //! The diff of `digests.txt` then shows exactly which files changed.
 
+mod common;
+use common::*;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use sha2::{Digest, Sha256};
 
 const DIGESTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/digests.txt");
-
-/// Runs sitstand in `root`; paths are given relative to it, so that none written into an output
-/// (a motion's source path) depends on the temporary folder.
-fn run(root: &Path, args: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .current_dir(root)
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    assert!(
-        o.status.success(),
-        "sitstand {}: {}",
-        args.join(" "),
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
 
 /// Every regular file under `dir`, relative path → SHA-256 (hex).
 fn digests(dir: &Path, prefix: &str, out: &mut BTreeMap<String, String>) {
@@ -54,7 +40,7 @@ fn digests(dir: &Path, prefix: &str, out: &mut BTreeMap<String, String>) {
 /// The fixed runs; each writes into its own folder under `root`.
 fn run_all(root: &Path) -> BTreeMap<String, String> {
     // A sensitivity run, then reproduce into the same folder: the report reads its results.
-    run(
+    ok_in(
         root,
         &[
             "sensitivity",
@@ -67,8 +53,8 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
             "reproduce",
         ],
     );
-    run(root, &["reproduce", "--out", "reproduce"]);
-    run(
+    ok_in(root, &["reproduce", "--out", "reproduce"]);
+    ok_in(
         root,
         &[
             "movement",
@@ -80,7 +66,7 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
             "movement_j1",
         ],
     );
-    run(
+    ok_in(
         root,
         &[
             "movement",
@@ -94,7 +80,7 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
             "movement_j2",
         ],
     );
-    run(
+    ok_in(
         root,
         &[
             "sweep",
@@ -107,7 +93,7 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
             "sweep",
         ],
     );
-    run(
+    ok_in(
         root,
         &[
             "sweep",
@@ -120,7 +106,7 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
             "sweep2",
         ],
     );
-    run(
+    ok_in(
         root,
         &[
             "advise",
@@ -136,7 +122,7 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
             "advise",
         ],
     );
-    run(
+    ok_in(
         root,
         &[
             "export-opensim",
@@ -150,7 +136,7 @@ fn run_all(root: &Path) -> BTreeMap<String, String> {
             "export",
         ],
     );
-    run(
+    ok_in(
         root,
         &[
             "analyze",

@@ -2,9 +2,11 @@
 //! runs here, and every CSV column and every JSON field it writes must be listed there (and no
 //! CSV column listed there may have disappeared).
 
+mod common;
+use common::*;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 const DOC: &str = include_str!("../../../docs/outputs.md");
 
@@ -230,20 +232,6 @@ fn covered(entries: &[Entry], path: &str) -> bool {
     })
 }
 
-fn run(dir: &Path, args: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    assert!(
-        o.status.success(),
-        "sitstand {}: {}",
-        args.join(" "),
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
-
 fn files(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).unwrap() {
         let p = e.unwrap().path();
@@ -316,7 +304,7 @@ fn every_column_and_field_of_every_output_is_documented() {
             "impossible",
         ],
     ] {
-        run(d, args);
+        ok_in(d, args);
     }
     let mut all = Vec::new();
     files(d, &mut all);

@@ -2,33 +2,17 @@
 //! merged (`merge-sensitivity`, `merge-sweep`) give exactly the single run's files, byte for
 //! byte; shards of different runs, gaps and overlaps are refused with exit code 2.
 
+mod common;
+use common::*;
+
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::process::{Command, Output};
 
 const SMALL: &str = "[postures]\nhip_x_step_cm = 4\ntrunk_step_deg = 4\n";
 
-fn run(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_sitstand"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(dir: &Path, args: &[&str]) {
-    let o = run(dir, args);
-    assert!(
-        o.status.success(),
-        "sitstand {}: {}",
-        args.join(" "),
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
-
 /// Exit code 2 with a message containing `expected`.
 fn refused(dir: &Path, args: &[&str], expected: &str) {
-    let o = run(dir, args);
+    let o = sitstand_in(dir, args);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(
         o.status.code(),
@@ -75,13 +59,13 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
         [common, extra].concat()
     }
     let with = |extra: &[&'static str]| with(&common, extra);
-    ok(
+    ok_in(
         d,
         &[&["sensitivity"][..], &with(&["--out", "single"])].concat(),
     );
     // Uneven shards, not at chunk boundaries, one of a single trial.
     for (range, out) in [("0..10", "s0"), ("10..11", "s1"), ("11..37", "s2")] {
-        ok(
+        ok_in(
             d,
             &[
                 &["sensitivity"][..],
@@ -95,7 +79,7 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
         );
     }
     // In any order, directories or shard files.
-    ok(
+    ok_in(
         d,
         &[
             "merge-sensitivity",
@@ -134,7 +118,7 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
         "trials 10..11 are in more than one shard",
     );
     // A shard of another seed is of another run.
-    ok(
+    ok_in(
         d,
         &[
             "sensitivity",
@@ -186,7 +170,7 @@ fn merged_sensitivity_shards_are_the_single_run_byte_for_byte() {
         &["merge-sensitivity", "s0", "s1", "s2", "--out", "other"],
         "give --overwrite to replace them",
     );
-    ok(
+    ok_in(
         d,
         &[
             "merge-sensitivity",
@@ -228,10 +212,10 @@ fn merged_sweep_shards_are_the_single_sweep_byte_for_byte() {
         ]
         .concat()
     };
-    ok(d, &args(&["--out", "single"]));
-    ok(d, &args(&["--trials-range", "4..9", "--out", "b"]));
-    ok(d, &args(&["--trials-range", "0..4", "--out", "a"]));
-    ok(d, &["merge-sweep", "b", "a", "--out", "merged"]);
+    ok_in(d, &args(&["--out", "single"]));
+    ok_in(d, &args(&["--trials-range", "4..9", "--out", "b"]));
+    ok_in(d, &args(&["--trials-range", "0..4", "--out", "a"]));
+    ok_in(d, &["merge-sweep", "b", "a", "--out", "merged"]);
     let (single, merged) = (files(&d.join("single")), files(&d.join("merged")));
     assert_eq!(
         single.keys().collect::<Vec<_>>(),

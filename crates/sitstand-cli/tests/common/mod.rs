@@ -49,3 +49,23 @@ pub fn fixtures() -> PathBuf {
 pub fn fixture(name: &str) -> PathBuf {
     fixtures().join(name)
 }
+
+/// `sitstand ARGS…` in `dir` (paths relative to it stay so in what it writes).
+pub fn sitstand_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sitstand"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// `sitstand ARGS…` in `dir`, which must succeed.
+pub fn ok_in(dir: &Path, args: &[&str]) {
+    let o = sitstand_in(dir, args);
+    assert!(
+        o.status.success(),
+        "sitstand {}: {}",
+        args.join(" "),
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
