@@ -277,10 +277,13 @@ fn bad_recordings_name_the_file_and_write_nothing() {
             "foot far from flat",
             {
                 let mut t = sitstand::interop::sto::StoTable::parse(&good).unwrap();
-                let i = t.labels.iter().position(|l| l == "ankle_angle_r").unwrap();
-                t.columns[i]
-                    .iter_mut()
-                    .for_each(|v| *v += 25f64.to_radians());
+                // Both feet: one foot far from flat leaves its leg out, both refuse the rise.
+                for side in ["ankle_angle_r", "ankle_angle_l"] {
+                    let i = t.labels.iter().position(|l| l == side).unwrap();
+                    t.columns[i]
+                        .iter_mut()
+                        .for_each(|v| *v += 25f64.to_radians());
+                }
                 t.to_sto_string().unwrap()
             },
             "right foot far from flat",
@@ -457,7 +460,7 @@ fn advice_from_a_recording_takes_a_window_and_a_force_file() {
     let m = json(&dir("grf/from_motion.json"));
     let rise = json(&dir("grf_analysis/rise_1/movement.json"));
     assert_eq!(
-        rise["phase"]["rule"], "seat_share",
+        rise["phase"]["rule"], "feet_weight",
         "seat-off from the force: {rise}"
     );
     let rises = m["rises"].as_array().unwrap();

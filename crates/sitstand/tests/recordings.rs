@@ -345,8 +345,17 @@ fn seat_off_from_the_force_file_within_one_frame() {
         )
         .unwrap();
         let r = &a.rises[0].phase;
-        assert_eq!(r.rule, SeatOffRule::SeatShare, "{r:?}");
-        assert!((r.seat_off_s - so).abs() <= 0.01, "{r:?}");
+        assert_eq!(r.rule, SeatOffRule::FeetWeight, "{r:?}");
+        // The feet reach one weight while the seat still carries m ÿ_com (the body already
+        // accelerates up): at or a little before the seat is unloaded, never after.
+        println!(
+            "feet-weight seat-off {:+.4} s from the seat's unloading",
+            r.seat_off_s - so
+        );
+        assert!(
+            r.seat_off_s <= so + 0.01 && r.seat_off_s >= so - 0.05,
+            "{r:?}"
+        );
         assert!(
             (r.hip_speed_seat_off_s.unwrap() - so).abs() <= 0.01,
             "{r:?}"
@@ -388,6 +397,21 @@ fn bad_and_implausible_recordings_say_what_is_wrong() {
     );
     // A foot far from flat: the ankle 25° more dorsiflexed (radians in this file).
     let lifted = with_column(&opencap, "ankle_angle_r", |v, _| v + 25f64.to_radians());
+    // One foot far from flat: that leg is left out, the other analysed.
+    let one = run(&s, &lifted, None, &options()).unwrap();
+    for r in &one.rises {
+        assert_eq!(r.legs.len(), 1, "{:?}", r.warnings);
+        assert_eq!(r.legs[0].side, Side::Left);
+        assert!(
+            r.warnings
+                .iter()
+                .any(|w| w.contains("right leg not analysed") && w.contains("far from flat")),
+            "{:?}",
+            r.warnings
+        );
+    }
+    // Both: the rise is refused.
+    let lifted = with_column(&lifted, "ankle_angle_l", |v, _| v + 25f64.to_radians());
     let e = run(&s, &lifted, None, &options()).unwrap_err();
     assert!(
         matches!(

@@ -13,7 +13,7 @@ use rayon::prelude::*;
 
 use sitstand::api::{
     self, Control, Destination, MotionInput, OutputSet, PersonRequest, RecordingOptions,
-    RecordingRequest, RecordingResults, RunId, Scenario, SeatOffRule, Staging, Subject,
+    RecordingRequest, RecordingResults, RunId, Scenario, Staging, Subject,
 };
 use sitstand_report::files::{self, RiseRow};
 
@@ -58,11 +58,7 @@ fn describe(r: &RecordingResults) -> String {
         a.rises.len()
     );
     for rise in &a.rises {
-        let rule = match rise.phase.rule {
-            SeatOffRule::HipSpeed => "from the hip's speed",
-            SeatOffRule::SeatShare => "from the force file",
-            SeatOffRule::Given => "given",
-        };
+        let rule = rise.phase.rule.describe();
         line.push_str(&format!(
             "\n  rise {}: seat-off {:.2} s ({rule}), end {:.2} s{};",
             rise.index,

@@ -6,11 +6,16 @@
 use serde::{Deserialize, Serialize};
 
 use super::coordinates::{mapping, Mapping, MappingError, Side};
+use super::loads::{standing_frames, MomentSource, PeakAfterSeatOff, SeatReaction};
 use super::paper_map::{synthetic_twin, SyntheticTwin};
 use super::person::Person;
-use super::phases::{given_rise, kinematic_rises, seat_off_from_share, NoRise, Rise};
+use super::phases::{
+    given_rise, kinematic_rises, lean_onset, seat_off_from_feet, seat_off_from_support, NoRise,
+    Rise, SupportUndecided,
+};
 use super::plates::{leg_residual, resample, LegResidual};
 use super::segments::{kinematics, Kinematics, LegKinematics, ReadSettings};
+use super::support::feet_only_support;
 use crate::body::BodyModel;
 use crate::config::{FilterPadding, Objective};
 use crate::contact::HipContactModel;
@@ -21,7 +26,7 @@ use crate::interop::sto::{Layout, StoTable};
 use crate::muscle::table::MuscleTable;
 use crate::muscle::MuscleParameters;
 use crate::sensitivity::sampling::trial;
-use crate::study::detail::{detail_from_states, MovementDetail};
+use crate::study::detail::{details_from_prepared, MovementDetail};
 use crate::study::prepare::{prepare_frame, PreparedFrame};
 use crate::study::solve::{MovementSolver, ObjectiveSet, Stop};
 use crate::study::stats::Spread;
@@ -117,6 +122,55 @@ pub struct FootPitch {
     pub max_deg: f64,
 }
 
+impl FootPitch {
+    /// Beyond [`FOOT_REFUSE_DEG`] (median or range): the leg is not analysed.
+    pub fn far_from_flat(&self) -> bool {
+        self.median_deg.abs() > FOOT_REFUSE_DEG || self.max_deg - self.min_deg > FOOT_REFUSE_DEG
+    }
+}
+
+/// A leg's foot pitch over frames `f0..=f1` (full-body sets).
+fn foot_pitch(leg: &LegKinematics, f0: usize, f1: usize) -> Option<FootPitch> {
+    leg.foot_pitch_rad.as_ref().map(|f| {
+        let mut v: Vec<f64> = f[f0..=f1].iter().map(|x| x.to_degrees()).collect();
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        FootPitch {
+            median_deg: median(&mut v),
+            min_deg: lo,
+            max_deg: hi,
+        }
+    })
+}
+
+/// The HAT's forward angular speed φ̇ = θ̇_h − θ̇_k + θ̇_a and its rate (rad/s, rad/s²), from
+/// the first leg (every leg's chain has the same HAT).
+fn lean_rates(kin: &Kinematics) -> (Vec<f64>, Vec<f64>) {
+    let lean = |q: &crate::joint::JointAngles| q.hip() - q.knee() + q.ankle();
+    kin.legs[0]
+        .states
+        .iter()
+        .map(|s| (lean(&s.velocities), lean(&s.accelerations)))
+        .unzip()
+}
+
+/// The frame nearest to `t`.
+fn nearest_frame(time: &[f64], t: f64) -> usize {
+    let i = time.partition_point(|&x| x < t);
+    if i == 0 {
+        0
+    } else if i >= time.len() {
+        time.len() - 1
+    } else if t - time[i - 1] <= time[i] - t {
+        i - 1
+    } else {
+        i
+    }
+}
+
 /// The largest out-of-plane angle of a coordinate over a rise.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OutOfPlane {
@@ -152,6 +206,13 @@ pub struct PeakInterval {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LegRise {
     pub side: Side,
+    /// Where the joint moments come from (top-down, or bottom-up from this foot's plate).
+    pub moments: MomentSource,
+    /// The first analysed frame's time (s): seat-off top-down, the analysis start bottom-up.
+    pub analysed_from_s: f64,
+    /// The peak contact force from seat-off on (the detail's outcome covers every analysed
+    /// frame).
+    pub after_seat_off: PeakAfterSeatOff,
     pub detail: MovementDetail,
     pub seat_off: MeasuredPosture,
     pub foot_pitch: Option<FootPitch>,
@@ -192,6 +253,8 @@ pub struct RecordingAnalysis {
     pub rises: Vec<RiseAnalysis>,
     /// The force file's plates (prefix, side, how the side was decided).
     pub plates: Vec<(String, PlateSide, String)>,
+    /// The seat's reaction, with force plates under the feet.
+    pub seat_reaction: Option<SeatReaction>,
     pub warnings: Vec<String>,
 }
 
@@ -267,6 +330,21 @@ fn asymmetry(legs: &[LegRise]) -> Option<Asymmetry> {
     })
 }
 
+/// The warning of a rise whose seat-off the zero-moment point could not place.
+fn undecided_warning(hip_speed_s: f64, why: SupportUndecided) -> String {
+    let what = match why {
+        SupportUndecided::AlreadyOverTheFeet => {
+            "the body's zero-moment point already lies over the feet before the rise"
+        }
+        SupportUndecided::NeverOverTheFeet => {
+            "the body's zero-moment point does not reach the heels before the hip's fastest rise"
+        }
+    };
+    format!(
+        "rise at {hip_speed_s:.2} s: {what}, so seat-off cannot be told from the kinematics; it is taken from the hip's speed, which runs early (0.1–0.2 s on real rises): give the force plates or the rise's window"
+    )
+}
+
 /// Analyses one recording for `person`.
 pub fn analyze_recording(
     person: &Person,
@@ -338,7 +416,26 @@ pub fn analyze_recording(
                 }
             }
         }
-        kinematic_rises(time, &y, &v, &a, &w, &wd).map_err(RecordingError::NoRise)?
+        let mut rises =
+            kinematic_rises(time, &y, &v, &a, &w, &wd).map_err(RecordingError::NoRise)?;
+        // Seat-off where the feet alone can first carry the body (the zero-moment point).
+        let support = feet_only_support(&body, &kin);
+        let mut earliest = 0;
+        for r in &mut rises {
+            let hip_speed_s = r.seat_off_s;
+            if let Err(why) = seat_off_from_support(
+                r,
+                time,
+                &v,
+                &support.zero_moment_point_m,
+                support.heel_x_m,
+                earliest,
+            ) {
+                warnings.push(undecided_warning(hip_speed_s, why));
+            }
+            earliest = r.end_frame;
+        }
+        rises
     };
     // Ground reaction.
     let mut plates_info = Vec::new();
@@ -355,35 +452,49 @@ pub fn analyze_recording(
         None => None,
     };
     let family = map.set.family();
+    let mut seat_reaction = None;
     if let Some(p) = &plates {
         if family.is_some() && kin.pelvis_position_m.is_none() {
             return Err(RecordingError::GrfUnplaced { set: map.set.key() });
         }
-        // The force rule for seat-off: the seat's share of the body weight.
+        // The seat's reaction, estimated from whole-body dynamics (what the feet do not carry),
+        // and the force rule for seat-off: its share of the body weight falls to zero.
+        let support = feet_only_support(&body, &kin);
+        let feet: Vec<f64> = (0..n)
+            .map(|i| p.loads.iter().map(|(_, _, l)| l[i][1]).sum())
+            .collect();
+        let estimate = SeatReaction::estimated(
+            &support.required_vertical_force_n,
+            &feet,
+            &standing_frames(&rises, &y, &v),
+            body.mass_kg,
+            body.gravity_m_per_s2,
+        );
+        let plates_weight_n =
+            estimate.plates_mass_kg.map_or(body.mass_kg, |m| m) * body.gravity_m_per_s2;
+        let feet_weights: Vec<f64> = feet.iter().map(|f| f / plates_weight_n).collect();
         if options.from_s.is_none() && options.to_s.is_none() {
-            let weight = body.mass_kg * body.gravity_m_per_s2;
-            let share: Vec<f64> = (0..n)
-                .map(|i| {
-                    let acc = kin
-                        .legs
-                        .iter()
-                        .map(|l| l.com_vertical_acceleration_m_per_s2[i])
-                        .sum::<f64>()
-                        / kin.legs.len() as f64;
-                    let feet: f64 = p.loads.iter().map(|(_, _, l)| l[i][1]).sum();
-                    (body.mass_kg * (body.gravity_m_per_s2 + acc) - feet) / weight
-                })
-                .collect();
             for r in &mut rises {
-                if !seat_off_from_share(r, time, &share) {
+                if !seat_off_from_feet(r, time, &feet_weights) {
                     warnings.push(format!(
-                        "rise at {:.2} s: the force file shows no seat unloading (the feet carry all but {:.0} % of the body weight in the second before); seat-off from the hip's speed",
+                        "rise at {:.2} s: the feet's force plates do not go from seated (below {:.0} % of the weight) to carrying the weight around it; seat-off from the kinematics",
                         r.seat_off_s,
-                        100.0 * super::phases::SEAT_SHARE_THRESHOLD
+                        100.0 * super::phases::SEATED_FEET_FRACTION
                     ));
                 }
             }
+            // The seat's reaction is known: each rise is analysed from the start of its forward
+            // lean (the previous rise's end at the earliest).
+            let (rate, acc) = lean_rates(&kin);
+            let mut earliest = 0;
+            for r in &mut rises {
+                let (t, f) = lean_onset(time, &rate, &acc, r.seat_off_frame, earliest);
+                (r.analysis_start_s, r.analysis_start_frame) = (t, f);
+                earliest = r.end_frame + 1;
+            }
         }
+        warnings.extend(estimate.warnings());
+        seat_reaction = Some(estimate);
     }
     if let Some(p) = &plates {
         if p.loads.iter().any(|(s, _, _)| *s == PlateSide::Both) {
@@ -396,7 +507,7 @@ pub fn analyze_recording(
     let mut previous_end = 0usize;
     for (k, r) in rises.iter().enumerate() {
         let index = k + 1;
-        let (f0, f1) = (r.seat_off_frame, r.end_frame);
+        let (fa, f0, f1) = (r.analysis_start_frame, r.seat_off_frame, r.end_frame);
         let mut rise_warnings = Vec::new();
         if r.starts_at_recording_start && r.rule != super::phases::SeatOffRule::Given {
             rise_warnings.push(format!(
@@ -410,21 +521,49 @@ pub fn analyze_recording(
             ));
         }
         if let Some(p) = &plates {
-            if time[f0] < p.first_s - 1e-9 || time[f1] > p.last_s + 1e-9 {
+            if time[fa] < p.first_s - 1e-9 || time[f1] > p.last_s + 1e-9 {
                 return Err(RecordingError::GrfRange {
                     rise: index,
                     first_s: p.first_s,
                     last_s: p.last_s,
-                    from_s: time[f0],
+                    from_s: time[fa],
                     to_s: time[f1],
                 });
             }
         }
+        let pitches: Vec<Option<FootPitch>> =
+            kin.legs.iter().map(|leg| foot_pitch(leg, f0, f1)).collect();
+        let refused = |fp: &Option<FootPitch>| fp.is_some_and(|fp| fp.far_from_flat());
+        if pitches.iter().all(refused) {
+            let (leg, fp) = (&kin.legs[0], pitches[0].expect("refused pitches exist"));
+            return Err(RecordingError::FootNotFlat {
+                rise: index,
+                seat_off_s: time[f0],
+                end_s: time[f1],
+                side: leg.side.key(),
+                median_deg: fp.median_deg,
+                range_deg: fp.max_deg - fp.min_deg,
+            });
+        }
         let mut legs = Vec::new();
-        for leg in &kin.legs {
-            let states = &leg.states[f0..=f1];
-            let detail = detail_from_states(scenario, &body, table, states, options.objective);
-            let q = states[0].angles;
+        for (leg, foot_pitch) in kin.legs.iter().zip(pitches) {
+            if let Some(fp) = foot_pitch {
+                let range = fp.max_deg - fp.min_deg;
+                if fp.far_from_flat() {
+                    rise_warnings.push(format!(
+                        "rise {index}, {} leg not analysed: its foot is far from flat (pitch median {:+.1}°, range {range:.1}°, beyond {FOOT_REFUSE_DEG}°: a raised heel, a foot off the floor, or an offset pelvis tilt or ankle angle); the planar model keeps the foot flat on the floor",
+                        leg.side.key(), fp.median_deg
+                    ));
+                    continue;
+                }
+                if fp.median_deg.abs() > FOOT_WARN_DEG || range > FOOT_WARN_DEG {
+                    rise_warnings.push(format!(
+                        "rise {index}, {} foot not flat: pitch median {:+.1}°, range {:.1}° ({:+.1}° to {:+.1}°) beyond {FOOT_WARN_DEG}°; the planar model keeps the foot flat and orients the shank from the pelvis, hip and knee",
+                        leg.side.key(), fp.median_deg, range, fp.min_deg, fp.max_deg
+                    ));
+                }
+            }
+            let q = leg.states[f0].angles;
             let seat_off = MeasuredPosture {
                 hip_x_cm: 100.0 * leg.hip_behind_ankle_m[f0],
                 trunk_deg: (q.hip() - q.knee() + q.ankle()).to_degrees(),
@@ -436,47 +575,39 @@ pub fn analyze_recording(
                     .postures
                     .in_normal_window(q.hip().to_degrees(), 0.0),
             };
-            let foot_pitch = leg.foot_pitch_rad.as_ref().map(|f| {
-                let mut v: Vec<f64> = f[f0..=f1].iter().map(|x| x.to_degrees()).collect();
-                let (lo, hi) = v
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                        (a.min(x), b.max(x))
-                    });
-                FootPitch {
-                    median_deg: median(&mut v),
-                    min_deg: lo,
-                    max_deg: hi,
-                }
-            });
-            if let Some(fp) = foot_pitch {
-                let range = fp.max_deg - fp.min_deg;
-                if fp.median_deg.abs() > FOOT_REFUSE_DEG || range > FOOT_REFUSE_DEG {
-                    return Err(RecordingError::FootNotFlat {
-                        rise: index,
-                        seat_off_s: time[f0],
-                        end_s: time[f1],
-                        side: leg.side.key(),
-                        median_deg: fp.median_deg,
-                        range_deg: range,
-                    });
-                }
-                if fp.median_deg.abs() > FOOT_WARN_DEG || range > FOOT_WARN_DEG {
-                    rise_warnings.push(format!(
-                        "rise {index}, {} foot not flat: pitch median {:+.1}°, range {:.1}° ({:+.1}° to {:+.1}°) beyond {FOOT_WARN_DEG}°; the planar model keeps the foot flat and orients the shank from the pelvis, hip and knee",
-                        leg.side.key(), fp.median_deg, range, fp.min_deg, fp.max_deg
-                    ));
-                }
-            }
-            let prepared: Vec<PreparedFrame> = states
+            // Top-down loads from the analysis start; with a plate under this foot, its
+            // bottom-up loads take their place (the measured load split between the legs, and
+            // valid before seat-off, where the seat acts on the pelvis).
+            let mut prepared: Vec<PreparedFrame> = leg.states[fa..=f1]
                 .iter()
                 .map(|s| prepare_frame(&body, &contact, table, s))
                 .collect();
+            let measured = plates.as_ref().and_then(|p| {
+                leg_residual(p, &kin, leg, person, family, &body, &prepared, fa, f1, f0)
+            });
+            let (start, moments, residual) = match measured {
+                Some((residual, loads)) => {
+                    for (frame, l) in prepared.iter_mut().zip(&loads) {
+                        frame.moments_nm = l.moments_nm;
+                        frame.hip_force_n = l.hip_force_n;
+                    }
+                    (fa, MomentSource::BottomUp, Some(residual))
+                }
+                None => {
+                    prepared.drain(..f0 - fa);
+                    (f0, MomentSource::TopDown, None)
+                }
+            };
+            let states = &leg.states[start..=f1];
+            let detail = details_from_prepared(
+                scenario,
+                states,
+                &prepared,
+                ObjectiveSet::single(options.objective),
+            )
+            .remove(0);
             let interval = (options.trials > 0)
                 .then(|| peak_interval(person, &prepared, options.objective, options.trials));
-            let residual = plates
-                .as_ref()
-                .and_then(|p| leg_residual(p, &kin, leg, person, family, &body, &detail, f0, f1));
             let twin = options.paper_map.then(|| {
                 synthetic_twin(
                     scenario,
@@ -489,6 +620,9 @@ pub fn analyze_recording(
             });
             legs.push(LegRise {
                 side: leg.side,
+                moments,
+                analysed_from_s: time[start],
+                after_seat_off: PeakAfterSeatOff::of(&detail, time[f0]),
                 detail,
                 seat_off,
                 foot_pitch,
@@ -520,7 +654,12 @@ pub fn analyze_recording(
         out.push(RiseAnalysis {
             index,
             phase: *r,
-            frames_before_seat_off: f0.saturating_sub(previous_end),
+            frames_before_seat_off: legs
+                .iter()
+                .map(|l| nearest_frame(time, l.analysed_from_s))
+                .min()
+                .unwrap_or(f0)
+                .saturating_sub(previous_end),
             legs,
             asymmetry: asym,
             out_of_plane,
@@ -535,6 +674,7 @@ pub fn analyze_recording(
         body,
         rises: out,
         plates: plates_info,
+        seat_reaction,
         warnings,
     })
 }

@@ -70,6 +70,56 @@ pub fn bottom_up(
     }
 }
 
+/// The ground reaction one leg's motion needs when its foot alone carries it (half the HAT, the
+/// thigh, the shank and the still foot), from the whole chain's momentum:
+///
+/// F = Σ m (a_c − g),  M_a = Σ [(c − a) × m (a_c − g) + I ψ̈]
+///
+/// (force in N, moment about the ankle `a` in N·m, +Z): with it, [`bottom_up`] reproduces the
+/// top-down moments exactly.
+pub fn required_ground_reaction(body: &BodyModel, p: &Pose) -> ([f64; 2], f64) {
+    let g = Vector2::new(0.0, -body.gravity_m_per_s2);
+    let hat = body.hat_per_leg();
+    let ankle = p.ankle.pos;
+    let mut f = Vector2::zeros();
+    let mut m = 0.0;
+    for (mass, inertia, c, acc, alpha) in [
+        (
+            hat.mass_kg,
+            hat.inertia_kg_m2,
+            p.hat_com.pos,
+            p.hat_com.acc,
+            p.hat.accel,
+        ),
+        (
+            body.thigh.mass_kg,
+            body.thigh.inertia_kg_m2,
+            p.thigh_com.pos,
+            p.thigh_com.acc,
+            p.thigh.accel,
+        ),
+        (
+            body.shank.mass_kg,
+            body.shank.inertia_kg_m2,
+            p.shank_com.pos,
+            p.shank_com.acc,
+            p.shank.accel,
+        ),
+        (
+            body.foot.mass_kg,
+            0.0,
+            ankle + Vector2::new(body.foot.com_x_m, 0.0),
+            Vector2::zeros(),
+            0.0,
+        ),
+    ] {
+        let d = mass * (acc - g);
+        f += d;
+        m += (c - ankle).perp(&d) + inertia * alpha;
+    }
+    ([f.x, f.y], m)
+}
+
 /// One frame's residual: bottom-up minus top-down.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Residual {
@@ -155,51 +205,6 @@ mod tests {
     use crate::dynamics::{inverse_dynamics, Component};
     use crate::joint::JointAngles;
 
-    /// The ground reaction the model's motion needs, from the whole leg's momentum (half the
-    /// HAT, thigh, shank, foot): F = Σ m (a − g), M_a = Σ [(c − a) × m (a − g) + I ψ̈].
-    fn consistent_grf(body: &BodyModel, p: &Pose) -> ([f64; 2], f64) {
-        let g = Vector2::new(0.0, -body.gravity_m_per_s2);
-        let hat = body.hat_per_leg();
-        let ankle = p.ankle.pos;
-        let mut f = Vector2::zeros();
-        let mut m = 0.0;
-        for (mass, inertia, c, acc, alpha) in [
-            (
-                hat.mass_kg,
-                hat.inertia_kg_m2,
-                p.hat_com.pos,
-                p.hat_com.acc,
-                p.hat.accel,
-            ),
-            (
-                body.thigh.mass_kg,
-                body.thigh.inertia_kg_m2,
-                p.thigh_com.pos,
-                p.thigh_com.acc,
-                p.thigh.accel,
-            ),
-            (
-                body.shank.mass_kg,
-                body.shank.inertia_kg_m2,
-                p.shank_com.pos,
-                p.shank_com.acc,
-                p.shank.accel,
-            ),
-            (
-                body.foot.mass_kg,
-                0.0,
-                ankle + Vector2::new(body.foot.com_x_m, 0.0),
-                Vector2::zeros(),
-                0.0,
-            ),
-        ] {
-            let d = mass * (acc - g);
-            f += d;
-            m += (c - ankle).perp(&d) + inertia * alpha;
-        }
-        ([f.x, f.y], m)
-    }
-
     #[test]
     fn a_consistent_ground_reaction_closes_the_chain_and_a_perturbation_shows_through() {
         let s = Scenario::paper_default();
@@ -209,7 +214,7 @@ mod tests {
         let qdd = JointAngles::new(-1.1, -1.4, -0.5);
         let p = pose(&body, &q, &qd, &qdd);
         let top = inverse_dynamics(&body, &p, Component::Dynamic);
-        let (f, m) = consistent_grf(&body, &p);
+        let (f, m) = required_ground_reaction(&body, &p);
         let bu = bottom_up(&body, &p, f, m);
         for j in 0..3 {
             assert!(

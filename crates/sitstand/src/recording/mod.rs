@@ -7,10 +7,12 @@
 //! - [`segments`]: segment orientations from the coordinates and sitstand's joint states;
 //! - [`phases`]: seat-off and the end of each rise (kinematic and force rules);
 //! - [`bottom_up`]: inverse dynamics from a measured ground reaction and the model's residual;
+//! - [`support`]: the ground reaction and centre of pressure the feet alone would need;
 //! - [`plates`]: force plates at the motion's frames, the feet's place on them, each leg's residual;
 //! - [`mod@person`]: the person's body (height and mass, or a scaled OpenSim model);
 //! - [`paper_map`]: a rise's seat-off posture beside the synthetic movements of the same body
 //!   and seat;
+//! - [`loads`]: where each leg's moments come from, the seat's reaction, the peaks after seat-off;
 //! - [`analysis`]: one recording analysed, rise by rise and leg by leg;
 //! - [`advice`]: what `sitstand advise` would change for the person of a recording.
 //!
@@ -22,11 +24,13 @@ pub mod advice;
 pub mod analysis;
 pub mod bottom_up;
 pub mod coordinates;
+pub mod loads;
 pub mod paper_map;
 pub mod person;
 pub mod phases;
 pub mod plates;
 pub mod segments;
+pub mod support;
 
 pub use analysis::{
     analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,

@@ -26,13 +26,13 @@
 //!
 //! Frame indices are those nearest to the times.
 //!
-//! **Force rule** (when a ground-reaction file is given). The seat's share of the body weight is
-//! what the feet do not carry: S(t) = M (g + ÿ_com) − Σ F_y, with M the body mass, ÿ_com the
-//! vertical acceleration of the planar model's centre of mass and F_y the plates' vertical forces.
-//! Seat-off is where S, falling, crosses 5 % of body weight for the last time before the kinematic
-//! seat-off + 0.3 s, followed along its tangent to zero: t_so = t_c + S(t_c) / |Ṡ(t_c)| (exact for
-//! a seat unloading linearly). When S never exceeds the threshold in the second before, the
-//! kinematic seat-off stands and the rise says so.
+//! **Zero-moment-point rule** (kinematics only, [`seat_off_from_support`]): the feet alone can
+//! carry the body only once the centre of pressure the motion needs lies over them; seat-off is
+//! the later of that instant and the hip-speed seat-off.
+//!
+//! **Force rule** (with force plates under the feet, [`seat_off_from_feet`]): where the feet's
+//! total vertical force, after the seated frames, first reaches the weight the plates measure
+//! while the person stands.
 
 use serde::{Deserialize, Serialize};
 
@@ -44,8 +44,13 @@ pub const MIN_RISE_M: f64 = 0.12;
 pub const STOP_SPEED_RAD_PER_S: f64 = 0.2;
 /// Largest sink of the hip between two upward runs that are still one rise (m).
 pub const MAX_HESITATION_SINK_M: f64 = 0.03;
-/// Seat share (fraction of body weight) below which the seat is unloaded.
-pub const SEAT_SHARE_THRESHOLD: f64 = 0.05;
+/// The feet carry less than this share of the weight while seated (the force rule's seated
+/// frames; the feet carry 0–0.3 of it on a chair).
+pub const SEATED_FEET_FRACTION: f64 = 0.5;
+/// How far before the kinematic seat-off the force rule looks for the seated frames (s).
+pub const FORCE_RULE_LOOKBACK_S: f64 = 2.0;
+/// How far after the kinematic seat-off the force rule looks for the feet carrying the weight (s).
+pub const FORCE_RULE_LOOKAHEAD_S: f64 = 0.3;
 
 /// How a rise's seat-off was found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -53,10 +58,25 @@ pub const SEAT_SHARE_THRESHOLD: f64 = 0.05;
 pub enum SeatOffRule {
     /// The hip's upward speed (kinematics).
     HipSpeed,
-    /// The seat's share of body weight from the ground reaction.
-    SeatShare,
+    /// The feet's force plates first carrying the body's weight.
+    FeetWeight,
+    /// The zero-moment point reaching the heels: the first instant the feet alone can carry the
+    /// body ([`super::support`]).
+    ZeroMomentPoint,
     /// Given (`--from-s`/`--to-s`).
     Given,
+}
+
+impl SeatOffRule {
+    /// How seat-off was found, in words ("from the force plates").
+    pub fn describe(&self) -> &'static str {
+        match self {
+            SeatOffRule::HipSpeed => "from the hip's speed",
+            SeatOffRule::FeetWeight => "where the feet's plates first carry the body's weight",
+            SeatOffRule::ZeroMomentPoint => "where the feet alone first carry the body",
+            SeatOffRule::Given => "given",
+        }
+    }
 }
 
 /// One rise.
@@ -67,8 +87,14 @@ pub struct Rise {
     pub seat_off_frame: usize,
     pub end_frame: usize,
     pub rule: SeatOffRule,
-    /// The kinematic seat-off, when another rule decided.
+    /// The hip-speed seat-off, when another rule decided.
     pub hip_speed_seat_off_s: Option<f64>,
+    /// The zero-moment-point seat-off, when it could be found and another rule decided.
+    pub support_seat_off_s: Option<f64>,
+    /// Where the analysis starts: the seat-off frame, or (with force plates, which give the
+    /// seat's reaction) the start of the forward lean before it.
+    pub analysis_start_s: f64,
+    pub analysis_start_frame: usize,
     /// Hip rise from seat-off to the end (m) and the peak upward hip speed (m/s).
     pub hip_rise_m: f64,
     pub peak_hip_speed_m_per_s: f64,
@@ -178,6 +204,13 @@ pub fn kinematic_rises(
                 (t.min(time[m]), false)
             }
         };
+        // … and at the latest where the hip, having risen, starts down for good (it sinks by
+        // more than a hesitation below its highest point): a person who stands without ever
+        // holding still (swaying, weak legs) has stood up by then.
+        let (end_s, ends_at_end) = match highest_before_sinking(y, i1, next_run.min(n)) {
+            Some(k) if time[k] < end_s => (time[k], false),
+            _ => (end_s, ends_at_end),
+        };
         let (f0, f1) = (nearest(time, start_s), nearest(time, end_s));
         let rise_m = y[f1] - y[f0];
         let peak = v[i0..=i1].iter().fold(0.0f64, |m, &x| m.max(x));
@@ -190,6 +223,9 @@ pub fn kinematic_rises(
                 end_frame: f1,
                 rule: SeatOffRule::HipSpeed,
                 hip_speed_seat_off_s: None,
+                support_seat_off_s: None,
+                analysis_start_s: start_s,
+                analysis_start_frame: f0,
                 hip_rise_m: rise_m,
                 peak_hip_speed_m_per_s: peak,
                 starts_at_recording_start: starts_at_start,
@@ -204,28 +240,149 @@ pub fn kinematic_rises(
     }
 }
 
-/// Moves a rise's seat-off to where the seat share `share` (fraction of body weight, per frame)
-/// falls to zero (the force rule), when it can be found; returns whether it could.
-pub fn seat_off_from_share(rise: &mut Rise, time: &[f64], share: &[f64]) -> bool {
-    let th = SEAT_SHARE_THRESHOLD;
-    let last = nearest(time, rise.seat_off_s + 0.3);
-    let first = nearest(time, rise.seat_off_s - 1.0);
-    // The last down-crossing of the threshold in [first, last].
-    let Some(i) = (first + 1..=last)
+/// The frame of the hip's highest point in `from..to` before it sinks below it by more than
+/// [`MAX_HESITATION_SINK_M`]; `None` when it never does there.
+fn highest_before_sinking(y: &[f64], from: usize, to: usize) -> Option<usize> {
+    let mut top = from;
+    for k in from..to {
+        if y[k] > y[top] {
+            top = k;
+        } else if y[top] - y[k] > MAX_HESITATION_SINK_M {
+            return Some(top);
+        }
+    }
+    None
+}
+
+/// Why the zero-moment-point rule could not place a seat-off.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SupportUndecided {
+    /// The point lies over the feet throughout the search window: the body was never carried
+    /// by the seat there (or the model puts its centre of mass too far forward).
+    AlreadyOverTheFeet,
+    /// The point never reaches the heels before the hip's fastest rise: the model's centre of
+    /// mass lies too far back for this person (arms, a heavy trunk) or the feet lie elsewhere.
+    NeverOverTheFeet,
+}
+
+/// Moves a rise's seat-off to where the zero-moment point `zmp` (m, relative to the mean ankle,
+/// per frame) reaches the heels' line `heel_x_m` from behind for the last time between frame
+/// `earliest` (the previous rise's end, or the recording's start) and the hip's fastest upward
+/// speed `v` of the rise — linear interpolation between frames. Returns why it could not.
+///
+/// Mechanics, not a threshold fitted to data: while the seat carries part of the body the
+/// centre of pressure of all supports, the zero-moment point, lies between the seat's and the
+/// feet's, behind the heels; the feet alone can carry the body only once it lies over them. And
+/// the thighs leave the seat only once the hip rises. Both are necessary, so seat-off is the
+/// later of the two: the crossing when it comes after the hip-speed seat-off already in `rise`
+/// (a rise with momentum, whose hip starts up while the seat still carries it), else the
+/// hip-speed seat-off stands (a slow rise that brings the body over the feet first).
+pub fn seat_off_from_support(
+    rise: &mut Rise,
+    time: &[f64],
+    v: &[f64],
+    zmp: &[f64],
+    heel_x_m: f64,
+    earliest: usize,
+) -> Result<(), SupportUndecided> {
+    let peak = (rise.seat_off_frame..=rise.end_frame)
+        .max_by(|&a, &b| v[a].total_cmp(&v[b]))
+        .unwrap_or(rise.seat_off_frame);
+    let from = earliest.min(peak);
+    let crossing = (from + 1..=peak)
         .rev()
-        .find(|&i| share[i - 1] > th && share[i] <= th)
+        .find(|&i| zmp[i - 1] < heel_x_m && zmp[i] >= heel_x_m);
+    let Some(i) = crossing else {
+        let over = (from..=peak).all(|i| !(zmp[i] < heel_x_m));
+        return Err(if over {
+            SupportUndecided::AlreadyOverTheFeet
+        } else {
+            SupportUndecided::NeverOverTheFeet
+        });
+    };
+    let s = (heel_x_m - zmp[i - 1]) / (zmp[i] - zmp[i - 1]);
+    let t = lerp(time[i - 1], time[i], s);
+    if t <= rise.seat_off_s {
+        // The feet could carry the body before the hip rose (a slow, static rise): the thighs
+        // leave the seat when the hip starts up, and the hip's rule stands.
+        rise.support_seat_off_s = Some(t);
+        return Ok(());
+    }
+    rise.hip_speed_seat_off_s = Some(rise.seat_off_s);
+    rise.seat_off_s = t;
+    rise.seat_off_frame = nearest(time, t);
+    rise.analysis_start_s = t;
+    rise.analysis_start_frame = rise.seat_off_frame;
+    rise.rule = SeatOffRule::ZeroMomentPoint;
+    Ok(())
+}
+
+/// The start of the forward lean before a rise's seat-off: from seat-off (or, when the HAT's
+/// forward turn `lean_rate` (rad/s) has already slowed there, the nearest earlier frame where it
+/// has not) back to where the turn slows below [`STOP_SPEED_RAD_PER_S`], followed along its
+/// tangent (`lean_acceleration`, rad/s²) to rest — the seat-off rule's construction for the
+/// lean. Walking back from seat-off (not from the fastest turn in the window) keeps the lean of
+/// sitting down before it out. Clamped to frame `earliest`.
+pub fn lean_onset(
+    time: &[f64],
+    lean_rate: &[f64],
+    lean_acceleration: &[f64],
+    seat_off_frame: usize,
+    earliest: usize,
+) -> (f64, usize) {
+    let from = earliest.min(seat_off_frame);
+    let w0 = STOP_SPEED_RAD_PER_S;
+    let Some(turning) = (from..=seat_off_frame).rev().find(|&k| lean_rate[k] >= w0) else {
+        return (time[seat_off_frame], seat_off_frame);
+    };
+    let Some(k) = (from + 1..=turning).rev().find(|&k| lean_rate[k - 1] < w0) else {
+        return (time[from], from);
+    };
+    let s = (w0 - lean_rate[k - 1]) / (lean_rate[k] - lean_rate[k - 1]);
+    let tc = lerp(time[k - 1], time[k], s);
+    let acc = lerp(lean_acceleration[k - 1], lean_acceleration[k], s);
+    let t = if acc > 0.0 { tc - w0 / acc } else { tc };
+    let t = t.max(time[from]);
+    (t, nearest(time, t))
+}
+
+/// Moves a rise's seat-off to where the feet's plates first carry the body's weight (the force
+/// rule): `feet` is the feet's total vertical force per frame in the plates' standing weights.
+/// From the last seated frame before the kinematic seat-off in `rise` (feet below
+/// [`SEATED_FEET_FRACTION`], looking back at most [`FORCE_RULE_LOOKBACK_S`]) the first frame at
+/// which the feet carry one weight, up to the kinematic seat-off + [`FORCE_RULE_LOOKAHEAD_S`],
+/// linear interpolation between frames. Returns whether it was found.
+///
+/// At seat-off the seat carries nothing, so the feet carry the weight plus the body's upward
+/// push, m (g + ÿ_com) ≥ m g while the body accelerates up: the feet reach one weight at seat-off
+/// or just before it. Unlike the seat's reaction estimated from whole-body dynamics, the rule
+/// reads the plates alone.
+pub fn seat_off_from_feet(rise: &mut Rise, time: &[f64], feet: &[f64]) -> bool {
+    let kin = rise.seat_off_frame;
+    let first = nearest(time, time[kin] - FORCE_RULE_LOOKBACK_S);
+    let last = nearest(time, time[kin] + FORCE_RULE_LOOKAHEAD_S);
+    let Some(seated) = (first..=kin)
+        .rev()
+        .find(|&k| feet[k] < SEATED_FEET_FRACTION)
     else {
         return false;
     };
-    let s = (share[i - 1] - th) / (share[i - 1] - share[i]);
-    let tc = lerp(time[i - 1], time[i], s);
-    let slope = (share[i] - share[i - 1]) / (time[i] - time[i - 1]);
-    let t = if slope < 0.0 { tc + th / -slope } else { tc };
-    let t = t.min(time[last]);
-    rise.hip_speed_seat_off_s = Some(rise.seat_off_s);
+    let Some(i) = (seated + 1..=last).find(|&i| feet[i] >= 1.0) else {
+        return false;
+    };
+    let s = (1.0 - feet[i - 1]) / (feet[i] - feet[i - 1]);
+    let t = lerp(time[i - 1], time[i], s);
+    match rise.rule {
+        SeatOffRule::ZeroMomentPoint => rise.support_seat_off_s = Some(rise.seat_off_s),
+        SeatOffRule::HipSpeed => rise.hip_speed_seat_off_s = Some(rise.seat_off_s),
+        SeatOffRule::FeetWeight | SeatOffRule::Given => {}
+    }
     rise.seat_off_s = t.max(time[0]);
     rise.seat_off_frame = nearest(time, rise.seat_off_s);
-    rise.rule = SeatOffRule::SeatShare;
+    rise.analysis_start_s = rise.seat_off_s;
+    rise.analysis_start_frame = rise.seat_off_frame;
+    rise.rule = SeatOffRule::FeetWeight;
     true
 }
 
@@ -239,6 +396,9 @@ pub fn given_rise(time: &[f64], y: &[f64], v: &[f64], from_s: f64, to_s: f64) ->
         end_frame: f1,
         rule: SeatOffRule::Given,
         hip_speed_seat_off_s: None,
+        support_seat_off_s: None,
+        analysis_start_s: time[f0],
+        analysis_start_frame: f0,
         hip_rise_m: y[f1] - y[f0],
         peak_hip_speed_m_per_s: v[f0..=f1].iter().fold(0.0f64, |m, &x| m.max(x)),
         starts_at_recording_start: f0 == 0,
@@ -322,17 +482,18 @@ mod tests {
     }
 
     #[test]
-    fn the_seat_share_moves_seat_off_to_where_the_seat_unloads() {
+    fn the_feet_reaching_the_weight_move_seat_off_there() {
         let (t, y, v, a, w, wd) = signal(1.0, 1.55, 0.01, 400);
         let mut r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap()[0];
-        // The seat unloads linearly from 60 % of body weight over 0.5 s, to zero at 0.98 s.
-        let share: Vec<f64> = t
+        // The feet load linearly from 20 % of the weight over 0.5 s, to one weight at 0.98 s,
+        // and carry more as the body accelerates up.
+        let feet: Vec<f64> = t
             .iter()
-            .map(|&x| (0.6 * (0.98 - x) / 0.5).clamp(0.0, 0.6))
+            .map(|&x| (1.0 - 0.8 * (0.98 - x) / 0.5).clamp(0.2, 1.3))
             .collect();
-        assert!(seat_off_from_share(&mut r, &t, &share));
+        assert!(seat_off_from_feet(&mut r, &t, &feet));
         assert!((r.seat_off_s - 0.98).abs() < 1e-9, "{r:?}");
-        assert_eq!(r.rule, SeatOffRule::SeatShare);
+        assert_eq!(r.rule, SeatOffRule::FeetWeight);
         assert_eq!(r.seat_off_frame, 98);
         assert!(r.hip_speed_seat_off_s.is_some());
     }

@@ -14,11 +14,12 @@ use super::segments::{Kinematics, LegKinematics};
 use super::RecordingError;
 use crate::body::kinematics::pose;
 use crate::body::BodyModel;
+use crate::dynamics::JointLoads;
 use crate::interop::filter::LowPass;
 use crate::interop::grf::{GroundReactions, PlateSide};
 use crate::interop::measured::MotionError;
 use crate::interop::sto::Layout;
-use crate::study::detail::MovementDetail;
+use crate::study::prepare::PreparedFrame;
 
 /// Bottom-up inverse dynamics of one leg over a rise.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -153,8 +154,11 @@ fn ankle_in_lab(
     )
 }
 
-/// One leg's bottom-up inverse dynamics over frames `f0..=f1` and its residual against the
-/// top-down `detail`; `None` without a plate under that foot or a place for it in the lab.
+/// One leg's bottom-up inverse dynamics over frames `f0..=f1` — its loads per frame — and its
+/// residual against the `top_down` frames (`top_down[i]` is frame `f0 + i`), summarised from
+/// frame `seat_off` on (before it the seat carries part of the body, which the top-down pass
+/// leaves out: the residual there is the seat's reaction); `None` without a plate under that
+/// foot or a place for it in the lab.
 #[allow(clippy::too_many_arguments)]
 pub fn leg_residual(
     plates: &Plates,
@@ -163,10 +167,11 @@ pub fn leg_residual(
     person: &Person,
     family: Option<&HatFamily>,
     body: &BodyModel,
-    detail: &MovementDetail,
+    top_down: &[PreparedFrame],
     f0: usize,
     f1: usize,
-) -> Option<LegResidual> {
+    seat_off: usize,
+) -> Option<(LegResidual, Vec<JointLoads>)> {
     let (side, prefix, load) = plates.loads.iter().find(|(s, _, _)| {
         *s == PlateSide::Both || (*s == PlateSide::Right) == (leg.side == Side::Right)
     })?;
@@ -183,8 +188,9 @@ pub fn leg_residual(
             / m)
             .sqrt()
     };
+    let mut loads = Vec::with_capacity(f1 + 1 - f0);
     let frames: Vec<Residual> = (f0..=f1)
-        .zip(&detail.frames)
+        .zip(top_down)
         .map(|(i, fd)| {
             let s = &leg.states[i];
             let ps = pose(body, &s.angles, &s.velocities, &s.accelerations);
@@ -192,6 +198,7 @@ pub fn leg_residual(
             // The moment about the ankle: M_a = M_O − a_lab × F.
             let m_ankle = mo - (am[0] * fy - am[1] * fx);
             let bu = bottom_up(body, &ps, [fx, fy], m_ankle);
+            loads.push(bu);
             Residual {
                 time_s: kin.time_s[i],
                 bottom_up_moments_nm: bu.moments_nm,
@@ -204,13 +211,16 @@ pub fn leg_residual(
             }
         })
         .collect();
-    let summary = ResidualSummary::of(&frames, body);
-    Some(LegResidual {
-        plate: prefix.clone(),
-        shared_plate: *side == PlateSide::Both,
-        ankle_in_lab_m: am,
-        ankle_in_lab_sd_m: [sd(0), sd(1)],
-        frames,
-        summary,
-    })
+    let summary = ResidualSummary::of(&frames[seat_off.clamp(f0, f1) - f0..], body);
+    Some((
+        LegResidual {
+            plate: prefix.clone(),
+            shared_plate: *side == PlateSide::Both,
+            ankle_in_lab_m: am,
+            ankle_in_lab_sd_m: [sd(0), sd(1)],
+            frames,
+            summary,
+        },
+        loads,
+    ))
 }

@@ -130,16 +130,28 @@ pub fn details_from_states(
     objectives: ObjectiveSet,
 ) -> Vec<MovementDetail> {
     let contact = HipContactModel::from_scenario(scenario);
-    let params = MuscleParameters::from_scenario(scenario);
     let prepared: Vec<PreparedFrame> = states
         .iter()
         .map(|js| prepare_frame(body, &contact, table, js))
         .collect();
+    details_from_prepared(scenario, states, &prepared, objectives)
+}
+
+/// [`details_from_states`] from frames already prepared — e.g. with the joint moments and hip
+/// force of a measured ground reaction in place of the top-down ones (`prepared[i]` belongs to
+/// `states[i]`).
+pub fn details_from_prepared(
+    scenario: &Scenario,
+    states: &[JointState],
+    prepared: &[PreparedFrame],
+    objectives: ObjectiveSet,
+) -> Vec<MovementDetail> {
+    let params = MuscleParameters::from_scenario(scenario);
     let mut frames: Vec<Vec<FrameDetail>> = (0..objectives.len())
         .map(|_| Vec::with_capacity(states.len()))
         .collect();
     let mut solver = MovementSolver::new(&scenario.optimisation, objectives);
-    let outcomes = solver.solve_visiting(&prepared, &params, Stop::Never, |v| {
+    let outcomes = solver.solve_visiting(prepared, &params, Stop::Never, |v| {
         let js = &states[v.index];
         let frame = v.frame;
         for (out, s) in frames.iter_mut().zip(v.solved) {
@@ -165,7 +177,7 @@ pub fn details_from_states(
             });
         }
     });
-    let peaks = moment_peaks(&prepared);
+    let peaks = moment_peaks(prepared);
     objectives
         .as_slice()
         .iter()
