@@ -18,8 +18,8 @@ use serde::Serialize;
 
 use sitstand::api::{Cell, Table};
 use sitstand::api::{
-    LegRise, OutputSet, Padding, Person, RecordingAnalysis, RecordingResults, RecordingSource,
-    RiseAnalysis,
+    LegRise, MomentSource, OutputSet, Padding, Person, RecordingAnalysis, RecordingResults,
+    RecordingSource, RiseAnalysis, IN_VIVO_STS_BODY_WEIGHTS,
 };
 use sitstand::output::{body_json, csv_bytes, frames_csv, movement_json, muscles_json, num};
 
@@ -88,6 +88,8 @@ csv_row! {
         frames_analysed: usize,
         frames_solved: usize,
         frames_before_seat_off_excluded: usize,
+        analysis_start_s: f64,
+        moments_from: String,
         seat_off_hip_x_cm: f64,
         seat_off_trunk_deg: f64,
         seat_off_hip_height_m: f64,
@@ -103,6 +105,13 @@ csv_row! {
         peak_hjcf_n_per_kg: f64,
         peak_hjcf_body_weights: f64,
         peak_hjcf_time_s: f64,
+        frames_after_seat_off: usize,
+        frames_after_seat_off_solved: usize,
+        peak_hjcf_after_seat_off_body_weights: Option<f64>,
+        peak_hjcf_after_seat_off_time_s: Option<f64>,
+        in_vivo_low_body_weights: f64,
+        in_vivo_high_body_weights: f64,
+        peak_vs_in_vivo: Option<String>,
         interval_trials: Option<u32>,
         interval_solved_trials: Option<u32>,
         peak_hjcf_p05_n: Option<f64>,
@@ -172,9 +181,12 @@ pub fn kinematics_table(a: &RecordingAnalysis) -> Table {
             header.push(format!("{s}_{c}"));
         }
     }
+    if a.seat_reaction.is_some() {
+        header.push("seat_reaction_body_weights".into());
+    }
     let mut rise_of = vec![None; k.time_s.len()];
     for r in &a.rises {
-        for slot in &mut rise_of[r.phase.seat_off_frame..=r.phase.end_frame] {
+        for slot in &mut rise_of[r.phase.analysis_start_frame..=r.phase.end_frame] {
             *slot = Some(r.index);
         }
     }
@@ -194,6 +206,9 @@ pub fn kinematics_table(a: &RecordingAnalysis) -> Table {
             r.push(Cell::from(l.hip_height_m[i]));
             r.push(Cell::from(100.0 * l.hip_behind_ankle_m[i]));
             r.push(opt(&l.foot_pitch_rad, i));
+        }
+        if let Some(s) = &a.seat_reaction {
+            r.push(Cell::from(s.body_weights[i]));
         }
         r
     });
@@ -241,6 +256,25 @@ fn leg_json(leg: &LegRise, mass: f64) -> serde_json::Value {
         o.remove(k);
     }
     o.insert("leg".into(), serde_json::json!(leg.side.key()));
+    o.insert("moments_from".into(), serde_json::json!(leg.moments.key()));
+    o.insert(
+        "analysed_from_s".into(),
+        serde_json::json!(leg.analysed_from_s),
+    );
+    o.insert(
+        "after_seat_off".into(),
+        serde_json::json!({
+            "frames": leg.after_seat_off.frames,
+            "solved_frames": leg.after_seat_off.solved_frames,
+            "peak_hjcf_n": leg.after_seat_off.peak_hjcf_n,
+            "peak_hjcf_n_per_kg": leg.after_seat_off.peak_hjcf_n.map(|p| p / mass),
+            "peak_hjcf_time_s": leg.after_seat_off.peak_hjcf_time_s,
+        }),
+    );
+    o.insert(
+        "plausibility".into(),
+        serde_json::to_value(&leg.plausibility).unwrap(),
+    );
     o.insert("frames".into(), serde_json::json!(leg.detail.frames.len()));
     o.insert(
         "seat_off_posture".into(),
@@ -307,6 +341,8 @@ pub fn rows(results: &RecordingResults) -> Vec<RiseRow> {
                 frames_analysed: d.frames.len(),
                 frames_solved: d.frames.len() - d.outcome.infeasible_frames as usize,
                 frames_before_seat_off_excluded: r.frames_before_seat_off,
+                analysis_start_s: leg.analysed_from_s,
+                moments_from: leg.moments.key().to_string(),
                 seat_off_hip_x_cm: leg.seat_off.hip_x_cm,
                 seat_off_trunk_deg: leg.seat_off.trunk_deg,
                 seat_off_hip_height_m: leg.seat_off.hip_height_m,
@@ -322,6 +358,19 @@ pub fn rows(results: &RecordingResults) -> Vec<RiseRow> {
                 peak_hjcf_n_per_kg: d.outcome.peak_hjcf_n / mass,
                 peak_hjcf_body_weights: d.outcome.peak_hjcf_n / weight,
                 peak_hjcf_time_s: d.outcome.peak_hjcf_time_s,
+                frames_after_seat_off: leg.after_seat_off.frames,
+                frames_after_seat_off_solved: leg.after_seat_off.solved_frames,
+                peak_hjcf_after_seat_off_body_weights: leg
+                    .after_seat_off
+                    .peak_hjcf_n
+                    .map(|p| p / weight),
+                peak_hjcf_after_seat_off_time_s: leg.after_seat_off.peak_hjcf_time_s,
+                in_vivo_low_body_weights: IN_VIVO_STS_BODY_WEIGHTS.0,
+                in_vivo_high_body_weights: IN_VIVO_STS_BODY_WEIGHTS.1,
+                peak_vs_in_vivo: leg
+                    .plausibility
+                    .as_ref()
+                    .map(|p| p.verdict.key().to_string()),
                 interval_trials: leg.interval.map(|i| i.trials),
                 interval_solved_trials: leg.interval.map(|i| i.solved_trials),
                 peak_hjcf_p05_n: spread.map(|s| s.p05),
@@ -370,7 +419,11 @@ fn rise_json(
         "phase": r.phase,
         "frames": r.phase.end_frame - r.phase.seat_off_frame + 1,
         "frames_before_seat_off_excluded": r.frames_before_seat_off,
-        "excluded_because": "the frames since the previous rise (or the recording's start) are not analysed: up to seat-off the seat carries part of the body, and the model has no seat reaction, so inverse dynamics and static optimisation would be wrong there (kinematics.csv has every frame)",
+        "excluded_because": if r.legs.iter().all(|l| l.moments == MomentSource::BottomUp) {
+            "the frames since the previous rise (or the recording's start) up to the forward lean are not analysed (with force plates the analysis starts at the lean: each leg's moments come from its plate, and the seat acts on the pelvis above the hips; kinematics.csv has every frame)"
+        } else {
+            "the frames since the previous rise (or the recording's start) are not analysed: up to seat-off the seat carries part of the body, and without force plates the model has no seat reaction, so inverse dynamics and static optimisation would be wrong there (kinematics.csv has every frame)"
+        },
         "objective": r.legs[0].detail.objective.key(),
         "legs": r.legs.iter().map(|l| leg_json(l, mass)).collect::<Vec<_>>(),
         "asymmetry_percent": r.asymmetry,
@@ -423,6 +476,14 @@ fn recording_json(
             "shank_length_m": a.body.shank.length_m,
             "hat_length_m": a.body.hat.length_m,
         },
+        "seat_reaction": a.seat_reaction.as_ref().map(|s| serde_json::json!({
+            "source": s.source,
+            "plates_mass_kg": s.plates_mass_kg,
+            "given_mass_kg": s.given_mass_kg,
+            "standing_frames": s.standing_frames,
+            "standing_rms_body_weights": s.standing_rms_body_weights,
+            "per_frame": "kinematics.csv, seat_reaction_body_weights",
+        })),
         "force_plates": a.plates.iter().map(|(p, s, rule)| serde_json::json!({"prefix": p, "side": s, "side_rule": rule})).collect::<Vec<_>>(),
         "rises": a.rises.iter().map(|r| serde_json::json!({
             "rise": r.index,

@@ -12,8 +12,8 @@ use std::sync::atomic::Ordering;
 use rayon::prelude::*;
 
 use sitstand::api::{
-    self, Control, Destination, MotionInput, OutputSet, PersonRequest, RecordingOptions,
-    RecordingRequest, RecordingResults, RunId, Scenario, Staging, Subject,
+    self, Control, Destination, MomentSource, MotionInput, OutputSet, PersonRequest,
+    RecordingOptions, RecordingRequest, RecordingResults, RunId, Scenario, Staging, Subject,
 };
 use sitstand_report::files::{self, RiseRow};
 
@@ -64,7 +64,12 @@ fn describe(r: &RecordingResults) -> String {
             rise.index,
             rise.phase.seat_off_s,
             rise.phase.end_s,
-            if rise.frames_before_seat_off > 0 {
+            if rise.legs.iter().any(|l| l.moments == MomentSource::BottomUp) {
+                format!(
+                    "; analysed from the forward lean at {:.2} s, each leg's moments from its force plate",
+                    rise.phase.analysis_start_s
+                )
+            } else if rise.frames_before_seat_off > 0 {
                 format!(
                     "; the {} frames since {} are not analysed (up to seat-off the seat carries part of the body)",
                     rise.frames_before_seat_off,
@@ -91,6 +96,14 @@ fn describe(r: &RecordingResults) -> String {
                     format!("not solvable in {} frames", o.infeasible_frames)
                 }
             ));
+            if let Some(p) = &leg.plausibility {
+                let (lo, hi) = p.in_vivo_body_weights;
+                line.push_str(&format!(
+                    ", after seat-off {:.2} BW ({} the in-vivo {lo}–{hi} BW)",
+                    p.peak_body_weights,
+                    p.verdict.key()
+                ));
+            }
         }
     }
     line

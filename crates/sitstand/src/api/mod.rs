@@ -832,8 +832,14 @@ pub use crate::recording::analysis::{
     Asymmetry, FootPitch, LegRise, MeasuredPosture, OutOfPlane, PeakInterval, RecordingAnalysis,
     RiseAnalysis,
 };
+pub use crate::recording::loads::{
+    MomentSource, PeakAfterSeatOff, SeatReaction, SeatReactionSource,
+};
 pub use crate::recording::person::BodySource;
 pub use crate::recording::phases::{Rise, SeatOffRule};
+pub use crate::recording::plausibility::{
+    InVivo, MuscleAtLimit, Plausibility, IN_VIVO_STS_BODY_WEIGHTS,
+};
 pub use crate::recording::Person;
 
 use crate::muscle::table::MuscleTable;

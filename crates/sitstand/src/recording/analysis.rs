@@ -14,6 +14,7 @@ use super::phases::{
     Rise, SupportUndecided,
 };
 use super::plates::{leg_residual, resample, LegResidual};
+use super::plausibility::Plausibility;
 use super::segments::{kinematics, Kinematics, LegKinematics, ReadSettings};
 use super::support::feet_only_support;
 use crate::body::BodyModel;
@@ -213,6 +214,8 @@ pub struct LegRise {
     /// The peak contact force from seat-off on (the detail's outcome covers every analysed
     /// frame).
     pub after_seat_off: PeakAfterSeatOff,
+    /// The peak from seat-off on beside the in-vivo range; `None` when no frame solved.
+    pub plausibility: Option<Plausibility>,
     pub detail: MovementDetail,
     pub seat_off: MeasuredPosture,
     pub foot_pitch: Option<FootPitch>,
@@ -618,8 +621,17 @@ pub fn analyze_recording(
                     seat_off.hip_height_m,
                 )
             });
+            let plausibility =
+                Plausibility::of(&detail, time[f0], body.mass_kg * body.gravity_m_per_s2);
+            if let Some(w) = plausibility
+                .as_ref()
+                .and_then(|p| p.warning(index, leg.side.key()))
+            {
+                rise_warnings.push(w);
+            }
             legs.push(LegRise {
                 side: leg.side,
+                plausibility,
                 moments,
                 analysed_from_s: time[start],
                 after_seat_off: PeakAfterSeatOff::of(&detail, time[f0]),

@@ -13,6 +13,7 @@
 //! - [`paper_map`]: a rise's seat-off posture beside the synthetic movements of the same body
 //!   and seat;
 //! - [`loads`]: where each leg's moments come from, the seat's reaction, the peaks after seat-off;
+//! - [`plausibility`]: each peak contact force beside the in-vivo range of instrumented implants;
 //! - [`analysis`]: one recording analysed, rise by rise and leg by leg;
 //! - [`advice`]: what `sitstand advise` would change for the person of a recording.
 //!
@@ -29,6 +30,7 @@ pub mod paper_map;
 pub mod person;
 pub mod phases;
 pub mod plates;
+pub mod plausibility;
 pub mod segments;
 pub mod support;
 
