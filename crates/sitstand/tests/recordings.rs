@@ -132,7 +132,14 @@ fn every_coordinate_set_gives_each_rise_of_each_leg_within_one_frame() {
                     "{foot:?}"
                 );
             }
-            assert!(r.warnings.is_empty(), "{file}: {:?}", r.warnings);
+            // The paper's movements load the hip above the implants' range: said, nothing else.
+            assert!(
+                r.warnings
+                    .iter()
+                    .all(|w| w.contains("that instrumented implants measure")),
+                "{file}: {:?}",
+                r.warnings
+            );
         }
     }
 }
