@@ -500,6 +500,62 @@ fn an_unusable_out_is_refused_before_computing() {
     }
 }
 
+#[test]
+fn regression_a_dangling_symlink_out_is_refused_before_computing() {
+    // `--out` a symbolic link to nothing used to pass the check and fail at the commit, exit 1,
+    // after the work. Every command that takes --out refuses it first, exit 2, naming --out and
+    // the link's target, and leaves the link as it was.
+    let d = folder(&[("m.mot", &motion(300, 0.01, true, rise))]);
+    let link = d.path().join("link");
+    std::os::unix::fs::symlink("nowhere/results", &link).unwrap();
+    // Shards to merge (small and quick).
+    for (range, s, w) in [("0..1", "s1", "w1"), ("1..2", "s2", "w2")] {
+        let sens = ["sensitivity", "--trials", "2", "--quiet"];
+        let sweep = ["sweep", "--param", "chair.seat_height_m=0.45", "--trials", "2", "--quiet"];
+        for (args, out) in [(&sens[..], s), (&sweep[..], w)] {
+            let mut a = args.to_vec();
+            a.extend(["--trials-range", range, "--out", out]);
+            succeeded(d.path(), &a);
+        }
+    }
+    let commands: [&[&str]; 11] = [
+        &["reproduce"],
+        &["movement", "--hip-x-cm", "16", "--trunk-deg", "17"],
+        &["sensitivity", "--trials", "200", "--quiet"],
+        &["export-opensim", "--hip-x-cm", "16", "--trunk-deg", "17"],
+        &["analyze", "--motion", "m.mot"],
+        &["analyze", "m.mot"],
+        &["sweep", "--param", "chair.seat_height_m=0.35:0.55:0.05"],
+        &["advise", "--seat-height-m", "0.45"],
+        &["advise", "--from-motion", "m.mot"],
+        &["merge-sensitivity", "s1", "s2"],
+        &["merge-sweep", "w1", "w2"],
+    ];
+    for command in commands {
+        let mut args = command.to_vec();
+        args.extend(["--out", "link"]);
+        let started = Instant::now();
+        let e = refused(
+            d.path(),
+            &args,
+            &["--out 'link' is a symbolic link to 'nowhere/results', which does not exist"],
+        );
+        let took = started.elapsed();
+        assert!(
+            took < Duration::from_secs(5),
+            "{}: refused after {took:?}: {e}",
+            command[0]
+        );
+        assert_eq!(
+            std::fs::read_link(&link).unwrap(),
+            Path::new("nowhere/results")
+        );
+    }
+    // Under a dangling link too: the link is named.
+    let e = refused(d.path(), &["reproduce", "--out", "link/sub"], &["--out"]);
+    assert!(e.contains("'link' is a symbolic link to 'nowhere/results'"), "{e}");
+}
+
 // Mixed result folders.
 
 #[test]

@@ -6,6 +6,8 @@
 //! - the path must name a folder, existing or not: not a file or a device (`/dev/full`), not a
 //!   path under a file, not the current folder or one of its ancestors (the folder is replaced
 //!   as a whole), not a mount point (it cannot be replaced by a rename);
+//! - no part of the path may be a symbolic link to nothing (a dangling link cannot be replaced by
+//!   the result folder, nor created under);
 //! - the folder that will hold the staging area (the destination's parent, or its nearest
 //!   existing ancestor) and the destination itself when it exists must be writable: checked by
 //!   creating and removing a probe folder, so that a read-only file system, missing permissions
@@ -35,6 +37,8 @@ pub enum OutputError {
         file: String,
         kind: &'static str,
     },
+    #[error("'{path}' is a symbolic link to '{target}', which does not exist; name a folder, or create the link's target first")]
+    DanglingLink { path: String, target: String },
     #[error("'{path}' is the current folder or contains it; the result folder is replaced as a whole, so name a folder inside it (e.g. '{}')", Path::new(path).join("results").display())]
     CurrentFolder { path: String },
     #[error("'{path}' is a mount point, which cannot be replaced as a whole; name a folder inside it (e.g. '{}')", Path::new(path).join("results").display())]
@@ -290,7 +294,15 @@ impl Destination {
                         std::io::ErrorKind::NotFound | std::io::ErrorKind::NotADirectory
                     ) =>
                 {
-                    continue
+                    // A symbolic link to nothing: the folder cannot be put there (the commit's
+                    // rename would fail after the work), so it is refused now.
+                    if let Ok(target) = std::fs::read_link(a) {
+                        return Err(OutputError::DanglingLink {
+                            path: if a == path { shown(&shown_as) } else { shown(a) },
+                            target: shown(&target),
+                        });
+                    }
+                    continue;
                 }
                 Err(e) => {
                     return Err(OutputError::NotWritable {
