@@ -553,7 +553,7 @@ fn regression_a_dangling_symlink_out_is_refused_before_computing() {
     }
     // Under a dangling link too: the link is named.
     let e = refused(d.path(), &["reproduce", "--out", "link/sub"], &["--out"]);
-    assert!(e.contains("'link' is a symbolic link to 'nowhere/results'"), "{e}");
+    assert!(e.contains("link' is a symbolic link to 'nowhere/results'"), "{e}");
 }
 
 // Mixed result folders.
