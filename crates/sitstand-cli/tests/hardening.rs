@@ -767,7 +767,7 @@ fn radians_under_in_degrees_yes_are_warned_about() {
         },
     )
     .unwrap();
-    let warnings: Vec<String> = r.warnings().cloned().collect();
+    let warnings: Vec<String> = r.warnings();
     assert!(
         warnings
             .iter()

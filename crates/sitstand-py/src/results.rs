@@ -516,7 +516,7 @@ handle! {
             detail_columns(py, self.leg(rise, leg)?)
         }
         fn warnings(&self) -> Vec<String> {
-            self.inner.warnings().cloned().collect()
+            self.inner.warnings()
         }
         /// Writes `sitstand analyze --motion FILE`'s files under `dir`.
         #[pyo3(signature = (dir, figures=true, overwrite=false))]

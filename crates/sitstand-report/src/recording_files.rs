@@ -433,7 +433,7 @@ fn recording_json(
             "frames_before_seat_off_excluded": r.frames_before_seat_off,
             "peak_hjcf_n_per_kg": r.legs.iter().map(|l| (l.side.key(), l.detail.outcome.feasible.then(|| l.detail.outcome.peak_hjcf_n / mass))).collect::<std::collections::BTreeMap<_, _>>(),
         })).collect::<Vec<_>>(),
-        "warnings": a.warnings.iter().chain(a.rises.iter().flat_map(|r| r.warnings.iter())).collect::<Vec<_>>(),
+        "warnings": a.grouped_warnings(),
     })
 }
 

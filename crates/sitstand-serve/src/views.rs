@@ -194,7 +194,7 @@ impl RecordingAnswer {
             recording: json_file(&files, "recording.json")?,
             rises,
             rows,
-            warnings: r.warnings().cloned().collect(),
+            warnings: r.warnings(),
             figures,
             advice: MotionAdviceAnswer {
                 advice: to_value(&a.advice.advice)?,

@@ -118,7 +118,7 @@ fn analyse(
     Ok(Done {
         files: files::analyze(&r, figures)?,
         rows: files::recording_rows(&r),
-        warnings: r.warnings().cloned().collect(),
+        warnings: r.warnings(),
         line: describe(&r),
     })
 }

@@ -204,12 +204,11 @@ pub struct RecordingResults {
 }
 
 impl RecordingResults {
-    /// Every warning: the recording's, then each rise's.
-    pub fn warnings(&self) -> impl Iterator<Item = &String> {
-        self.analysis
-            .warnings
-            .iter()
-            .chain(self.analysis.rises.iter().flat_map(|r| r.warnings.iter()))
+    /// Every warning: the recording's, then one line per kind of the rises' warnings, naming
+    /// the rises and legs it applies to ([`RecordingAnalysis::grouped_warnings`]; each rise's
+    /// own lines are in its `warnings`).
+    pub fn warnings(&self) -> Vec<String> {
+        self.analysis.grouped_warnings()
     }
 }
 

@@ -5,12 +5,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::coordinates::{mapping, Mapping, MappingError, Side};
+use super::coordinates::{Mapping, MappingError, Side};
 use super::paper_map::{synthetic_twin, SyntheticTwin};
 use super::person::Person;
 use super::phases::{given_rise, kinematic_rises, seat_off_from_share, NoRise, Rise};
 use super::plates::{leg_residual, resample, LegResidual};
-use super::segments::{kinematics, Kinematics, LegKinematics, ReadSettings};
+use super::recognition::{recognised_kinematics, RecognitionError};
+use super::segments::{Kinematics, LegKinematics, ReadSettings};
+use super::warnings::{grouped, RiseWarning};
 use crate::body::BodyModel;
 use crate::config::{FilterPadding, Objective};
 use crate::contact::HipContactModel;
@@ -26,12 +28,9 @@ use crate::study::prepare::{prepare_frame, PreparedFrame};
 use crate::study::solve::{MovementSolver, ObjectiveSet, Stop};
 use crate::study::stats::Spread;
 
-/// Foot pitch beyond which a warning is given (deg): its median over a rise, or its range.
-pub const FOOT_WARN_DEG: f64 = 5.0;
-/// … and beyond which the rise is refused: the planar model's flat foot does not hold (deg).
+pub use super::warnings::{FOOT_WARN_DEG, OUT_OF_PLANE_WARN_DEG};
+/// Foot pitch beyond which the rise is refused: the planar model's flat foot does not hold (deg).
 pub const FOOT_REFUSE_DEG: f64 = 20.0;
-/// Out-of-plane angle beyond which a warning is given (deg).
-pub const OUT_OF_PLANE_WARN_DEG: f64 = 15.0;
 
 /// A motion (and optionally its ground reaction) to analyse.
 #[derive(Debug, Clone, Copy)]
@@ -63,6 +62,9 @@ pub enum RecordingError {
     Motion(MotionError),
     #[error("{0}")]
     Grf(GrfError),
+    /// The planar hip and the recorded pelvis height disagree ([`super::recognition`]).
+    #[error("{0}")]
+    Recognition(RecognitionError),
     #[error("line {line}: {source}")]
     GrfSignal { line: usize, source: MotionError },
     #[error(
@@ -95,6 +97,16 @@ pub enum RecordingError {
         median_deg: f64,
         range_deg: f64,
     },
+}
+
+impl From<RecognitionError> for RecordingError {
+    fn from(e: RecognitionError) -> RecordingError {
+        match e {
+            RecognitionError::Columns { line, source } => RecordingError::Columns { line, source },
+            RecognitionError::Motion(m) => RecordingError::Motion(m),
+            e @ RecognitionError::Inconsistent { .. } => RecordingError::Recognition(e),
+        }
+    }
 }
 
 impl RecordingError {
@@ -179,7 +191,10 @@ pub struct RiseAnalysis {
     pub legs: Vec<LegRise>,
     pub asymmetry: Option<Asymmetry>,
     pub out_of_plane: Vec<OutOfPlane>,
+    /// The rise's warnings as it states them alone ([`RiseWarning::text`] of `typed_warnings`).
     pub warnings: Vec<String>,
+    #[serde(default)]
+    pub typed_warnings: Vec<RiseWarning>,
 }
 
 /// A recording analysed.
@@ -193,6 +208,19 @@ pub struct RecordingAnalysis {
     /// The force file's plates (prefix, side, how the side was decided).
     pub plates: Vec<(String, PlateSide, String)>,
     pub warnings: Vec<String>,
+}
+
+impl RecordingAnalysis {
+    /// Every warning of the recording: its own, then one line per kind of the rises' (the rises
+    /// and legs it applies to, [`grouped`]); each rise's own lines are in its `warnings`.
+    pub fn grouped_warnings(&self) -> Vec<String> {
+        let rises = grouped(
+            self.rises
+                .iter()
+                .map(|r| (r.index, r.typed_warnings.as_slice())),
+        );
+        self.warnings.iter().cloned().chain(rises).collect()
+    }
 }
 
 /// The low-pass filter of the scenario (`None` when off).
@@ -277,18 +305,18 @@ pub fn analyze_recording(
     let scenario = &person.scenario;
     let body = BodyModel::from_scenario(scenario);
     let contact = HipContactModel::from_scenario(scenario);
-    let map = mapping(&input.motion.labels, &scenario.analyze).map_err(|source| {
-        RecordingError::Columns {
-            line: input.motion_layout.labels_line,
-            source,
-        }
-    })?;
     let settings = ReadSettings {
         hat_reference: scenario.analyze.hat_reference,
         filter: low_pass(person),
     };
-    let kin = kinematics(input.motion, input.motion_layout, &map, &settings, &body)
-        .map_err(RecordingError::Motion)?;
+    let (map, kin) = recognised_kinematics(
+        input.motion,
+        input.motion_layout,
+        &scenario.analyze,
+        &settings,
+        &body,
+    )
+    .map_err(RecordingError::from)?;
     let n = kin.time_s.len();
     let time = &kin.time_s;
     let mut warnings = kin.warnings.clone();
@@ -399,15 +427,16 @@ pub fn analyze_recording(
         let (f0, f1) = (r.seat_off_frame, r.end_frame);
         let mut rise_warnings = Vec::new();
         if r.starts_at_recording_start && r.rule != super::phases::SeatOffRule::Given {
-            rise_warnings.push(format!(
-                "rise {index}: the recording starts during the rise (the hip already moves up at {:.2} s); seat-off is taken as the first frame",
-                time[0]
-            ));
+            rise_warnings.push(RiseWarning::StartsDuringRise { first_s: time[0] });
         }
         if r.ends_at_recording_end && r.rule != super::phases::SeatOffRule::Given {
-            rise_warnings.push(format!(
-                "rise {index}: the recording ends during the rise; its end is the last frame"
-            ));
+            rise_warnings.push(RiseWarning::EndsDuringRise);
+        }
+        if let Some(w) = r.end_least_joint_speed_rad_per_s {
+            rise_warnings.push(RiseWarning::JointsDoNotStop {
+                least_speed_rad_per_s: w,
+                end_s: r.end_s,
+            });
         }
         if let Some(p) = &plates {
             if time[f0] < p.first_s - 1e-9 || time[f1] > p.last_s + 1e-9 {
@@ -462,10 +491,12 @@ pub fn analyze_recording(
                     });
                 }
                 if fp.median_deg.abs() > FOOT_WARN_DEG || range > FOOT_WARN_DEG {
-                    rise_warnings.push(format!(
-                        "rise {index}, {} foot not flat: pitch median {:+.1}°, range {:.1}° ({:+.1}° to {:+.1}°) beyond {FOOT_WARN_DEG}°; the planar model keeps the foot flat and orients the shank from the pelvis, hip and knee",
-                        leg.side.key(), fp.median_deg, range, fp.min_deg, fp.max_deg
-                    ));
+                    rise_warnings.push(RiseWarning::FootNotFlat {
+                        side: leg.side,
+                        median_deg: fp.median_deg,
+                        min_deg: fp.min_deg,
+                        max_deg: fp.max_deg,
+                    });
                 }
             }
             let prepared: Vec<PreparedFrame> = states
@@ -510,10 +541,10 @@ pub fn analyze_recording(
             .collect();
         for o in &out_of_plane {
             if o.max_abs_deg > OUT_OF_PLANE_WARN_DEG {
-                rise_warnings.push(format!(
-                    "rise {index}: {} reaches {:.1}° (beyond {OUT_OF_PLANE_WARN_DEG}°): the planar model ignores out-of-plane rotations",
-                    o.column, o.max_abs_deg
-                ));
+                rise_warnings.push(RiseWarning::OutOfPlane {
+                    column: o.column.clone(),
+                    max_abs_deg: o.max_abs_deg,
+                });
             }
         }
         let asym = asymmetry(&legs);
@@ -524,7 +555,8 @@ pub fn analyze_recording(
             legs,
             asymmetry: asym,
             out_of_plane,
-            warnings: rise_warnings,
+            warnings: rise_warnings.iter().map(|w| w.text(index)).collect(),
+            typed_warnings: rise_warnings,
         });
         previous_end = f1 + 1;
     }

@@ -234,6 +234,21 @@ pub struct Mapping {
     pub legs: Vec<LegColumns>,
     /// `[analyze]` keys that override the set's columns or signs.
     pub overrides: Vec<String>,
+    /// The planar model's hip against the recorded `pelvis_ty`, when the file has it and the
+    /// pelvis rises (set by [`super::recognition::recognised_kinematics`]).
+    #[serde(default)]
+    pub pelvis_check: Option<PelvisAgreement>,
+}
+
+/// How well the planar model's hip height follows the recorded pelvis height `pelvis_ty` over a
+/// recording: both move with the rises when the columns are read right.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PelvisAgreement {
+    /// Pearson correlation of the two heights over every frame.
+    pub correlation: f64,
+    /// Their ranges (largest minus least, m).
+    pub hip_range_m: f64,
+    pub pelvis_range_m: f64,
 }
 
 /// Why a recording's columns cannot be read.
@@ -364,6 +379,7 @@ pub fn mapping(labels: &[String], analyze: &AnalyzeConfig) -> Result<Mapping, Ma
         lumbar_flexion: trunk("lumbar_extension", "the torso orientation, for the HAT's")?,
         legs,
         overrides,
+        pelvis_check: None,
     })
 }
 

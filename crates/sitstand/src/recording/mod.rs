@@ -5,12 +5,14 @@
 //!
 //! - [`coordinates`]: coordinate sets recognised by column names, columns and signs;
 //! - [`segments`]: segment orientations from the coordinates and sitstand's joint states;
+//! - [`recognition`]: the mapping checked against the recorded pelvis height (`pelvis_ty`);
 //! - [`phases`]: seat-off and the end of each rise (kinematic and force rules);
 //! - [`bottom_up`]: inverse dynamics from a measured ground reaction and the model's residual;
 //! - [`plates`]: force plates at the motion's frames, the feet's place on them, each leg's residual;
 //! - [`mod@person`]: the person's body (height and mass, or a scaled OpenSim model);
 //! - [`paper_map`]: a rise's seat-off posture beside the synthetic movements of the same body
 //!   and seat;
+//! - [`warnings`]: what a rise's checks found, typed, and grouped over the rises and legs;
 //! - [`analysis`]: one recording analysed, rise by rise and leg by leg;
 //! - [`advice`]: what `sitstand advise` would change for the person of a recording.
 //!
@@ -26,7 +28,9 @@ pub mod paper_map;
 pub mod person;
 pub mod phases;
 pub mod plates;
+pub mod recognition;
 pub mod segments;
+pub mod warnings;
 
 pub use analysis::{
     analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,

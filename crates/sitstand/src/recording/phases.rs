@@ -20,7 +20,12 @@
 //!    ‖(θ̇_h, θ̇_k, θ̇_a)‖ falls below ω₀ = 0.2 rad/s (11°/s), followed along its tangent to zero:
 //!    t_end = t_c + ω₀ / |ω̇(t_c)| with ω̇ = θ̇·θ̈ / ‖θ̇‖ — exact for joint speeds falling linearly
 //!    to rest, as at the end of the paper's cosine movements — clamped to the frame where ω is
-//!    least before it rises again (and to the recording's end).
+//!    least before it rises again (and to the recording's end). The search stops where the hip
+//!    starts down again (v < −v₀: the sit-down) or the next rise starts: when the joints do not
+//!    fall below ω₀ before then (a brief stand, a person swaying on their feet), the end is the
+//!    frame of least ω in between, and the rise says so
+//!    ([`Rise::end_least_joint_speed_rad_per_s`]). (Searching on into the sit-down took the end
+//!    of a brief stand to the seated frame before the next rise: a "rise" of a few millimetres.)
 //! 4. A candidate is a rise when the hip rises by at least 0.12 m from seat-off to its end
 //!    (OpenCap's minimum prominence of the pelvis-height peak).
 //!
@@ -75,6 +80,11 @@ pub struct Rise {
     /// The recording starts or ends inside the rise (its start or end is the recording's).
     pub starts_at_recording_start: bool,
     pub ends_at_recording_end: bool,
+    /// When the joints never slow below [`STOP_SPEED_RAD_PER_S`] between the rise and the
+    /// sit-down that follows (a brief stand, or swaying): their least speed there (rad/s), where
+    /// the rise is taken to end. `None` when they stop (rule step 3).
+    #[serde(default)]
+    pub end_least_joint_speed_rad_per_s: Option<f64>,
 }
 
 /// The largest upward movement of the hip in a recording without a rise (for the message).
@@ -159,11 +169,24 @@ pub fn kinematic_rises(
             let t = if ac > 0.0 { tc - v0 / ac } else { tc };
             (t.max(still).max(time[0]), false)
         };
-        // End of the rise: the joints stop.
+        // End of the rise: the joints stop — before the hip goes down again (the sit-down).
         let w0 = STOP_SPEED_RAD_PER_S;
         let next_run = merged_starts.iter().copied().find(|&s| s > i1).unwrap_or(n);
-        let (end_s, ends_at_end) = match (i1..next_run.min(n)).find(|&k| w[k] < w0) {
-            None => (time[next_run.min(n) - 1], next_run >= n),
+        let descent = (i1..next_run.min(n))
+            .find(|&k| v[k] < -v0)
+            .unwrap_or(next_run.min(n));
+        let mut least_speed = None;
+        let (end_s, ends_at_end) = match (i1..descent).find(|&k| w[k] < w0) {
+            None if descent >= n => (time[n - 1], true),
+            None => {
+                // The joints never stop while standing (a brief stand, or swaying): the end is
+                // where they are slowest before the sit-down.
+                let m = (i1..descent)
+                    .min_by(|&p, &q| w[p].total_cmp(&w[q]))
+                    .expect("the hip moves up at i1, so the descent starts after it");
+                least_speed = Some(w[m]);
+                (time[m], false)
+            }
             Some(0) => (time[0], false),
             Some(k) => {
                 let s = (w[k - 1] - w0) / (w[k - 1] - w[k]);
@@ -194,6 +217,7 @@ pub fn kinematic_rises(
                 peak_hip_speed_m_per_s: peak,
                 starts_at_recording_start: starts_at_start,
                 ends_at_recording_end: ends_at_end,
+                end_least_joint_speed_rad_per_s: least_speed,
             });
         }
     }
@@ -243,6 +267,7 @@ pub fn given_rise(time: &[f64], y: &[f64], v: &[f64], from_s: f64, to_s: f64) ->
         peak_hip_speed_m_per_s: v[f0..=f1].iter().fold(0.0f64, |m, &x| m.max(x)),
         starts_at_recording_start: f0 == 0,
         ends_at_recording_end: f1 + 1 == time.len(),
+        end_least_joint_speed_rad_per_s: None,
     }
 }
 
@@ -305,6 +330,82 @@ mod tests {
         let (t, y, v, a, w, wd) = signal(0.0, 1.55, 0.01, 156);
         let r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap();
         assert_eq!((r[0].seat_off_frame, r[0].end_frame), (0, 155));
+    }
+
+    /// Sit (0.5 m) → rise along a cosine over 1 s → stand for `stand` s → sit down along a
+    /// cosine over 1 s → sit, twice; the joints never slower than `sway` rad/s (a person
+    /// swaying, never still).
+    #[allow(clippy::type_complexity)]
+    fn cycles(
+        stand: f64,
+        sway: f64,
+    ) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        let dt = 0.01;
+        let period = 1.0 + 1.0 + stand + 1.0 + 1.0;
+        let n = (2.0 * period / dt) as usize;
+        let w = PI;
+        let mut out: (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) =
+            Default::default();
+        for i in 0..n {
+            let t = i as f64 * dt;
+            let u = t % period;
+            // (height, speed, acceleration) of a 0.4 m cosine ramp at phase s ∈ [0, 1] of 1 s.
+            let ramp = |s: f64, up: bool| {
+                let k = if up { 1.0 } else { -1.0 };
+                let y = 0.2 * (1.0 - (w * s).cos());
+                (
+                    if up { 0.5 + y } else { 0.9 - y },
+                    k * 0.2 * w * (w * s).sin(),
+                    k * 0.2 * w * w * (w * s).cos(),
+                )
+            };
+            let (y, v, a) = if u < 1.0 {
+                (0.5, 0.0, 0.0)
+            } else if u < 2.0 {
+                ramp(u - 1.0, true)
+            } else if u < 2.0 + stand {
+                (0.9, 0.0, 0.0)
+            } else if u < 3.0 + stand {
+                ramp(u - 2.0 - stand, false)
+            } else {
+                (0.5, 0.0, 0.0)
+            };
+            out.0.push(t);
+            out.1.push(y);
+            out.2.push(v);
+            out.3.push(a);
+            out.4.push(sway + 2.0 * v.abs());
+            out.5.push(0.0);
+        }
+        out
+    }
+
+    #[test]
+    fn regression_a_brief_stand_whose_joints_never_stop_is_a_rise_not_a_few_millimetres() {
+        // STSAsym1_ik.mot (opencap_lab_p4): the person stands for ~0.3 s, never still, before
+        // sitting down again. The end of the rise was searched on into the sit-down, up to the
+        // seated frame before the next rise: "no rise found: the hip rises by at most 0.006 m".
+        let (t, y, v, a, w, wd) = cycles(0.3, 0.5);
+        let r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap();
+        assert_eq!(r.len(), 2, "{r:?}");
+        for (k, rise) in r.iter().enumerate() {
+            let start = k as f64 * 4.3;
+            assert!((rise.seat_off_s - (start + 1.0)).abs() < 0.02, "{rise:?}");
+            // The end lies in the stand, before the sit-down starts.
+            assert!(
+                rise.end_s > start + 1.9 && rise.end_s < start + 2.35,
+                "{rise:?}"
+            );
+            assert!(rise.hip_rise_m > 0.39, "{rise:?}");
+            let least = rise.end_least_joint_speed_rad_per_s.expect("never still");
+            assert!((least - 0.5).abs() < 1e-9, "{rise:?}");
+            assert!(!rise.ends_at_recording_end);
+        }
+        // A person who stops: the end where the joints fall below ω₀, as before.
+        let (t, y, v, a, w, wd) = cycles(1.0, 0.0);
+        let r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap();
+        assert_eq!(r.len(), 2);
+        assert!(r.iter().all(|x| x.end_least_joint_speed_rad_per_s.is_none()));
     }
 
     #[test]
