@@ -298,7 +298,11 @@ impl Destination {
                     // rename would fail after the work), so it is refused now.
                     if let Ok(target) = std::fs::read_link(a) {
                         return Err(OutputError::DanglingLink {
-                            path: if a == path { shown(&shown_as) } else { shown(a) },
+                            path: if a == path {
+                                shown(&shown_as)
+                            } else {
+                                shown(a)
+                            },
                             target: shown(&target),
                         });
                     }

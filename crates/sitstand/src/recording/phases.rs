@@ -405,7 +405,9 @@ mod tests {
         let (t, y, v, a, w, wd) = cycles(1.0, 0.0);
         let r = kinematic_rises(&t, &y, &v, &a, &w, &wd).unwrap();
         assert_eq!(r.len(), 2);
-        assert!(r.iter().all(|x| x.end_least_joint_speed_rad_per_s.is_none()));
+        assert!(r
+            .iter()
+            .all(|x| x.end_least_joint_speed_rad_per_s.is_none()));
     }
 
     #[test]

@@ -14,7 +14,9 @@
 //! - when they do not, and the set was recognised from the column names (no `[analyze]` key
 //!   chose it), the one convention that differs between the recognised model families — the
 //!   knee's sign (gait10dof18musc/gait2392 −1, Rajagopal/OpenCap +1) — is tried reversed: if the
-//!   heights agree with it, it is used, and `Mapping::chosen_by` and a warning say why;
+//!   heights agree with it, it is used, and `Mapping::chosen_by` and a warning say why. The same
+//!   when the recognised sign gives knee angles no knee reaches (refused otherwise: a knee
+//!   bending backwards), so that a file of one family under another's names is read, not refused;
 //! - otherwise the recording is refused, naming `pelvis_ty`, the coordinates behind the planar
 //!   hip and what each did (correlation, ranges), and the keys that settle it;
 //! - a mapping the `[analyze]` table chose is kept; a disagreement is a warning.
@@ -108,8 +110,18 @@ pub fn pelvis_agreement(kin: &Kinematics) -> Option<PelvisAgreement> {
     })
 }
 
+/// The mapping with the knee's sign reversed (the other model families' convention).
+fn knee_reversed(map: &Mapping) -> Mapping {
+    let mut m = map.clone();
+    for l in &mut m.legs {
+        l.joints[1].sign = -l.joints[1].sign;
+    }
+    m
+}
+
 /// The recording's mapping and kinematics, checked against `pelvis_ty` (see the module
-/// documentation).
+/// documentation). A recognised mapping whose angles are refused (a knee bending backwards) is
+/// also tried with the knee's sign reversed, and used when that agrees with `pelvis_ty`.
 pub fn recognised_kinematics(
     table: &StoTable,
     layout: &Layout,
@@ -117,24 +129,60 @@ pub fn recognised_kinematics(
     settings: &ReadSettings,
     body: &BodyModel,
 ) -> Result<(Mapping, Kinematics), RecognitionError> {
-    let mut map =
-        mapping(&table.labels, analyze).map_err(|source| RecognitionError::Columns {
-            line: layout.labels_line,
-            source,
-        })?;
-    let mut kin =
-        kinematics(table, layout, &map, settings, body).map_err(RecognitionError::Motion)?;
+    let mut map = mapping(&table.labels, analyze).map_err(|source| RecognitionError::Columns {
+        line: layout.labels_line,
+        source,
+    })?;
+    let forced = analyze.coordinate_set != CoordinateSetChoice::Auto || !map.overrides.is_empty();
+    let leg = map.legs[0].clone();
+    let knee = &leg.joints[1];
+    let coordinates = std::iter::once("pelvis_tilt")
+        .chain(leg.joints.iter().map(|c| c.column.as_str()))
+        .collect::<Vec<_>>()
+        .join(", ");
+    // The knee's sign reversed, when its planar hip agrees with pelvis_ty.
+    let reversed = |map: &Mapping| {
+        let m = knee_reversed(map);
+        kinematics(table, layout, &m, settings, body)
+            .ok()
+            .and_then(|k| pelvis_agreement(&k).map(|a| (m, k, a)))
+    };
+    let adopt = |(mut m, mut k, a): (Mapping, Kinematics, PelvisAgreement), why: String| {
+        m.chosen_by = format!("recognised from the column names; {why}");
+        m.pelvis_check = Some(a);
+        k.warnings.push(format!(
+            "the knee is read with the sign {} × {}: {why} (set analyze.knee_flexion_sign to choose)",
+            -knee.sign, knee.column
+        ));
+        (m, k)
+    };
+    let mut kin = match kinematics(table, layout, &map, settings, body) {
+        Ok(k) => k,
+        Err(e) if forced => return Err(RecognitionError::Motion(e)),
+        Err(e) => {
+            return match reversed(&map) {
+                Some(r) if r.2.holds() => {
+                    let why = format!(
+                        "{}'s knee sign ({} × {}) gives angles no knee reaches ({e}); the other families' knee sign ({} × {}) gives a planar hip that agrees with pelvis_ty ({})",
+                        map.set.key(),
+                        knee.sign,
+                        knee.column,
+                        -knee.sign,
+                        knee.column,
+                        r.2.describe()
+                    );
+                    Ok(adopt(r, why))
+                }
+                _ => Err(RecognitionError::Motion(e)),
+            };
+        }
+    };
     let found = pelvis_agreement(&kin);
     map.pelvis_check = found;
     let Some(found) = found.filter(|a| !a.holds()) else {
         return Ok((map, kin));
     };
-    let leg = &map.legs[0];
-    let coordinates = std::iter::once("pelvis_tilt")
-        .chain(leg.joints.iter().map(|c| c.column.as_str()))
-        .collect::<Vec<_>>()
-        .join(", ");
-    if analyze.coordinate_set != CoordinateSetChoice::Auto || !map.overrides.is_empty() {
+    if forced {
         let chosen = if map.overrides.is_empty() {
             "analyze.coordinate_set".to_string()
         } else {
@@ -146,41 +194,26 @@ pub fn recognised_kinematics(
         ));
         return Ok((map, kin));
     }
-    // The knee's sign reversed: the other model families' convention.
-    let mut flipped = map.clone();
-    for l in &mut flipped.legs {
-        l.joints[1].sign = -l.joints[1].sign;
-    }
-    let knee = &leg.joints[1];
-    let other = kinematics(table, layout, &flipped, settings, body)
-        .ok()
-        .and_then(|k| pelvis_agreement(&k).map(|a| (k, a)));
-    match other {
-        Some((mut k, a)) if a.holds() => {
+    match reversed(&map) {
+        Some(r) if r.2.holds() => {
             let why = format!(
-                "{set}'s knee sign ({} × {}) gives a planar hip that disagrees with pelvis_ty ({}); the other families' knee sign ({} × {}) agrees ({})",
+                "{}'s knee sign ({} × {}) gives a planar hip that disagrees with pelvis_ty ({}); the other families' knee sign ({} × {}) agrees ({})",
+                map.set.key(),
                 knee.sign,
                 knee.column,
                 found.describe(),
                 -knee.sign,
                 knee.column,
-                a.describe(),
-                set = map.set.key(),
+                r.2.describe()
             );
-            flipped.chosen_by = format!("recognised from the column names; {why}");
-            flipped.pelvis_check = Some(a);
-            k.warnings.push(format!(
-                "the knee is read with the sign {} × {}: {why} (set analyze.knee_flexion_sign to choose)",
-                -knee.sign, knee.column
-            ));
-            Ok((flipped, k))
+            Ok(adopt(r, why))
         }
         other => Err(RecognitionError::Inconsistent {
             set: map.set.key(),
             coordinates,
             found: found.describe(),
             alternative: match other {
-                Some((_, a)) => format!(
+                Some((_, _, a)) => format!(
                     "; with the knee sign reversed ({} × {}), {}",
                     -knee.sign,
                     knee.column,
