@@ -356,7 +356,10 @@ pub struct AdviseArgs {
 pub struct AnalyzeArgs {
     /// Motion files, or folders of them (every .mot/.sto inside, recursively; NAME_grf.mot or
     /// NAME_grf.sto beside NAME.mot is its force file). Writes one folder per recording under
-    /// --out, and recordings.csv and recordings.html.
+    /// --out, and recordings.csv and recordings.html. Every recording that succeeds is written;
+    /// each one that fails is listed with its reason (status `failed` in recordings.csv). Exit
+    /// status: 0 every recording analysed; 3 some failed, the others written; 2 none analysed or
+    /// bad input, nothing written.
     #[arg(value_name = "FILES_OR_FOLDERS")]
     pub inputs: Vec<std::path::PathBuf>,
     /// One motion file, its results straight into --out (instead of FILES_OR_FOLDERS).

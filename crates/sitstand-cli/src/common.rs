@@ -1,6 +1,7 @@
 //! What every command shares: loading the scenario, thread setup, the result folder (checked
 //! before the run, committed whole), signals and progress, and failures with their exit codes
-//! (2 = bad input, 1 = run-time failure, 130 = interrupted).
+//! (2 = bad input, 1 = run-time failure, 3 = some of a batch's recordings failed and the others
+//! were written, 130 = interrupted).
 
 use std::io::IsTerminal;
 use std::path::Path;
@@ -23,6 +24,9 @@ pub enum Failure {
     Runtime(String),
     /// Interrupted by the user (Ctrl-C) before any output was written. Exit code 130.
     Interrupted,
+    /// Some of a batch's recordings failed (each listed); the others were written completely.
+    /// Exit code 3.
+    Partial(String),
 }
 
 impl Failure {
@@ -30,12 +34,13 @@ impl Failure {
         match self {
             Failure::Input(_) => 2,
             Failure::Runtime(_) => 1,
+            Failure::Partial(_) => 3,
             Failure::Interrupted => 130,
         }
     }
     pub fn message(&self) -> String {
         match self {
-            Failure::Input(m) | Failure::Runtime(m) => m.clone(),
+            Failure::Input(m) | Failure::Runtime(m) | Failure::Partial(m) => m.clone(),
             Failure::Interrupted => "interrupted; no output was written".into(),
         }
     }

@@ -511,7 +511,14 @@ fn regression_a_dangling_symlink_out_is_refused_before_computing() {
     // Shards to merge (small and quick).
     for (range, s, w) in [("0..1", "s1", "w1"), ("1..2", "s2", "w2")] {
         let sens = ["sensitivity", "--trials", "2", "--quiet"];
-        let sweep = ["sweep", "--param", "chair.seat_height_m=0.45", "--trials", "2", "--quiet"];
+        let sweep = [
+            "sweep",
+            "--param",
+            "chair.seat_height_m=0.45",
+            "--trials",
+            "2",
+            "--quiet",
+        ];
         for (args, out) in [(&sens[..], s), (&sweep[..], w)] {
             let mut a = args.to_vec();
             a.extend(["--trials-range", range, "--out", out]);
@@ -553,7 +560,10 @@ fn regression_a_dangling_symlink_out_is_refused_before_computing() {
     }
     // Under a dangling link too: the link is named.
     let e = refused(d.path(), &["reproduce", "--out", "link/sub"], &["--out"]);
-    assert!(e.contains("link' is a symbolic link to 'nowhere/results'"), "{e}");
+    assert!(
+        e.contains("link' is a symbolic link to 'nowhere/results'"),
+        "{e}"
+    );
 }
 
 // Mixed result folders.
@@ -920,7 +930,7 @@ fn config_limits_prints_every_keys_range_as_toml_comments() {
 // Every command's files bounded: analyze's folders, force and model files, advise --from-motion.
 
 #[test]
-fn unreadable_recordings_in_a_folder_are_refused_and_nothing_is_written() {
+fn unreadable_recordings_in_a_folder_are_listed_and_the_others_written() {
     let d = folder(&[("m.mot", &motion(300, 0.01, true, rise))]);
     std::fs::create_dir(d.path().join("recs")).unwrap();
     std::fs::copy(d.path().join("m.mot"), d.path().join("recs/a.mot")).unwrap();
@@ -930,16 +940,34 @@ fn unreadable_recordings_in_a_folder_are_refused_and_nothing_is_written() {
         .status()
         .unwrap()
         .success());
-    let e = refused(
+    let o = sitstand_in(
         d.path(),
-        &["analyze", "recs", "--out", "a"],
-        &[
-            "motion file 'recs/b.mot' is a character device, not a regular file",
-            "motion file 'recs/c.mot' is a FIFO (named pipe), not a regular file",
-            "nothing was written",
-        ],
+        &["analyze", "recs", "--trials", "0", "--out", "a"],
     );
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(3), "{e}");
+    for x in [
+        "b: motion file 'recs/b.mot' is a character device, not a regular file",
+        "c: motion file 'recs/c.mot' is a FIFO (named pipe), not a regular file",
+        "2 of 3 recordings failed",
+    ] {
+        assert!(e.contains(x), "'{x}' missing: {e}");
+    }
     assert!(!e.contains("--motion"), "no --motion was given: {e}");
+    assert!(d.path().join("a/a/recording.json").is_file());
+    let csv = std::fs::read_to_string(d.path().join("a/recordings.csv")).unwrap();
+    assert_eq!(
+        csv.lines().filter(|l| l.contains(",failed,")).count(),
+        2,
+        "{csv}"
+    );
+    // Only unreadable ones: none analysed, refused, nothing written.
+    std::fs::remove_file(d.path().join("recs/a.mot")).unwrap();
+    refused(
+        d.path(),
+        &["analyze", "recs", "--out", "b"],
+        &["2 of 2 recordings failed; nothing was written"],
+    );
 }
 
 #[test]

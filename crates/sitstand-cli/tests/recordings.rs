@@ -248,7 +248,11 @@ fn a_scaled_model_gives_the_body() {
 }
 
 #[test]
-fn bad_recordings_name_the_file_and_write_nothing() {
+fn regression_a_batch_with_a_bad_recording_writes_the_others_and_lists_it() {
+    // A bad recording among good ones used to fail the whole batch: "1 of 2 recordings failed;
+    // nothing was written". Now every recording that succeeds is written; the bad one has a row
+    // of status `failed` with its reason in recordings.csv, is listed in recordings.html and in
+    // the printout, and the exit status is 3.
     let tmp = tempfile::tempdir().unwrap();
     let good = std::fs::read_to_string(fixture("opencap.mot")).unwrap();
     let cases = [
@@ -293,23 +297,67 @@ fn bad_recordings_name_the_file_and_write_nothing() {
         std::fs::write(&bad, text).unwrap();
         std::fs::copy(fixture("gait2392.mot"), dir.join("fine.mot")).unwrap();
         let out = tmp.path().join(format!("out_{}", what.replace(' ', "_")));
-        let o = sitstand(&["analyze", p(&dir), "--trials", "0", "--out", p(&out)]);
+        let o = sitstand(&[
+            "analyze",
+            p(&dir),
+            "--trials",
+            "0",
+            "--no-figures",
+            "--out",
+            p(&out),
+        ]);
         let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{what}: {err}");
+        assert_eq!(o.status.code(), Some(3), "{what}: {err}");
         assert!(
-            err.contains(&format!("motion file '{}'", bad.display())),
+            err.contains(&format!("bad: motion file '{}'", bad.display())),
             "{what}: {err}"
         );
         assert!(err.contains(expected), "{what}: {err}");
         assert!(
-            err.contains("1 of 2 recordings failed; nothing was written"),
+            err.contains("1 of 2 recordings failed (status 'failed' in recordings.csv, listed in recordings.html); the other 1 were written"),
             "{err}"
         );
-        assert!(!out.exists(), "{what}: nothing is written");
+        let printed = String::from_utf8_lossy(&o.stdout);
+        assert!(printed.contains("bad: failed: motion file"), "{printed}");
+        assert!(out.join("fine/recording.json").is_file(), "{what}");
+        assert!(!out.join("bad").exists(), "{what}");
+        let mut csv = csv::Reader::from_path(out.join("recordings.csv")).unwrap();
+        let header: Vec<String> = csv.headers().unwrap().iter().map(String::from).collect();
+        assert_eq!(
+            header[..4],
+            ["recording", "motion_file", "status", "reason"]
+        );
+        let rows: Vec<Vec<String>> = csv
+            .records()
+            .map(|r| r.unwrap().iter().map(String::from).collect())
+            .collect();
+        let failed: Vec<&Vec<String>> = rows.iter().filter(|r| r[0] == "bad").collect();
+        assert_eq!(failed.len(), 1, "{what}: {rows:?}");
+        assert_eq!(failed[0][1], bad.display().to_string());
+        assert_eq!(failed[0][2], "failed");
+        assert!(failed[0][3].contains(expected), "{what}: {:?}", failed[0]);
+        assert!(failed[0][4..].iter().all(String::is_empty), "{failed:?}");
+        assert!(rows
+            .iter()
+            .filter(|r| r[0] == "fine")
+            .all(|r| r[2] == "ok" && r[3].is_empty() && !r[4].is_empty()));
+        let html = std::fs::read_to_string(out.join("recordings.html")).unwrap();
+        assert!(html.contains("Failed recordings"), "{what}");
+        assert!(html.contains(expected), "{what}");
         let staged = std::fs::read_dir(tmp.path())
             .unwrap()
             .any(|e| e.unwrap().file_name().to_string_lossy().contains("staging"));
         assert!(!staged, "{what}: the staging folder is gone");
+        // The bad recording alone: none analysed, exit 2, nothing written.
+        let alone = tmp.path().join(format!("alone_{}", what.replace(' ', "_")));
+        let o = sitstand(&["analyze", p(&bad), "--trials", "0", "--out", p(&alone)]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{what}: {err}");
+        assert!(
+            err.contains("1 of 1 recordings failed; nothing was written"),
+            "{err}"
+        );
+        assert!(!alone.exists(), "{what}: nothing is written");
     }
     let o = sitstand(&[
         "analyze",

@@ -95,8 +95,9 @@ pub fn analyze(results: &RecordingResults, figures: bool) -> Result<OutputSet, R
 }
 
 /// `sitstand analyze FILES_OR_FOLDERS…`: what lies beside the recordings' folders —
-/// `recordings.csv` (one row per rise and leg, the rows of [`recording_rows`]), `recordings.html`
-/// and its figures; `warnings` as (recording, warning).
+/// `recordings.csv` (one row per rise and leg, the rows of [`recording_rows`], and one row per
+/// recording that failed, [`RiseRow::failed`]), `recordings.html` and its figures; `warnings` as
+/// (recording, warning).
 pub fn recordings_page(
     rows: &[RiseRow],
     warnings: &[(String, String)],

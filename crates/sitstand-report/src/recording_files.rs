@@ -78,6 +78,8 @@ csv_row! {
     pub struct RiseRow {
         recording: String,
         motion_file: String,
+        status: String,
+        reason: String,
         coordinate_set: String,
         repetition: usize,
         leg: String,
@@ -134,9 +136,47 @@ impl RiseRow {
             .collect()
     }
 
-    /// The row's typed cells.
+    /// The row's typed cells (a failed recording's: its name, motion file, status and reason,
+    /// every other cell empty).
     pub fn cells(&self) -> Vec<Cell> {
-        self.fields().into_iter().map(|(_, v)| v).collect()
+        let ok = self.is_ok();
+        self.fields()
+            .into_iter()
+            .map(|(k, v)| {
+                if ok || matches!(k, "recording" | "motion_file" | "status" | "reason") {
+                    v
+                } else {
+                    match v {
+                        Cell::Num(_) => Cell::NO_NUMBER,
+                        Cell::Int(_) => Cell::NO_INT,
+                        Cell::Bool(_) => Cell::NO_BOOL,
+                        Cell::Text(_) => Cell::NO_TEXT,
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// `status` of an analysed recording's rows.
+    pub const OK: &'static str = "ok";
+    /// `status` of a recording that could not be analysed.
+    pub const FAILED: &'static str = "failed";
+
+    /// Whether the row is a rise analysed (not a failed recording's).
+    pub fn is_ok(&self) -> bool {
+        self.status == RiseRow::OK
+    }
+
+    /// The row of a recording that could not be analysed: its name, motion file, status
+    /// `failed` and the reason; every other value empty.
+    pub fn failed(recording: &str, motion_file: &str, reason: &str) -> RiseRow {
+        RiseRow {
+            recording: recording.to_string(),
+            motion_file: motion_file.to_string(),
+            status: RiseRow::FAILED.to_string(),
+            reason: reason.to_string(),
+            ..RiseRow::default()
+        }
     }
 
     /// `recordings.csv`'s table of `rows` (what the Python package's `Analysis.rises` shows).
@@ -293,6 +333,8 @@ pub fn rows(results: &RecordingResults) -> Vec<RiseRow> {
             out.push(RiseRow {
                 recording: source.name.clone(),
                 motion_file: source.motion_file.clone(),
+                status: RiseRow::OK.to_string(),
+                reason: String::new(),
                 coordinate_set: a.mapping.set.key().to_string(),
                 repetition: r.index,
                 leg: leg.side.key().to_string(),
@@ -395,6 +437,7 @@ fn recording_json(
         "coordinate_set": a.mapping.set,
         "coordinate_set_description": a.mapping.set.description(),
         "coordinate_set_chosen_by": a.mapping.chosen_by,
+        "pelvis_check": a.mapping.pelvis_check,
         "columns": {
             "pelvis_forward_tilt": a.mapping.pelvis_forward_tilt,
             "lumbar_flexion": a.mapping.lumbar_flexion,

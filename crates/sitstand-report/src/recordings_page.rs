@@ -264,8 +264,11 @@ fn cell(v: &Option<f64>, digits: usize) -> String {
     v.map_or("–".into(), |x| format!("{x:.digits$}"))
 }
 
-/// `recordings.html`, the figures inline.
+/// `recordings.html`, the figures inline; failed recordings (their rows of status `failed`) are
+/// listed with their reasons, before the rises.
 pub fn html(rows: &[RiseRow], figs: &[Figure], warnings: &[(String, String)]) -> String {
+    let failed: Vec<&RiseRow> = rows.iter().filter(|r| !r.is_ok()).collect();
+    let rows: Vec<&RiseRow> = rows.iter().filter(|r| r.is_ok()).collect();
     let recordings: std::collections::BTreeSet<&str> =
         rows.iter().map(|r| r.recording.as_str()).collect();
     let mut h = String::new();
@@ -275,6 +278,21 @@ pub fn html(rows: &[RiseRow], figs: &[Figure], warnings: &[(String, String)]) ->
         recordings.len(),
         rows.len()
     ));
+    if !failed.is_empty() {
+        h.push_str(&format!(
+            "<h2 id=\"failed\">Failed recordings</h2>\n<p>{} recording(s) could not be analysed (status <code>failed</code> in <code>recordings.csv</code>, with the reason); every other recording is complete.</p>\n<table><tr><th>recording</th><th>motion file</th><th>reason</th></tr>\n",
+            failed.len()
+        ));
+        for f in &failed {
+            h.push_str(&format!(
+                "<tr class=\"failed\"><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td></tr>\n",
+                escape(&f.recording),
+                escape(&f.motion_file),
+                escape(&f.reason)
+            ));
+        }
+        h.push_str("</table>\n");
+    }
     let captions = [
         "Seat-off posture of each rise (filled disc: right leg; triangle: left) in the paper's terms — hip joint behind the ankle and trunk lean — joined by a dashed line to the nearest movement of the paper's grid (1 cm × 1°) that passes every filter and is solvable for the same body and seat (open square).",
         "Fig. 5a's relation for the recordings: peak hip contact force against seat-off hip flexion, each rise beside its nearest synthetic movement.",
@@ -289,7 +307,7 @@ pub fn html(rows: &[RiseRow], figs: &[Figure], warnings: &[(String, String)]) ->
         ));
     }
     h.push_str("<h2>Rises</h2>\n<table><tr><th>recording</th><th>rise</th><th>leg</th><th>set</th><th>seat-off (s)</th><th>rise time (s)</th><th>hip behind ankle (cm)</th><th>trunk (°)</th><th>seat-off hip (°)</th><th>peak hip / knee / ankle moment (N·m/kg)</th><th>peak HJCF (N/kg)</th><th>5–95 % (N)</th><th>frames solved</th><th>nearest synthetic: x (cm), trunk (°), HJCF (N/kg)</th><th>warnings</th></tr>\n");
-    for r in rows {
+    for r in &rows {
         h.push_str(&format!(
             "<tr><td class=\"l\">{}</td><td>{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{:.2}</td><td>{:.2}</td><td>{:.1}</td><td>{:.1}</td><td>{:.1}</td><td>{:.2} / {:.2} / {:.2}</td><td>{:.1}{}</td><td>{} – {}</td><td>{}/{}</td><td>{}, {}, {}</td><td>{}</td></tr>\n",
             escape(&r.recording),
@@ -328,9 +346,11 @@ pub fn html(rows: &[RiseRow], figs: &[Figure], warnings: &[(String, String)]) ->
     h
 }
 
-/// The page's files: `recordings.csv`, `recordings.html`, `figures/recordings_*.{svg,png}`.
+/// The page's files: `recordings.csv`, `recordings.html`, `figures/recordings_*.{svg,png}`
+/// (the figures of the rises analysed: rows of status `ok`).
 pub fn page(rows: &[RiseRow], warnings: &[(String, String)]) -> Result<OutputSet, ReportError> {
-    let figs = figures(rows);
+    let analysed: Vec<RiseRow> = rows.iter().filter(|r| r.is_ok()).cloned().collect();
+    let figs = figures(&analysed);
     let mut files = OutputSet::new();
     files.add("recordings.csv", recordings_csv(rows));
     files.add("recordings.html", html(rows, &figs, warnings).into_bytes());

@@ -294,11 +294,15 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
     }
 }
 
-/// A recording written to the staging folder: what the summary needs of it.
-struct Staged {
-    rows: Vec<RiseRow>,
-    warnings: Vec<String>,
-    line: String,
+/// A recording of the batch: written to the staging folder (what the summary needs of it), or
+/// failed, with its reason.
+enum Staged {
+    Written {
+        rows: Vec<RiseRow>,
+        warnings: Vec<String>,
+        line: String,
+    },
+    Failed(Failure),
 }
 
 fn batch(
@@ -319,9 +323,10 @@ fn batch(
         jobs[0].grf = Some(g.clone());
     }
     let stop = interrupt_flag();
-    // Every recording's files go to the result folder's staging area as they are made; the
-    // folder replaces --out as a whole, with its manifest, once every recording has succeeded
-    // (sitstand::output::Staging).
+    // Every recording that succeeds has its files put in the result folder's staging area as
+    // they are made; a recording that fails is listed with its reason. The folder replaces --out
+    // as a whole, with its manifest, once every recording is done (sitstand::output::Staging):
+    // when at least one succeeded (exit 3 if any failed), never when none did (exit 2).
     let staging = Staging::begin(dest)?;
     let bar = progress_bar("recordings", false);
     bar.set_length(jobs.len() as u64);
@@ -331,13 +336,22 @@ fn batch(
             if stop.load(Ordering::SeqCst) {
                 return Err(Failure::Interrupted);
             }
-            let done = analyse(job, subject, options, figures)?;
+            let done = match analyse(job, subject, options, figures) {
+                Ok(d) => d,
+                Err(Failure::Interrupted) => return Err(Failure::Interrupted),
+                Err(f) => {
+                    bar.inc(1);
+                    return Ok(Staged::Failed(f));
+                }
+            };
+            // A recording's files that cannot be staged: a failure while writing, which stops
+            // the batch (nothing written), not a bad recording.
             for rel in done.files.paths() {
                 let bytes = done.files.get(rel).expect("a listed file");
                 staging.add(&Path::new(&job.name).join(rel), bytes)?;
             }
             bar.inc(1);
-            Ok(Staged {
+            Ok(Staged::Written {
                 rows: done.rows,
                 warnings: done.warnings,
                 line: done.line,
@@ -345,16 +359,37 @@ fn batch(
         })
         .collect();
     bar.finish_and_clear();
-    let failures: Vec<&Failure> = results.iter().filter_map(|r| r.as_ref().err()).collect();
-    if !failures.is_empty() {
+    if stop.load(Ordering::SeqCst) {
         drop(staging);
-        if stop.load(Ordering::SeqCst) {
-            return Err(Failure::Interrupted);
+        return Err(Failure::Interrupted);
+    }
+    let mut staged = Vec::new();
+    for r in results {
+        match r {
+            Ok(s) => staged.push(s),
+            Err(f) => {
+                drop(staging);
+                return Err(f);
+            }
         }
-        let input = failures.iter().any(|f| matches!(f, Failure::Input(_)));
+    }
+    // (name, message, bad input) of each recording that failed.
+    let failures: Vec<(String, String, bool)> = jobs
+        .iter()
+        .zip(&staged)
+        .filter_map(|(j, s)| match s {
+            Staged::Failed(f) => {
+                Some((j.name.clone(), f.message(), matches!(f, Failure::Input(_))))
+            }
+            Staged::Written { .. } => None,
+        })
+        .collect();
+    if failures.len() == jobs.len() {
+        drop(staging);
+        let input = failures.iter().any(|f| f.2);
         let text = failures
             .iter()
-            .map(|f| f.message())
+            .map(|f| f.1.clone())
             .collect::<Vec<_>>()
             .join("\nsitstand: error: ");
         let text = format!(
@@ -370,28 +405,51 @@ fn batch(
     }
     let mut all_rows = Vec::new();
     let mut warnings = Vec::new();
-    for (job, r) in jobs.iter().zip(results) {
-        let Staged {
-            rows,
-            warnings: w,
-            line,
-        } = r.expect("failures handled above");
-        all_rows.extend(rows);
-        for w in w {
-            eprintln!("sitstand: warning: {}: {w}", job.name);
-            warnings.push((job.name.clone(), w));
+    for (job, s) in jobs.iter().zip(staged) {
+        match s {
+            Staged::Written {
+                rows,
+                warnings: w,
+                line,
+            } => {
+                all_rows.extend(rows);
+                for w in w {
+                    eprintln!("sitstand: warning: {}: {w}", job.name);
+                    warnings.push((job.name.clone(), w));
+                }
+                println!("{line}");
+            }
+            Staged::Failed(f) => {
+                all_rows.push(RiseRow::failed(
+                    &job.name,
+                    &job.motion.display().to_string(),
+                    &f.message(),
+                ));
+                println!("{}: failed: {}", job.name, f.message());
+            }
         }
-        println!("{line}");
     }
     let files = files::recordings_page(&all_rows, &warnings)?;
     for rel in files.paths() {
         staging.add(rel, files.get(rel).expect("a listed file"))?;
     }
     staging.commit(&Control::default().with_cancel(&stop))?;
+    let written = jobs.len() - failures.len();
     eprintln!(
-        "wrote {} recording folder(s) under {}",
-        jobs.len(),
+        "wrote {written} recording folder(s) under {}",
         a.out.out.display()
     );
-    Ok(())
+    if failures.is_empty() {
+        return Ok(());
+    }
+    let text = failures
+        .iter()
+        .map(|(name, message, _)| format!("{name}: {message}"))
+        .collect::<Vec<_>>()
+        .join("\nsitstand: error: ");
+    Err(Failure::Partial(format!(
+        "{text}\nsitstand: error: {} of {} recordings failed (status 'failed' in recordings.csv, listed in recordings.html); the other {written} were written",
+        failures.len(),
+        jobs.len()
+    )))
 }
