@@ -485,6 +485,9 @@ class Analysis(_Result):
 
     @property
     def warnings(self) -> List[str]:
+        """The recording's warnings as the command line prints them: its own, then one line per
+        kind of the rises' warnings, naming the rises and legs it applies to (each rise's own
+        lines: ``rise(k)["warnings"]``)."""
         return list(self._h.warnings())
 
     def write(self, dir: PathLike, figures: bool = True, overwrite: bool = False) -> List[str]:
