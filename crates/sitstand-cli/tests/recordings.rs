@@ -560,3 +560,64 @@ fn regression_advise_from_motion_loads_the_configuration_once() {
         .collect();
     assert_eq!(warnings.len(), 1, "{stderr}");
 }
+
+#[test]
+fn regression_the_three_addbiomechanics_trials_together_write_every_one_that_succeeds() {
+    // Issue 19: STS1_ik.mot, STSweakLegs1_ik.mot and STSAsym1_ik.mot analysed together gave
+    // "STSAsym1_ik.mot: no rise found … at most 0.006 m" and nothing was written for the other
+    // two. Every rise is found now, and whatever cannot be analysed is listed, the rest written.
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/recordings/opencap_lab_p4/ik");
+    if !dir.is_dir() {
+        println!(
+            "skipped: {} is absent (the real recordings, ../shared/data)",
+            dir.display()
+        );
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("b");
+    let trials = ["STS1_ik", "STSweakLegs1_ik", "STSAsym1_ik"];
+    let files: Vec<String> = trials
+        .iter()
+        .map(|t| dir.join(format!("{t}.mot")).display().to_string())
+        .collect();
+    let mut args = vec!["analyze"];
+    args.extend(files.iter().map(String::as_str));
+    args.extend([
+        "--height-m",
+        "1.68",
+        "--mass-kg",
+        "62.6",
+        "--trials",
+        "0",
+        "--no-figures",
+        "--out",
+        p(&out),
+    ]);
+    let o = sitstand(&args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(matches!(o.status.code(), Some(0) | Some(3)), "{err}");
+    assert!(!err.contains("no rise found"), "{err}");
+    let mut csv = csv::Reader::from_path(out.join("recordings.csv")).unwrap();
+    let rows: Vec<Vec<String>> = csv
+        .records()
+        .map(|r| r.unwrap().iter().map(String::from).collect())
+        .collect();
+    for t in trials {
+        let mine: Vec<&Vec<String>> = rows.iter().filter(|r| r[0] == t).collect();
+        if mine.iter().any(|r| r[2] == "failed") {
+            assert_eq!(mine.len(), 1, "{t}");
+            assert_eq!(o.status.code(), Some(3), "{err}");
+            assert!(err.contains(&format!("{t}: motion file")), "{err}");
+            assert!(!out.join(t).exists(), "{t}");
+        } else {
+            // Five rises, both legs.
+            assert_eq!(mine.len(), 10, "{t}: {mine:?}");
+            assert!(out.join(t).join("rise_5/movement.json").is_file(), "{t}");
+        }
+    }
+    for t in ["STS1_ik", "STSweakLegs1_ik"] {
+        assert!(rows.iter().any(|r| r[0] == t && r[2] == "ok"), "{t}");
+    }
+}
