@@ -44,10 +44,9 @@ struct ReferenceRise {
 }
 
 fn reference(d: &Path) -> Vec<ReferenceRise> {
-    let text = std::fs::read_to_string(
-        d.join("reference/opensim_static_optimisation_hip_contact.csv"),
-    )
-    .unwrap();
+    let text =
+        std::fs::read_to_string(d.join("reference/opensim_static_optimisation_hip_contact.csv"))
+            .unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();

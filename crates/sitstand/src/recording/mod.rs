@@ -5,6 +5,7 @@
 //!
 //! - [`coordinates`]: coordinate sets recognised by column names, columns and signs;
 //! - [`segments`]: segment orientations from the coordinates and sitstand's joint states;
+//! - [`recognition`]: the mapping checked against the recorded pelvis height (`pelvis_ty`);
 //! - [`phases`]: seat-off and the end of each rise (kinematic and force rules);
 //! - [`bottom_up`]: inverse dynamics from a measured ground reaction and the model's residual;
 //! - [`support`]: the ground reaction and centre of pressure the feet alone would need;
@@ -14,6 +15,7 @@
 //!   and seat;
 //! - [`loads`]: where each leg's moments come from, the seat's reaction, the peaks after seat-off;
 //! - [`plausibility`]: each peak contact force beside the in-vivo range of instrumented implants;
+//! - [`warnings`]: what a rise's checks found, typed, and grouped over the rises and legs;
 //! - [`analysis`]: one recording analysed, rise by rise and leg by leg;
 //! - [`advice`]: what `sitstand advise` would change for the person of a recording.
 //!
@@ -31,8 +33,10 @@ pub mod person;
 pub mod phases;
 pub mod plates;
 pub mod plausibility;
+pub mod recognition;
 pub mod segments;
 pub mod support;
+pub mod warnings;
 
 pub use analysis::{
     analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
