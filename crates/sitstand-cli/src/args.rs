@@ -298,6 +298,10 @@ pub struct AdviseArgs {
     /// from the force.
     #[arg(long, requires = "from_motion")]
     pub grf: Option<PathBuf>,
+    /// With --grf: PREFIX=right|left|seat|both|ignore puts the force file's plate PREFIX there,
+    /// whatever its position or name says (as `analyze --plate`); repeatable.
+    #[arg(long = "plate", value_name = "PREFIX=ROLE", requires = "grf")]
+    pub plate: Vec<String>,
     /// With --from-motion: one rise from this time (s) instead of every rise found.
     #[arg(long, requires = "from_motion", allow_hyphen_values = true)]
     pub from_s: Option<f64>,
@@ -362,10 +366,17 @@ pub struct AnalyzeArgs {
     /// One motion file, its results straight into --out (instead of FILES_OR_FOLDERS).
     #[arg(long, conflicts_with = "inputs")]
     pub motion: Option<PathBuf>,
-    /// Ground reactions (OpenSim external-loads .mot/.sto, one or two plates) for one recording:
-    /// bottom-up inverse dynamics beside sitstand's, and the residual.
+    /// Ground reactions (OpenSim external-loads .mot/.sto, any number of plates) for one
+    /// recording: seat-off from the force, bottom-up inverse dynamics beside sitstand's, and the
+    /// residual. Each plate goes to the foot or seat its centre of pressure lies under; empty
+    /// plates are ignored (docs/measured.md).
     #[arg(long)]
     pub grf: Option<PathBuf>,
+    /// PREFIX=right|left|seat|both|ignore: puts the force file's plate PREFIX (e.g.
+    /// ground_force_3) there, whatever its position or name says; repeatable. Applies to every
+    /// force file of the run.
+    #[arg(long = "plate", value_name = "PREFIX=ROLE")]
+    pub plate: Vec<String>,
     /// A scaled OpenSim model of the person (total mass; thigh and shank from joint centres).
     #[arg(long)]
     pub model: Option<PathBuf>,

@@ -51,6 +51,41 @@ fn flag(argument: &str) -> String {
     }
 }
 
+/// The `--plate PREFIX=ROLE` options, parsed.
+pub fn plate_choices(values: &[String]) -> Result<Vec<api::PlateChoice>> {
+    values
+        .iter()
+        .map(|v| api::PlateChoice::parse(v).map_err(|m| Failure::Input(format!("--plate {m}"))))
+        .collect()
+}
+
+/// One line per plate of a recording's force file: where it went and why.
+pub fn plate_lines(plates: &[api::PlateAssignment]) -> Vec<String> {
+    plates
+        .iter()
+        .map(|p| {
+            let how = match p.rule {
+                api::PlateRule::Given => format!("given by --plate {}={}", p.prefix, p.side.key()),
+                api::PlateRule::Empty => p.reason.clone(),
+                api::PlateRule::Named => {
+                    format!("by its name; {}", p.reason.trim_start_matches("named; "))
+                }
+                api::PlateRule::Position => p.reason.clone(),
+            };
+            format!(
+                "plate {} → {}{}: {how}",
+                p.prefix,
+                p.side.describe(),
+                if p.rule == api::PlateRule::Empty {
+                    " (empty)"
+                } else {
+                    ""
+                }
+            )
+        })
+        .collect()
+}
+
 /// The message of a destination that cannot be used, naming `--out` (and `--overwrite` when it
 /// would help).
 fn output_message(e: &OutputError) -> String {
@@ -98,6 +133,14 @@ impl From<api::Error> for Failure {
             api::Error::Argument { argument, message } => {
                 format!("{}: {message}", flag(argument))
             }
+            api::Error::Plate {
+                file,
+                prefix,
+                message,
+            } => format!(
+                "force file '{file}': {message}; give its place with --plate {prefix}={}",
+                api::PlateRole::ALLOWED
+            ),
             other => other.to_string(),
         };
         match e.kind() {

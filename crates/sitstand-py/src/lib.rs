@@ -238,7 +238,7 @@ fn merge_sweep(shards: Vec<PyRef<'_, SweepShardHandle>>) -> PyResult<SweepHandle
 #[pyo3(signature = (height_m=None, mass_kg=None, seat_height_m=None, max_hip_flexion_deg=None,
     movement_duration_s=None, strength=Vec::new(), objective="activation_squared", trials=None, fine_step_cm=None,
     fine_step_deg=None, exhaustive=false, fixed_hip_offset=false, scenario=None, progress=None,
-    from_motion=None, model=None, grf=None, from_s=None, to_s=None))]
+    from_motion=None, model=None, grf=None, from_s=None, to_s=None, plates=Vec::new()))]
 #[allow(clippy::too_many_arguments)]
 fn advise(
     py: Python<'_>,
@@ -261,7 +261,9 @@ fn advise(
     grf: Option<std::path::PathBuf>,
     from_s: Option<f64>,
     to_s: Option<f64>,
+    plates: Vec<String>,
 ) -> PyResult<Py<PyAny>> {
+    let plates = plate_choices(&plates)?;
     let s = or_default(scenario);
     let strength = strength
         .into_iter()
@@ -302,6 +304,7 @@ fn advise(
         for (name, given) in [
             ("model", model.is_some()),
             ("grf", grf.is_some()),
+            ("plates", !plates.is_empty()),
             ("from_s", from_s.is_some()),
             ("to_s", to_s.is_some()),
         ] {
@@ -332,6 +335,7 @@ fn advise(
         &shown(&motion),
         model.as_ref().map(shown).as_deref(),
         grf.as_ref().map(shown).as_deref(),
+        &plates,
         &window,
     );
     let r = run_long(py, progress, |c| {
@@ -341,6 +345,7 @@ fn advise(
             .as_deref()
             .map(|g| api::MotionInput::read_as(g, "force"))
             .transpose()?;
+        recording.plates = plates.clone();
         api::advise_from_motion(&subject, &recording, &request, &window, c)
     })?;
     Ok(Py::new(
@@ -353,10 +358,18 @@ fn advise(
     .into_any())
 }
 
+/// `plates=["ground_force_3=seat", …]` (as `--plate`), parsed; the error names `plates`.
+fn plate_choices(values: &[String]) -> PyResult<Vec<api::PlateChoice>> {
+    values
+        .iter()
+        .map(|v| api::PlateChoice::parse(v).map_err(|m| argument("plates", m)))
+        .collect()
+}
+
 /// One recording (`sitstand analyze --motion FILE`).
 #[pyfunction]
 #[pyo3(signature = (motion, grf=None, height_m=None, mass_kg=None, model=None, from_s=None,
-    to_s=None, trials=None, objective="activation_squared", scenario=None))]
+    to_s=None, trials=None, objective="activation_squared", scenario=None, plates=Vec::new()))]
 #[allow(clippy::too_many_arguments)]
 fn analyze(
     py: Python<'_>,
@@ -370,8 +383,10 @@ fn analyze(
     trials: Option<u32>,
     objective: &str,
     scenario: Option<&PyScenario>,
+    plates: Vec<String>,
 ) -> PyResult<AnalysisHandle> {
     let s = or_default(scenario);
+    let plates = plate_choices(&plates)?;
     let options = api::RecordingOptions {
         objective: self::objective(objective)?,
         trials,
@@ -394,6 +409,15 @@ fn analyze(
         "objective": options.objective,
         "figures": true,
     });
+    // `plates` in the run's identity only when given, as `--plate` on the command line.
+    let mut request = request;
+    if !plates.is_empty() {
+        request["plate"] = plates
+            .iter()
+            .map(|p| format!("{}={}", p.prefix, p.role.key()))
+            .collect::<Vec<_>>()
+            .into();
+    }
     let (r, run) = py
         .detach(|| {
             let subject = subject(&s, height_m, mass_kg, model.as_deref())?;
@@ -403,6 +427,7 @@ fn analyze(
                 .as_deref()
                 .map(|g| api::MotionInput::read_as(g, "force"))
                 .transpose()?;
+            recording.plates = plates.clone();
             Ok::<_, api::Error>((api::analyze_motion(&subject, &recording, &options)?, run))
         })
         .map_err(to_py)?;

@@ -423,7 +423,15 @@ fn recording_json(
             "shank_length_m": a.body.shank.length_m,
             "hat_length_m": a.body.hat.length_m,
         },
-        "force_plates": a.plates.iter().map(|(p, s, rule)| serde_json::json!({"prefix": p, "side": s, "side_rule": rule})).collect::<Vec<_>>(),
+        "force_plates": a.plates.iter().map(|p| serde_json::json!({
+            "prefix": p.prefix,
+            "side": p.side,
+            "side_rule": p.rule,
+            "reason": p.reason,
+            "label": p.label,
+            "peak_force_n": p.peak_force_n,
+            "centre_of_pressure_m": p.centre_of_pressure_m,
+        })).collect::<Vec<_>>(),
         "rises": a.rises.iter().map(|r| serde_json::json!({
             "rise": r.index,
             "folder": format!("rise_{}", r.index),

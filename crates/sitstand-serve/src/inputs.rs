@@ -131,6 +131,9 @@ pub struct RecordingInput {
     pub max_hip_flexion_deg: Option<f64>,
     #[serde(default)]
     pub strength: BTreeMap<String, f64>,
+    /// The force file's plates given a place, prefix → right|left|seat|both|ignore (`--plate`).
+    #[serde(default)]
+    pub plates: BTreeMap<String, String>,
 }
 
 /// Parses a JSON body, naming the field of an error. An empty body is `{}` (every default).
@@ -348,6 +351,14 @@ impl RecordingInput {
     pub fn recording(&self) -> Result<RecordingRequest, ApiError> {
         let mut r = RecordingRequest::of(file(&self.motion, "motion")?);
         r.grf = self.grf.as_ref().map(|g| file(g, "grf")).transpose()?;
+        r.plates = self
+            .plates
+            .iter()
+            .map(|(prefix, role)| {
+                sitstand::api::PlateChoice::parse(&format!("{prefix}={role}"))
+                    .map_err(|m| ApiError::input_about("plates", format!("plates: {m}")))
+            })
+            .collect::<Result<_, _>>()?;
         Ok(r)
     }
 

@@ -178,7 +178,7 @@ pub fn document(limits: &Limits) -> Value {
                     "required": ["motion"],
                     "properties": {
                         "motion": {"$ref": "#/components/schemas/File"},
-                        "grf": {"allOf": [{"$ref": "#/components/schemas/File"}], "nullable": true, "description": "Ground reactions (OpenSim external loads, one or two plates): --grf."},
+                        "grf": {"allOf": [{"$ref": "#/components/schemas/File"}], "nullable": true, "description": "Ground reactions (OpenSim external loads, any number of plates): --grf."},
                         "model": {"allOf": [{"$ref": "#/components/schemas/File"}], "nullable": true, "description": "A scaled OpenSim 4 model of the person: --model."},
                         "height_m": number("Body height, m (default: the model's estimate or 1.74)."),
                         "mass_kg": number("Body mass, kg (default: the model's or 73.8)."),
@@ -186,7 +186,8 @@ pub fn document(limits: &Limits) -> Value {
                         "trials": trials("each rise's peak-force interval (default 10)"),
                         "seat_height_m": number("For the advice: the seat (default: from the recording's seat-off hip height)."),
                         "max_hip_flexion_deg": number("For the advice: the hip-flexion limit, °."),
-                        "strength": strength()
+                        "strength": strength(),
+                        "plates": {"type": "object", "additionalProperties": {"type": "string", "enum": ["right", "left", "seat", "both", "ignore"]}, "description": "The force file's plates given a place, prefix → right|left|seat|both|ignore, over their position and name: --plate PREFIX=ROLE."}
                     }
                 },
                 "Error": {

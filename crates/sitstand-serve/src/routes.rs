@@ -311,6 +311,11 @@ async fn recording(State(st): Shared, body: Body) -> Result<Response, ApiError> 
             .grf
             .as_ref()
             .map_or(String::new(), |g| format!(" --grf {}", g.name))
+            + &recording
+                .plates
+                .iter()
+                .map(|p| format!(" --plate {}={}", p.prefix, p.role.key()))
+                .collect::<String>()
     );
     let base = st.base.clone();
     let answer = cached(&st, key("recording", &input), move |control| {

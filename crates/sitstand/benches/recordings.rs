@@ -49,6 +49,7 @@ fn benches(c: &mut Criterion) {
         from_s: None,
         to_s: None,
         paper_map: true,
+        plates: Vec::new(),
     };
     let mut g = c.benchmark_group("recordings");
     g.sample_size(10);

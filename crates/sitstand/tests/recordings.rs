@@ -37,6 +37,7 @@ fn options() -> AnalysisOptions {
         from_s: None,
         to_s: None,
         paper_map: false,
+        plates: Vec::new(),
     }
 }
 

@@ -63,6 +63,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
         from_s: a.from_s,
         to_s: a.to_s,
     };
+    let plates = crate::common::plate_choices(&a.plate)?;
     let run = match &a.from_motion {
         None => RunId::new("advise", &base, &request),
         Some(path) => api::motion_advice_run(
@@ -71,6 +72,7 @@ pub fn run(a: AdviseArgs) -> Result<()> {
             &shown(path),
             a.model.as_ref().map(shown).as_deref(),
             a.grf.as_ref().map(shown).as_deref(),
+            &plates,
             &window,
         ),
     };
@@ -115,6 +117,7 @@ fn from_motion(
         .as_deref()
         .map(|g| MotionInput::read_as(g, "force"))
         .transpose()?;
+    recording.plates = crate::common::plate_choices(&a.plate)?;
     let results = api::advise_from_motion(&subject, &recording, request, window, control)?;
     for w in &results.warnings {
         eprintln!("sitstand: warning: {}: {w}", recording.name);

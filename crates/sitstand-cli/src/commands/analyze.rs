@@ -28,6 +28,8 @@ struct Job {
     name: String,
     motion: PathBuf,
     grf: Option<PathBuf>,
+    /// `--plate` (for a recording with a force file).
+    plates: Vec<api::PlateChoice>,
 }
 
 impl Job {
@@ -40,6 +42,11 @@ impl Job {
                 .as_deref()
                 .map(|g| MotionInput::read_as(g, "force"))
                 .transpose()?,
+            plates: if self.grf.is_some() {
+                self.plates.clone()
+            } else {
+                Vec::new()
+            },
         })
     }
 }
@@ -57,6 +64,9 @@ fn describe(r: &RecordingResults) -> String {
         a.kinematics.sample_rate_hz,
         a.rises.len()
     );
+    for p in crate::common::plate_lines(&a.plates) {
+        line.push_str(&format!("\n  {p}"));
+    }
     for rise in &a.rises {
         let rule = match rise.phase.rule {
             SeatOffRule::HipSpeed => "from the hip's speed",
@@ -197,6 +207,7 @@ fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
             name,
             motion: m.clone(),
             grf,
+            plates: Vec::new(),
         });
     }
     for g in &forces {
@@ -245,6 +256,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
         a.model.as_deref(),
     )?;
     set_threads(a.threads.threads)?;
+    let plates = crate::common::plate_choices(&a.plate)?;
     let options = RecordingOptions {
         objective: a.objective.objective.into(),
         trials: a.trials,
@@ -267,6 +279,15 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
         "objective": options.objective,
         "figures": figures,
     });
+    // `--plate` in the run's identity only when given (runs without it keep theirs).
+    let mut request = request;
+    if !plates.is_empty() {
+        request["plate"] = plates
+            .iter()
+            .map(|p| format!("{}={}", p.prefix, p.role.key()))
+            .collect::<Vec<_>>()
+            .into();
+    }
     let dest = destination(
         &a.out.out,
         a.out.overwrite,
@@ -278,6 +299,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
                 name: stem(m),
                 motion: m.clone(),
                 grf: a.grf.clone(),
+                plates: plates.clone(),
             };
             let done = analyse(&job, &subject, &options, figures)?;
             commit(&done.files, &dest)?;
@@ -287,7 +309,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
             println!("{}", done.line);
             Ok(())
         }
-        (None, false) => batch(&a, &dest, &subject, &options, figures),
+        (None, false) => batch(&a, &dest, &subject, &options, figures, &plates),
         _ => Err(Failure::Input(
             "give the recordings as FILES_OR_FOLDERS, or one with --motion FILE".into(),
         )),
@@ -307,8 +329,12 @@ fn batch(
     subject: &Subject,
     options: &RecordingOptions,
     figures: bool,
+    plates: &[api::PlateChoice],
 ) -> Result<()> {
     let mut jobs = collect(&a.inputs)?;
+    for j in &mut jobs {
+        j.plates = plates.to_vec();
+    }
     if let Some(g) = &a.grf {
         if jobs.len() != 1 {
             return Err(Failure::Input(format!(

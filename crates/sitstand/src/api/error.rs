@@ -79,6 +79,14 @@ pub enum Error {
         file: String,
         message: String,
     },
+    /// A plate of a force file (`file`) whose place cannot be decided, or whose name contradicts
+    /// its position: `message` names the plate (`prefix`); the request's `plates` settles it.
+    #[error("force file '{file}': {message}; give its place with plates {prefix}=right|left|seat|both|ignore")]
+    Plate {
+        file: String,
+        prefix: String,
+        message: String,
+    },
     /// The result folder cannot be written where asked (an input error: a file, a read-only
     /// folder, another run's results…), or writing it failed (a runtime error).
     #[error(transparent)]
@@ -111,6 +119,7 @@ impl Error {
     pub fn argument(&self) -> Option<&'static str> {
         match self {
             Error::OutOfRange { argument, .. } | Error::Argument { argument, .. } => Some(argument),
+            Error::Plate { .. } => Some("plates"),
             _ => None,
         }
     }

@@ -72,6 +72,9 @@ pub use study::{
     warnings, SensitivityLookup, StudyRequest,
 };
 
+/// A force plate given a place (`--plate PREFIX=ROLE`) and the places it may take.
+pub use crate::recording::plate_assignment::{PlateAssignment, PlateChoice, PlateRole, PlateRule};
+
 /// A scenario value possible but implausible ([`warnings`]), with its plausible range.
 pub use crate::config::Warning;
 pub use sweep::{

@@ -23,6 +23,7 @@ use crate::recording::analysis::{
     analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
 };
 use crate::recording::paper_map::seat_scenario;
+use crate::recording::plate_assignment::PlateChoice;
 use crate::recording::{person, Person};
 use crate::whatif::advise::AdviceRequest;
 
@@ -131,12 +132,15 @@ pub fn subject(scenario: &Scenario, request: &PersonRequest) -> Result<Subject, 
 }
 
 /// One recording: a name (its output folder), the motion and, optionally, its ground reactions
-/// (an OpenSim external-loads file, one or two plates).
+/// (an OpenSim external-loads file, any number of plates) and the place of those of its plates
+/// that position and name do not settle (`plates`: `--plate PREFIX=ROLE`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RecordingRequest {
     pub name: String,
     pub motion: MotionInput,
     pub grf: Option<MotionInput>,
+    /// Plates given a place (right, left, seat, both, ignore), over their position and name.
+    pub plates: Vec<PlateChoice>,
 }
 
 impl RecordingRequest {
@@ -149,6 +153,7 @@ impl RecordingRequest {
             name,
             motion,
             grf: None,
+            plates: Vec::new(),
         }
     }
 }
@@ -241,6 +246,13 @@ pub const MAX_RECORDING_TRIALS: u32 = 10_000;
 
 /// The error of an analysis, naming the file it is about.
 fn recording_error(e: RecordingError, r: &RecordingRequest) -> Error {
+    if let (RecordingError::Plate(p), Some(g)) = (&e, &r.grf) {
+        return Error::Plate {
+            file: g.name.clone(),
+            prefix: p.prefix().to_string(),
+            message: p.to_string(),
+        };
+    }
     let (what, file) = match (&r.grf, e.in_force_file()) {
         (Some(g), true) => ("force", &g.name),
         _ => ("motion", &r.motion.name),
@@ -355,6 +367,7 @@ pub fn analyze_motion(
             from_s: options.from_s,
             to_s: options.to_s,
             paper_map: options.paper_map,
+            plates: recording.plates.clone(),
         },
     )?;
     Ok(RecordingResults {
@@ -407,6 +420,7 @@ pub fn advise_from_motion(
             from_s: window.from_s,
             to_s: window.to_s,
             paper_map: false,
+            plates: recording.plates.clone(),
         },
     )?;
     control.check()?;
@@ -462,11 +476,11 @@ pub fn advise_from_motion(
 /// use sitstand::api::{self, AdviceRequest, RiseWindow, Scenario};
 ///
 /// let s = Scenario::paper_default();
-/// let run = api::motion_advice_run(&s, &AdviceRequest::default(), "a.mot", None, None, &RiseWindow::default());
+/// let run = api::motion_advice_run(&s, &AdviceRequest::default(), "a.mot", None, None, &[], &RiseWindow::default());
 /// assert_eq!(run.request["from_motion"], "a.mot");
 /// assert!(run.request.get("grf").is_none() && run.request["model"].is_null());
 /// let window = RiseWindow { from_s: Some(1.0), to_s: None };
-/// let run = api::motion_advice_run(&s, &AdviceRequest::default(), "a.mot", None, Some("a_grf.mot"), &window);
+/// let run = api::motion_advice_run(&s, &AdviceRequest::default(), "a.mot", None, Some("a_grf.mot"), &[], &window);
 /// assert_eq!((run.request["grf"].as_str(), run.request["from_s"].as_f64()), (Some("a_grf.mot"), Some(1.0)));
 /// ```
 pub fn motion_advice_run(
@@ -475,6 +489,7 @@ pub fn motion_advice_run(
     motion: &str,
     model: Option<&str>,
     grf: Option<&str>,
+    plates: &[PlateChoice],
     window: &RiseWindow,
 ) -> crate::output::RunId {
     let mut r = serde_json::json!({
@@ -484,6 +499,13 @@ pub fn motion_advice_run(
     });
     if let Some(g) = grf {
         r["grf"] = g.into();
+    }
+    if !plates.is_empty() {
+        r["plate"] = plates
+            .iter()
+            .map(|p| format!("{}={}", p.prefix, p.role.key()))
+            .collect::<Vec<_>>()
+            .into();
     }
     for (k, v) in [("from_s", window.from_s), ("to_s", window.to_s)] {
         if let Some(v) = v {

@@ -9,13 +9,14 @@ use super::coordinates::{mapping, Mapping, MappingError, Side};
 use super::paper_map::{synthetic_twin, SyntheticTwin};
 use super::person::Person;
 use super::phases::{given_rise, kinematic_rises, seat_off_from_share, NoRise, Rise};
-use super::plates::{leg_residual, resample, LegResidual};
+use super::plate_assignment::{PlateAssignment, PlateChoice, PlateError, PlateRole};
+use super::plates::{leg_residual, measured_plates, LegResidual};
 use super::segments::{kinematics, Kinematics, LegKinematics, ReadSettings};
 use crate::body::BodyModel;
 use crate::config::{FilterPadding, Objective};
 use crate::contact::HipContactModel;
 use crate::interop::filter::{LowPass, Padding};
-use crate::interop::grf::{ground_reactions, GrfError, PlateSide};
+use crate::interop::grf::{ground_reactions, GrfError};
 use crate::interop::measured::MotionError;
 use crate::interop::sto::{Layout, StoTable};
 use crate::muscle::table::MuscleTable;
@@ -52,6 +53,8 @@ pub struct AnalysisOptions {
     pub to_s: Option<f64>,
     /// Put each rise on the paper's map (synthetic movements of the same body and seat).
     pub paper_map: bool,
+    /// Plates whose place is given (`--plate PREFIX=ROLE`), over their position and name.
+    pub plates: Vec<PlateChoice>,
 }
 
 /// Why a recording cannot be analysed. [`RecordingError::in_force_file`] tells which file.
@@ -63,6 +66,8 @@ pub enum RecordingError {
     Motion(MotionError),
     #[error("{0}")]
     Grf(GrfError),
+    #[error("{0}")]
+    Plate(PlateError),
     #[error("line {line}: {source}")]
     GrfSignal { line: usize, source: MotionError },
     #[error(
@@ -103,6 +108,7 @@ impl RecordingError {
         matches!(
             self,
             RecordingError::Grf(_)
+                | RecordingError::Plate(_)
                 | RecordingError::GrfSignal { .. }
                 | RecordingError::GrfRange { .. }
         )
@@ -190,8 +196,9 @@ pub struct RecordingAnalysis {
     pub kinematics: Kinematics,
     pub body: BodyModel,
     pub rises: Vec<RiseAnalysis>,
-    /// The force file's plates (prefix, side, how the side was decided).
-    pub plates: Vec<(String, PlateSide, String)>,
+    /// The force file's plates: where each went (a foot, both feet, the seat, ignored), by
+    /// which rule and why.
+    pub plates: Vec<PlateAssignment>,
     pub warnings: Vec<String>,
 }
 
@@ -342,23 +349,34 @@ pub fn analyze_recording(
     };
     // Ground reaction.
     let mut plates_info = Vec::new();
+    let family = map.set.family();
     let plates = match input.grf {
         Some((t, l)) => {
             let g = ground_reactions(t, l).map_err(RecordingError::Grf)?;
-            plates_info = g
-                .plates
-                .iter()
-                .map(|p| (p.prefix.clone(), p.side, p.side_rule.to_string()))
-                .collect();
-            Some(resample(&g, l, settings.filter.as_ref(), time)?)
+            if family.is_some() && kin.pelvis_position_m.is_none() {
+                return Err(RecordingError::GrfUnplaced { set: map.set.key() });
+            }
+            let (p, info) = measured_plates(
+                &g,
+                l,
+                settings.filter.as_ref(),
+                &kin,
+                input.motion,
+                person,
+                family,
+                &body,
+                &options.plates,
+                map.set.key(),
+            )?;
+            plates_info = info;
+            if p.feet.is_empty() {
+                warnings.push("no force plate under the feet (every loaded plate is the seat's or ignored): no bottom-up check of the legs".into());
+            }
+            Some(p)
         }
         None => None,
     };
-    let family = map.set.family();
     if let Some(p) = &plates {
-        if family.is_some() && kin.pelvis_position_m.is_none() {
-            return Err(RecordingError::GrfUnplaced { set: map.set.key() });
-        }
         // The force rule for seat-off: the seat's share of the body weight.
         if options.from_s.is_none() && options.to_s.is_none() {
             let weight = body.mass_kg * body.gravity_m_per_s2;
@@ -370,7 +388,8 @@ pub fn analyze_recording(
                         .map(|l| l.com_vertical_acceleration_m_per_s2[i])
                         .sum::<f64>()
                         / kin.legs.len() as f64;
-                    let feet: f64 = p.loads.iter().map(|(_, _, l)| l[i][1]).sum();
+                    // The feet's plates only: a seat plate is the seat's share itself.
+                    let feet = p.feet_vertical_n(i);
                     (body.mass_kg * (body.gravity_m_per_s2 + acc) - feet) / weight
                 })
                 .collect();
@@ -386,7 +405,7 @@ pub fn analyze_recording(
         }
     }
     if let Some(p) = &plates {
-        if p.loads.iter().any(|(s, _, _)| *s == PlateSide::Both) {
+        if p.feet.iter().any(|f| f.side == PlateRole::Both) {
             warnings.push(
                 "one force plate under both feet: each leg's bottom-up inverse dynamics takes half its load".into(),
             );

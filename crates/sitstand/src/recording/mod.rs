@@ -7,6 +7,7 @@
 //! - [`segments`]: segment orientations from the coordinates and sitstand's joint states;
 //! - [`phases`]: seat-off and the end of each rise (kinematic and force rules);
 //! - [`bottom_up`]: inverse dynamics from a measured ground reaction and the model's residual;
+//! - [`plate_assignment`]: which foot, both feet or the seat each force plate is under;
 //! - [`plates`]: force plates at the motion's frames, the feet's place on them, each leg's residual;
 //! - [`mod@person`]: the person's body (height and mass, or a scaled OpenSim model);
 //! - [`paper_map`]: a rise's seat-off posture beside the synthetic movements of the same body
@@ -25,6 +26,7 @@ pub mod coordinates;
 pub mod paper_map;
 pub mod person;
 pub mod phases;
+pub mod plate_assignment;
 pub mod plates;
 pub mod segments;
 

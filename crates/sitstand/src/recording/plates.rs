@@ -3,21 +3,25 @@
 //!
 //! Each plate's F_x, F_y and moment about the lab origin (linear in the recorded values,
 //! [`crate::interop::grf`]) are low-pass filtered at the force file's own rate with the
-//! kinematics' filter and interpolated linearly to the motion's frames.
+//! kinematics' filter and interpolated linearly to the motion's frames; each is then assigned to
+//! a foot, both feet, the seat or nothing by its position ([`super::plate_assignment`]), and the
+//! plates under one foot (or the seat) are summed. The seat's load is kept apart
+//! ([`Plates::seat`]): the feet's plates alone carry the legs' bottom-up inverse dynamics.
 
 use serde::{Deserialize, Serialize};
 
 use super::bottom_up::{bottom_up, Residual, ResidualSummary};
 use super::coordinates::{HatFamily, Side};
 use super::person::Person;
+use super::plate_assignment::{assign, Placement, PlateAssignment, PlateChoice, PlateRole};
 use super::segments::{Kinematics, LegKinematics};
 use super::RecordingError;
 use crate::body::kinematics::pose;
 use crate::body::BodyModel;
 use crate::interop::filter::LowPass;
-use crate::interop::grf::{GroundReactions, PlateSide};
+use crate::interop::grf::GroundReactions;
 use crate::interop::measured::MotionError;
-use crate::interop::sto::Layout;
+use crate::interop::sto::{Layout, StoTable};
 use crate::study::detail::MovementDetail;
 
 /// Bottom-up inverse dynamics of one leg over a rise.
@@ -33,20 +37,65 @@ pub struct LegResidual {
     pub summary: ResidualSummary,
 }
 
-/// The ground reaction resampled at the motion's times (NaN outside the force file).
+/// The plates under one foot (or both feet), summed, at the motion's frames.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FootLoad {
+    /// `Right`, `Left` or `Both` (each leg takes half).
+    pub side: PlateRole,
+    pub prefixes: Vec<String>,
+    /// F_x, F_y (N) and the moment about the lab origin M_z (N·m) at every motion frame.
+    pub at: Vec<[f64; 3]>,
+}
+
+/// The seat's plates, summed, at the motion's frames: the measured seat reaction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeatLoad {
+    pub prefixes: Vec<String>,
+    /// F_x, F_y (N) and the moment about the lab origin M_z (N·m) at every motion frame.
+    pub at: Vec<[f64; 3]>,
+    /// The seat surface's height: the median recorded point y over the plates' loaded rows (m).
+    pub surface_height_m: f64,
+}
+
+impl SeatLoad {
+    /// Below this vertical force (N) the seat's centre of pressure is not defined.
+    pub const MIN_FY_N: f64 = crate::interop::grf::EMPTY_PLATE_N;
+
+    /// The seat's centre of pressure x at frame `i` on its surface (m, lab), from
+    /// M_z = x F_y − y_s F_x (free torque about the vertical axis left out):
+    /// x = (M_z + y_s F_x) / F_y; `None` while F_y < [`SeatLoad::MIN_FY_N`].
+    pub fn centre_of_pressure_x_m(&self, i: usize) -> Option<f64> {
+        let [fx, fy, m] = *self.at.get(i)?;
+        (fy >= Self::MIN_FY_N).then(|| (m + self.surface_height_m * fx) / fy)
+    }
+}
+
+/// The ground reaction resampled at the motion's times (NaN outside the force file): the feet's
+/// plates by foot, and the seat's apart.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Plates {
-    /// Per plate: side, Fx, Fy, M about the lab origin, at every motion frame.
-    pub loads: Vec<(PlateSide, String, Vec<[f64; 3]>)>,
+    /// Right, left and/or both feet (at most one entry each).
+    pub feet: Vec<FootLoad>,
+    /// The seat plate(s), when the force file has a loaded one.
+    pub seat: Option<SeatLoad>,
     pub first_s: f64,
     pub last_s: f64,
 }
 
-pub fn resample(
+impl Plates {
+    /// The feet plates' summed vertical force at frame `i` (N; the seat plate not included).
+    pub fn feet_vertical_n(&self, i: usize) -> f64 {
+        self.feet.iter().map(|f| f.at[i][1]).sum()
+    }
+}
+
+/// Each plate of `grf` low-pass filtered and interpolated to `times`: F_x, F_y, M_z.
+pub fn resample_each(
     grf: &GroundReactions,
     layout: &Layout,
     filter: Option<&LowPass>,
     times: &[f64],
-) -> Result<Plates, RecordingError> {
+) -> Result<Vec<Vec<[f64; 3]>>, RecordingError> {
     let gt = &grf.time_s;
     let n = gt.len();
     let dt = if n > 1 {
@@ -70,6 +119,10 @@ pub fn resample(
     };
     let mut loads = Vec::new();
     for p in &grf.plates {
+        if p.empty {
+            loads.push(vec![[0.0; 3]; times.len()]);
+            continue;
+        }
         let fx = smooth(&p.force_x_n)?;
         let fy = smooth(&p.force_y_n)?;
         let mz = smooth(&p.moment_z_nm)?;
@@ -90,13 +143,135 @@ pub fn resample(
                 [l(&fx), l(&fy), l(&mz)]
             })
             .collect();
-        loads.push((p.side, p.prefix.clone(), at));
+        loads.push(at);
     }
-    Ok(Plates {
-        loads,
+    Ok(loads)
+}
+
+/// The plates resampled and summed by where they were assigned.
+pub fn group(
+    grf: &GroundReactions,
+    each: &[Vec<[f64; 3]>],
+    assignments: &[PlateAssignment],
+    frames: usize,
+) -> Plates {
+    let gt = &grf.time_s;
+    let mut feet: Vec<FootLoad> = Vec::new();
+    let mut seat: Option<SeatLoad> = None;
+    let mut seat_heights = Vec::new();
+    for ((p, a), at) in grf.plates.iter().zip(assignments).zip(each) {
+        let add = |sum: &mut Vec<[f64; 3]>| {
+            for (s, v) in sum.iter_mut().zip(at) {
+                for j in 0..3 {
+                    s[j] += v[j];
+                }
+            }
+        };
+        match a.side {
+            PlateRole::Ignored => {}
+            PlateRole::Seat => {
+                let s = seat.get_or_insert_with(|| SeatLoad {
+                    prefixes: Vec::new(),
+                    at: vec![[0.0; 3]; frames],
+                    surface_height_m: 0.0,
+                });
+                s.prefixes.push(p.prefix.clone());
+                add(&mut s.at);
+                if let Some([_, y]) = p.centre_of_pressure_m {
+                    seat_heights.push(y);
+                }
+            }
+            side => {
+                let i = match feet.iter().position(|f| f.side == side) {
+                    Some(i) => i,
+                    None => {
+                        feet.push(FootLoad {
+                            side,
+                            prefixes: Vec::new(),
+                            at: vec![[0.0; 3]; frames],
+                        });
+                        feet.len() - 1
+                    }
+                };
+                feet[i].prefixes.push(p.prefix.clone());
+                add(&mut feet[i].at);
+            }
+        }
+    }
+    if let Some(s) = &mut seat {
+        s.surface_height_m = if seat_heights.is_empty() {
+            0.0
+        } else {
+            seat_heights.iter().sum::<f64>() / seat_heights.len() as f64
+        };
+    }
+    Plates {
+        feet,
+        seat,
         first_s: gt.first().copied().unwrap_or(0.0),
         last_s: gt.last().copied().unwrap_or(0.0),
+    }
+}
+
+/// The feet and hips in the lab at every frame, for the plates' assignment: each leg's ankle
+/// ([`ankle_in_lab`]), the hip centres' x (the ankle's x minus the hip's distance behind it, mean
+/// of the legs) and `pelvis_tz` when the motion has it (full-body sets).
+pub fn placement(
+    kin: &Kinematics,
+    motion: &StoTable,
+    person: &Person,
+    family: Option<&HatFamily>,
+    body: &BodyModel,
+) -> Option<Placement> {
+    let mut ankles = Vec::new();
+    let n = kin.time_s.len();
+    let mut hip = vec![0.0; n];
+    for leg in &kin.legs {
+        let a = ankle_in_lab(kin, leg, person, family, body)?;
+        for i in 0..n {
+            hip[i] += (a[i][0] - leg.hip_behind_ankle_m[i]) / kin.legs.len() as f64;
+        }
+        ankles.push((leg.side, a.iter().map(|p| p[0]).collect()));
+    }
+    Some(Placement {
+        ankles_x_m: ankles,
+        hip_x_m: hip,
+        pelvis_z_m: family
+            .and_then(|_| motion.column("pelvis_tz"))
+            .filter(|c| c.len() == n)
+            .map(<[f64]>::to_vec),
+        heel_x_m: body.foot.heel_x_m,
+        toe_x_m: body.foot.toe_x_m,
     })
+}
+
+/// The force file's plates at the motion's frames, each assigned to a foot, both feet, the
+/// seat or ignored ([`super::plate_assignment`]), with the assignment as stored.
+#[allow(clippy::too_many_arguments)]
+pub fn measured_plates(
+    grf: &GroundReactions,
+    layout: &Layout,
+    filter: Option<&LowPass>,
+    kin: &Kinematics,
+    motion: &StoTable,
+    person: &Person,
+    family: Option<&HatFamily>,
+    body: &BodyModel,
+    given: &[PlateChoice],
+    set: &'static str,
+) -> Result<(Plates, Vec<PlateAssignment>), RecordingError> {
+    let each = resample_each(grf, layout, filter, &kin.time_s)?;
+    let fy: Vec<Vec<f64>> = each
+        .iter()
+        .map(|v| v.iter().map(|x| x[1]).collect())
+        .collect();
+    let place =
+        placement(kin, motion, person, family, body).ok_or(RecordingError::GrfUnplaced { set })?;
+    let assignments = assign(grf, &fy, &place, given).map_err(RecordingError::Plate)?;
+    Ok((
+        group(grf, &each, &assignments, kin.time_s.len()),
+        assignments,
+    ))
 }
 
 /// The ankle's place in the lab at each frame of a leg: the legs set puts it at sitstand's own
@@ -167,11 +342,15 @@ pub fn leg_residual(
     f0: usize,
     f1: usize,
 ) -> Option<LegResidual> {
-    let (side, prefix, load) = plates.loads.iter().find(|(s, _, _)| {
-        *s == PlateSide::Both || (*s == PlateSide::Right) == (leg.side == Side::Right)
+    let foot = plates.feet.iter().find(|f| {
+        f.side == PlateRole::Both
+            || (f.side == PlateRole::Right && leg.side == Side::Right)
+            || (f.side == PlateRole::Left && leg.side == Side::Left)
     })?;
+    let (side, load) = (foot.side, &foot.at);
+    let prefix = foot.prefixes.join("+");
     let ankles = ankle_in_lab(kin, leg, person, family, body)?;
-    let share = if *side == PlateSide::Both { 0.5 } else { 1.0 };
+    let share = if side == PlateRole::Both { 0.5 } else { 1.0 };
     let m = (f1 - f0 + 1) as f64;
     let mean = |c: usize| ankles[f0..=f1].iter().map(|a| a[c]).sum::<f64>() / m;
     let am = [mean(0), mean(1)];
@@ -206,8 +385,8 @@ pub fn leg_residual(
         .collect();
     let summary = ResidualSummary::of(&frames, body);
     Some(LegResidual {
-        plate: prefix.clone(),
-        shared_plate: *side == PlateSide::Both,
+        plate: prefix,
+        shared_plate: side == PlateRole::Both,
         ankle_in_lab_m: am,
         ankle_in_lab_sd_m: [sd(0), sd(1)],
         frames,
