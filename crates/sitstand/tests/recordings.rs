@@ -14,6 +14,7 @@ use sitstand::recording::analysis::{
 use sitstand::recording::coordinates::{CoordinateSet, MappingError, Side};
 use sitstand::recording::person::person;
 use sitstand::recording::phases::SeatOffRule;
+use sitstand::recording::plate_assignment::{PlateChoice, PlateRole, PlateRule};
 use sitstand::study::detail::{movement_detail, MovementDetail};
 
 fn fixture(name: &str) -> PathBuf {
@@ -486,4 +487,99 @@ fn results_do_not_depend_on_the_thread_count() {
         format!("{:?}", a.rises)
     };
     assert_eq!(pool(1).install(go), pool(2).install(go));
+}
+
+/// `grf` with a plate `prefix` added: F_y(t) N at x (m), z (m), seat height 0.45 m.
+fn with_plate(
+    grf: &(StoTable, Layout),
+    prefix: &str,
+    fy: impl Fn(f64) -> f64,
+    x: f64,
+    z: f64,
+) -> (StoTable, Layout) {
+    let mut g = grf.clone();
+    let t = g.0.time.clone();
+    for (s, v) in [
+        ("vx", 0.0),
+        ("vy", f64::NAN),
+        ("vz", 0.0),
+        ("px", x),
+        ("py", 0.45),
+        ("pz", z),
+    ] {
+        g.0.labels.push(format!("{prefix}_{s}"));
+        g.0.columns.push(
+            t.iter()
+                .map(|&t| if v.is_nan() { fy(t) } else { v })
+                .collect(),
+        );
+    }
+    g
+}
+
+#[test]
+fn regression_a_three_plate_file_with_an_empty_plate_is_read_from_a_file() {
+    // The feet's plates and a third one of zeros: read, the third ignored, the residual as
+    // with two plates.
+    let s = unfiltered();
+    let motion = read("legs_rise.mot");
+    let grf = with_plate(
+        &read("legs_rise_grf.mot"),
+        "ground_force_3",
+        |_| 0.0,
+        0.0,
+        0.0,
+    );
+    let a = run(&s, &motion, Some(&grf), &options()).unwrap();
+    let sides: Vec<PlateRole> = a.plates.iter().map(|p| p.side).collect();
+    assert_eq!(
+        sides,
+        [PlateRole::Right, PlateRole::Left, PlateRole::Ignored]
+    );
+    assert_eq!(a.plates[2].rule, PlateRule::Empty);
+    for leg in &a.rises[0].legs {
+        let r = leg.residual.as_ref().expect("a plate under each foot");
+        assert!(r.summary.max_force_body_weights < 1e-6, "{:?}", r.summary);
+    }
+}
+
+#[test]
+fn regression_right_left_and_chair_plates_are_read_from_a_file() {
+    // r/l feet plates and a chair plate under the hips, unloading over the first 0.3 s: the
+    // chair goes to the seat, and the legs' bottom-up dynamics use the feet's plates alone.
+    let s = unfiltered();
+    let motion = read("legs_rise.mot");
+    let chair = |t: f64| (300.0 * (1.0 - t / 0.3)).max(0.0);
+    let grf = with_plate(&read("legs_rise_grf.mot"), "chair_force", chair, -0.35, 0.0);
+    let a = run(&s, &motion, Some(&grf), &options()).unwrap();
+    let sides: Vec<PlateRole> = a.plates.iter().map(|p| p.side).collect();
+    assert_eq!(sides, [PlateRole::Right, PlateRole::Left, PlateRole::Seat]);
+    assert!(
+        a.plates.iter().all(|p| p.rule == PlateRule::Position),
+        "{:?}",
+        a.plates
+    );
+    for leg in &a.rises[0].legs {
+        let r = leg.residual.as_ref().expect("a plate under each foot");
+        assert!(r.summary.max_force_body_weights < 1e-6, "{:?}", r.summary);
+    }
+    // The same chair named for a foot contradicts its place: an error naming it.
+    let grf = with_plate(
+        &read("legs_rise_grf.mot"),
+        "R_ground_force",
+        chair,
+        -0.35,
+        0.0,
+    );
+    let e = run(&s, &motion, Some(&grf), &options()).unwrap_err();
+    assert!(e.in_force_file());
+    assert!(e.to_string().starts_with("plate 'R_ground_force'"), "{e}");
+    // Given a place, it is used there whatever its name.
+    let given = AnalysisOptions {
+        plates: vec![PlateChoice::parse("R_ground_force=seat").unwrap()],
+        ..options()
+    };
+    let a = run(&s, &motion, Some(&grf), &given).unwrap();
+    assert_eq!(a.plates[2].side, PlateRole::Seat);
+    assert_eq!(a.plates[2].rule, PlateRule::Given);
 }

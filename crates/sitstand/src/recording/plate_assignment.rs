@@ -382,7 +382,7 @@ pub fn assign(
                 PlateRole::Ignored,
                 PlateRule::Empty,
                 format!(
-                    "empty: peak |F| {:.1} N, below {EMPTY_PLATE_N} N and {:.0} % of the largest plate's {:.0} N",
+                    "peak |F| {:.1} N, below {EMPTY_PLATE_N} N and {:.0} % of the largest plate's {:.0} N",
                     p.peak_force_n,
                     100.0 * EMPTY_PLATE_FRACTION,
                     largest
@@ -457,13 +457,10 @@ pub fn assign(
     // Lateral: the midline is the pelvis when recorded, else halfway between the outermost
     // foot plates (when they are apart).
     let zs: Vec<f64> = feet.iter().filter_map(|f| f.z).collect();
-    let spread = zs.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-        - zs.iter().copied().fold(f64::INFINITY, f64::min);
-    let relative_mid =
-        (zs.len() >= 2 && zs.len() == feet.len() && spread > 2.0 * LATERAL_M).then(|| {
-            0.5 * (zs.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-                + zs.iter().copied().fold(f64::INFINITY, f64::min))
-        });
+    let relative_mid = (zs.len() >= 2 && zs.len() == feet.len()).then(|| {
+        0.5 * (zs.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            + zs.iter().copied().fold(f64::INFINITY, f64::min))
+    });
     let n_feet = feet.len();
     for f in feet {
         let p = &grf.plates[f.k];
@@ -512,9 +509,7 @@ pub fn assign(
                 return Err(PlateError::Undecided {
                     prefix: p.prefix.clone(),
                     reason: format!(
-                        "{} feet plates and no lateral position to tell them apart (no centre of pressure z, or no pelvis_tz and plates less than {:.2} m apart)",
-                        n_feet,
-                        2.0 * LATERAL_M
+                        "{n_feet} plates under the feet and no lateral position to tell them apart (a plate without a centre of pressure z, and no pelvis_tz)"
                     ),
                 })
             }
