@@ -1,5 +1,7 @@
 //! Fuzzing the loaders with proptest (shrinking to a minimal failing input): the scenario TOML
-//! loader, the motion-file reader (`.mot`/`.sto`) and the muscle-table loader, each on three
+//! loader, the motion-file reader (`.mot`/`.sto`), the force-file reader with its plates'
+//! assignment (0–6 plates of every naming style, empty ones, columns dropped or swapped, words
+//! and NaN among the values) and the muscle-table loader, each on three
 //! kinds of input — structured mutations of a valid file (values at their limits and beyond,
 //! wrong types, unknown keys), text mutations of it (bytes deleted, inserted, lines duplicated)
 //! and arbitrary text. Each case must satisfy the properties of `fuzz_properties` (accepted
@@ -46,6 +48,12 @@ fn scenario(text: String) {
 fn motion(text: String) {
     fuzz_properties::within(HANG, "the motion reader", move || {
         fuzz_properties::motion(&text)
+    });
+}
+
+fn grf(text: String) {
+    fuzz_properties::within(HANG, "the force-file reader", move || {
+        fuzz_properties::grf(&text)
     });
 }
 
@@ -458,6 +466,179 @@ proptest! {
     }
 }
 
+// ---- force files -------------------------------------------------------------------------------
+
+/// How a plate's columns are named: OpenSim (`P_vx`, with torques `P_mx` or `P'_x`) under
+/// each prefix style, or a flattened C3D table (`fN_1`, `fN_x`).
+const PLATE_STYLES: &[&str] = &[
+    "ground_force_{n}",
+    "{n}_ground_force",
+    "ground_force_r",
+    "ground_force_l",
+    "R_ground_force",
+    "ground_force_calcn_l",
+    "chair_ground_force",
+    "pelvis_force",
+    "c3d",
+    "c3d_xyz",
+];
+
+/// One plate: its style, whether it is loaded, where (x, z), a column to drop and whether to
+/// give a free torque.
+type PlateSpec = (&'static str, bool, f64, f64, Option<usize>, bool);
+
+fn plate_spec() -> impl Strategy<Value = PlateSpec> {
+    (
+        prop::sample::select(PLATE_STYLES),
+        prop::bool::weighted(0.7),
+        prop_oneof![3 => -0.8..0.6f64, 1 => prop::sample::select(&[0.0, 11.0, -400.0, 1e-300][..])],
+        -0.3..0.3f64,
+        prop::option::weighted(0.15, 0..9usize),
+        any::<bool>(),
+    )
+}
+
+/// A force file: 0–6 plates of any naming style, loaded or empty, columns dropped, shuffled,
+/// or words and NaN among the values.
+fn grf_file() -> impl Strategy<Value = String> {
+    (
+        prop::collection::vec(plate_spec(), 0..7),
+        1..40usize,
+        any::<prop::sample::Index>(),
+        prop::option::weighted(0.1, (any::<prop::sample::Index>(), field())),
+        any::<bool>(),
+    )
+        .prop_map(|(plates, rows, shuffle, bad, upside_down)| {
+            let mut labels: Vec<String> = Vec::new();
+            let mut cols: Vec<Vec<f64>> = Vec::new();
+            for (k, (style, loaded, x, z, drop, torque)) in plates.iter().enumerate() {
+                let n = k + 1;
+                let names: Vec<String> = match *style {
+                    "c3d" => ["f", "p", "m"]
+                        .iter()
+                        .flat_map(|q| (1..=3).map(move |a| format!("{q}{n}_{a}")))
+                        .collect(),
+                    "c3d_xyz" => ["f", "p", "m"]
+                        .iter()
+                        .flat_map(|q| ["x", "y", "z"].map(|a| format!("{q}{n}_{a}")))
+                        .collect(),
+                    s => {
+                        let p = s.replace("{n}", &n.to_string());
+                        let mut v: Vec<String> = ["vx", "vy", "vz", "px", "py", "pz"]
+                            .iter()
+                            .map(|q| format!("{p}_{q}"))
+                            .collect();
+                        let t = if *torque {
+                            p.replacen("force", "torque", 1)
+                        } else {
+                            p.clone()
+                        };
+                        v.extend(["x", "y", "z"].map(|a| {
+                            if *torque {
+                                format!("{t}_{a}")
+                            } else {
+                                format!("{p}_m{a}")
+                            }
+                        }));
+                        v
+                    }
+                };
+                // Force, point, torque: x, y, z each.
+                let fy = if *loaded { 300.0 } else { 0.0 }
+                    * if upside_down && k == 0 { -1.0 } else { 1.0 };
+                let values = [0.0, fy, 0.0, *x, 0.0, *z, 0.0, 0.0, 0.5];
+                for (i, name) in names.iter().enumerate() {
+                    if Some(i) == *drop {
+                        continue;
+                    }
+                    labels.push(name.clone());
+                    cols.push(
+                        (0..rows)
+                            .map(|r| values[i] * (1.0 + 0.01 * r as f64))
+                            .collect(),
+                    );
+                }
+            }
+            // Swap two columns' labels.
+            if labels.len() >= 2 {
+                let i = shuffle.index(labels.len());
+                let j = (i + 1) % labels.len();
+                labels.swap(i, j);
+            }
+            let mut s = format!(
+                "forces\nversion=1\nnRows={rows}\nnColumns={}\ninDegrees=yes\nendheader\ntime",
+                labels.len() + 1
+            );
+            for l in &labels {
+                s.push('\t');
+                s.push_str(l);
+            }
+            s.push('\n');
+            let bad_at = bad
+                .as_ref()
+                .map(|(i, f)| (i.index(rows * cols.len().max(1)), f.clone()));
+            for r in 0..rows {
+                s.push_str(&format!("{:?}", r as f64 * 0.01));
+                for (c, col) in cols.iter().enumerate() {
+                    s.push('\t');
+                    match &bad_at {
+                        Some((at, f)) if *at == r * cols.len() + c => s.push_str(f),
+                        _ => s.push_str(&format!("{:?}", col[r])),
+                    }
+                }
+                s.push('\n');
+            }
+            s
+        })
+}
+
+/// A valid three-plate force file, the lab's layout (the base of the text mutations).
+const VALID_GRF: &str = "forces\nversion=1\nnRows=2\nnColumns=15\ninDegrees=yes\nendheader\n\
+time\tground_force_1_vx\tground_force_1_vy\tground_force_1_px\tground_force_1_py\tground_force_1_pz\t\
+ground_force_2_vx\tground_force_2_vy\tground_force_2_px\tground_force_2_py\tground_force_2_pz\t\
+ground_force_3_vx\tground_force_3_vy\tground_force_3_px\tground_force_3_py\n\
+0\t-3\t300\t0.05\t0.006\t0.15\t-3\t310\t0.05\t0.006\t-0.15\t0\t0\t0\t0\n\
+0.01\t-3\t305\t0.05\t0.006\t0.15\t-3\t305\t0.05\t0.006\t-0.15\t0\t0\t0\t0\n";
+
+const GRF_FRAGMENTS: &[&str] = &[
+    "\t",
+    "\n",
+    "_vx",
+    "_px",
+    "_py",
+    "_mz",
+    "ground_force_",
+    "chair_",
+    "f1_1",
+    "_r",
+    "nan",
+    "1e999",
+    "-",
+    "0",
+    "12",
+    ".",
+    "endheader\n",
+];
+
+proptest! {
+    #![proptest_config(config(CASES))]
+
+    #[test]
+    fn grf_reader_on_generated_files(text in grf_file()) {
+        grf(text);
+    }
+
+    #[test]
+    fn grf_reader_on_an_edited_file(text in mutated(VALID_GRF, GRF_FRAGMENTS)) {
+        grf(text);
+    }
+
+    #[test]
+    fn grf_reader_on_any_text(text in "\\PC{0,200}") {
+        grf(text);
+    }
+}
+
 // ---- muscle tables -----------------------------------------------------------------------------
 
 /// A JSON value to put somewhere in a table.
@@ -578,6 +759,10 @@ proptest! {
 fn the_fuzzing_bases_are_accepted() {
     sitstand::config::Scenario::from_overrides_str("", "empty").unwrap();
     sitstand::interop::sto::StoTable::parse(VALID_MOTION).unwrap();
+    let (t, l) = sitstand::interop::sto::StoTable::parse_with_layout(VALID_GRF).unwrap();
+    let g = sitstand::interop::grf::ground_reactions(&t, &l).unwrap();
+    assert_eq!(g.plates.len(), 3);
+    assert!(g.plates[2].empty);
     sitstand::muscle::table::MuscleTable::from_json_str(
         "embedded",
         sitstand::muscle::table::EMBEDDED_DEFAULT_JSON,

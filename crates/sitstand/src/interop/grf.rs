@@ -57,6 +57,9 @@ pub const EMPTY_PLATE_FRACTION: f64 = 0.05;
 pub const LOADED_FRACTION: f64 = 0.25;
 /// A recorded point beyond this (m) from the lab origin is taken for millimetres.
 pub const MAX_POINT_M: f64 = 10.0;
+/// A recorded force (N) or torque (N·m) component beyond this is refused: 10 tonnes, a hundred
+/// body weights — another unit, or not a force plate.
+pub const MAX_LOAD: f64 = 1e5;
 
 /// Where a plate's name says it is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -135,6 +138,13 @@ pub enum GrfError {
     },
     #[error("line {line}, column {column} ({label}): centre of pressure {value} m is beyond {MAX_POINT_M} m; are the points in millimetres? OpenSim expects metres")]
     Millimetres {
+        line: usize,
+        column: usize,
+        label: String,
+        value: f64,
+    },
+    #[error("line {line}, column {column} ({label}): {value} is beyond {MAX_LOAD} (N or N·m): is it in another unit, or not a force plate's?")]
+    TooLarge {
         line: usize,
         column: usize,
         label: String,
@@ -379,6 +389,20 @@ pub fn ground_reactions(table: &StoTable, layout: &Layout) -> Result<GroundReact
                 }
             }
         }
+        for q in [Quantity::Force, Quantity::Torque] {
+            for a in 0..3 {
+                if let Some((ci, c)) = col(q, a) {
+                    if let Some(i) = c.iter().position(|v| v.abs() > MAX_LOAD) {
+                        return Err(GrfError::TooLarge {
+                            line: layout.row_line(i),
+                            column: ci + 2,
+                            label: table.labels[ci].clone(),
+                            value: c[i],
+                        });
+                    }
+                }
+            }
+        }
         let torque = col(Quantity::Torque, 2).map(|c| c.1);
         let mz: Vec<f64> = (0..n)
             .map(|i| px[i] * fy[i] - py[i] * fx[i] + torque.map_or(0.0, |t| t[i]))
@@ -386,7 +410,7 @@ pub fn ground_reactions(table: &StoTable, layout: &Layout) -> Result<GroundReact
         let peak = (0..n)
             .map(|i| {
                 let z = fz.map_or(0.0, |c| c[i]);
-                (fx[i] * fx[i] + fy[i] * fy[i] + z * z).sqrt()
+                fx[i].hypot(fy[i]).hypot(z)
             })
             .fold(0.0f64, f64::max);
         plates.push(Plate {

@@ -393,3 +393,75 @@ pub fn leg_residual(
         summary,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interop::grf::Plate;
+    use crate::recording::plate_assignment::PlateRule;
+
+    fn plate(prefix: &str, fx: f64, fy: f64, x: f64, y: f64) -> Plate {
+        Plate {
+            prefix: prefix.into(),
+            label: None,
+            force_x_n: vec![fx; 3],
+            force_y_n: vec![fy; 3],
+            moment_z_nm: vec![x * fy - y * fx; 3],
+            peak_force_n: fx.hypot(fy),
+            empty: fy == 0.0,
+            loaded_rows: 3,
+            centre_of_pressure_m: Some([x, y]),
+            centre_of_pressure_z_m: None,
+        }
+    }
+
+    fn assigned(prefix: &str, side: PlateRole) -> PlateAssignment {
+        PlateAssignment {
+            prefix: prefix.into(),
+            side,
+            rule: PlateRule::Given,
+            reason: String::new(),
+            label: None,
+            peak_force_n: 0.0,
+            centre_of_pressure_m: None,
+        }
+    }
+
+    #[test]
+    fn plates_are_summed_by_place_and_the_seat_is_kept_apart() {
+        let grf = GroundReactions {
+            time_s: vec![0.0, 0.01, 0.02],
+            plates: vec![
+                plate("a", 1.0, 200.0, 0.05, 0.0),
+                plate("b", 2.0, 100.0, 0.15, 0.0),
+                plate("c", 0.0, 300.0, 0.0, 0.0),
+                plate("seat", 10.0, 400.0, -0.4, 0.45),
+                plate("x", 0.0, 0.0, 0.0, 0.0),
+            ],
+        };
+        let layout = Layout {
+            endheader_line: 1,
+            labels_line: 2,
+            first_row_line: 3,
+        };
+        let each = resample_each(&grf, &layout, None, &[0.0, 0.005, 0.02]).unwrap();
+        let a = [
+            assigned("a", PlateRole::Right),
+            assigned("b", PlateRole::Right),
+            assigned("c", PlateRole::Left),
+            assigned("seat", PlateRole::Seat),
+            assigned("x", PlateRole::Ignored),
+        ];
+        let p = group(&grf, &each, &a, 3);
+        assert_eq!(p.feet.len(), 2);
+        assert_eq!(p.feet[0].prefixes, ["a", "b"]);
+        assert_eq!(p.feet[0].at[1], [3.0, 300.0, 0.05 * 200.0 + 0.15 * 100.0]);
+        // Σ F_y of the feet leaves the seat out.
+        assert_eq!(p.feet_vertical_n(2), 600.0);
+        let s = p.seat.as_ref().unwrap();
+        assert_eq!(s.at[0][1], 400.0);
+        assert_eq!(s.surface_height_m, 0.45);
+        // x = (M + y_s F_x) / F_y recovers the seat's point.
+        assert!((s.centre_of_pressure_x_m(0).unwrap() + 0.4).abs() < 1e-12);
+    }
+}

@@ -202,6 +202,80 @@ pub fn motion(text: &str) {
     }
 }
 
+/// The force-file reader and the plates' assignment: an accepted file has at least one loaded
+/// plate, every plate's columns as long as the file and finite, a centre of pressure for each
+/// loaded plate and none for an empty one; its plates are then assigned (feet at x = 0, hips
+/// 0.4 m behind, pelvis at z = 0) without a panic: each plate given a place, or an error naming
+/// one of the file's plates. A refused file names its line.
+pub fn grf(text: &str) {
+    use sitstand::interop::grf::ground_reactions;
+    use sitstand::recording::coordinates::Side;
+    use sitstand::recording::plate_assignment::{assign, Placement};
+    let lines = text.split('\n').count();
+    let Ok((t, layout)) = StoTable::parse_limited(text, &StoLimits::FORCE) else {
+        return; // the table reader's own properties: `motion`
+    };
+    match ground_reactions(&t, &layout) {
+        Ok(g) => {
+            assert!(!g.plates.is_empty());
+            assert!(g.loaded().count() >= 1, "no loaded plate accepted");
+            for p in &g.plates {
+                for c in [&p.force_x_n, &p.force_y_n, &p.moment_z_nm] {
+                    assert_eq!(c.len(), t.rows(), "{}", p.prefix);
+                    assert!(c.iter().all(|v| v.is_finite()), "{}", p.prefix);
+                }
+                assert!(p.peak_force_n.is_finite() && p.peak_force_n >= 0.0);
+                assert_eq!(p.empty, p.centre_of_pressure_m.is_none(), "{}", p.prefix);
+                if let Some([x, y]) = p.centre_of_pressure_m {
+                    assert!(x.abs() <= 10.0 && y.abs() <= 10.0, "{}", p.prefix);
+                }
+            }
+            let n = t.rows();
+            let place = Placement {
+                ankles_x_m: vec![(Side::Right, vec![0.0; n]), (Side::Left, vec![0.0; n])],
+                hip_x_m: vec![-0.4; n],
+                pelvis_z_m: Some(vec![0.0; n]),
+                heel_x_m: -0.05,
+                toe_x_m: 0.2,
+            };
+            let fy: Vec<Vec<f64>> = g.plates.iter().map(|p| p.force_y_n.clone()).collect();
+            match assign(&g, &fy, &place, &[]) {
+                Ok(a) => {
+                    assert_eq!(a.len(), g.plates.len());
+                    for (p, a) in g.plates.iter().zip(&a) {
+                        assert_eq!(p.prefix, a.prefix);
+                        assert_eq!(p.empty, a.rule == sitstand::api::PlateRule::Empty);
+                    }
+                }
+                Err(e) => {
+                    assert!(
+                        g.plates.iter().any(|p| p.prefix == e.prefix()),
+                        "an error about no plate of the file: {e}"
+                    );
+                    assert!(
+                        e.to_string()
+                            .starts_with(&format!("plate '{}'", e.prefix())),
+                        "{e}"
+                    );
+                }
+            }
+        }
+        Err(e) => {
+            let m = e.to_string();
+            assert!(names_a_line(&m), "{m}");
+            let line: usize = m["line ".len()..]
+                .split(|c: char| !c.is_ascii_digit())
+                .next()
+                .and_then(|d| d.parse().ok())
+                .unwrap_or_else(|| panic!("{m}"));
+            assert!(
+                (1..=lines + 1).contains(&line),
+                "line {line} of {lines}: {m}"
+            );
+        }
+    }
+}
+
 /// The muscle-table loader (JSON): an accepted table evaluates to finite fibre lengths over its
 /// fit domain; a refusal names the JSON position, or the group and field at fault.
 pub fn muscle_table(text: &str) {

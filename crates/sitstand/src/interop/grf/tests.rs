@@ -268,6 +268,23 @@ fn bad_force_files_say_what_is_wrong() {
     );
     let e = ground_reactions(&t, &l).unwrap_err();
     assert!(matches!(e, GrfError::NotUpward { .. }), "{e}");
+    // A force in another unit (or not a force).
+    let (t, l) = table(
+        &["f_vx", "f_vy", "f_px", "f_py"],
+        &[vec![0.0, 500.0, 0.1, 0.0], vec![0.0, 5e5, 0.1, 0.0]],
+    );
+    let e = ground_reactions(&t, &l).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            GrfError::TooLarge {
+                line: 8,
+                column: 3,
+                ..
+            }
+        ),
+        "{e}"
+    );
     // A torque alone is no plate.
     let (t, l) = table(&["ground_torque_x", "ground_torque_y"], &[vec![0.0, 0.0]]);
     assert!(matches!(
