@@ -512,3 +512,115 @@ fn regression_advise_from_motion_loads_the_configuration_once() {
         .collect();
     assert_eq!(warnings.len(), 1, "{stderr}");
 }
+
+/// The legs' force file with a chair plate named `prefix` added, 200 N for the first 0.3 s,
+/// 0.35 m behind the ankles.
+fn with_chair(prefix: &str, to: &Path) {
+    let text = std::fs::read_to_string(fixture("legs_rise_grf.mot")).unwrap();
+    let mut out = String::new();
+    let mut data = false;
+    for line in text.lines() {
+        if !data {
+            out.push_str(line);
+            if line.starts_with("time") {
+                for s in ["vx", "vy", "vz", "px", "py", "pz"] {
+                    out.push_str(&format!("\t{prefix}_{s}"));
+                }
+                data = true;
+            }
+        } else {
+            let t: f64 = line.split_whitespace().next().unwrap().parse().unwrap();
+            let fy = if t < 0.3 { 200.0 } else { 0.0 };
+            out.push_str(line);
+            out.push_str(&format!("\t0\t{fy}\t0\t-0.35\t0.45\t0"));
+        }
+        out.push('\n');
+    }
+    std::fs::write(to, out).unwrap();
+}
+
+#[test]
+fn regression_a_chair_plate_named_for_a_foot_names_the_plate_and_the_plate_option() {
+    let tmp = tempfile::tempdir().unwrap();
+    let grf = tmp.path().join("legs_grf.mot");
+    with_chair("R_ground_force", &grf);
+    let motion = fixture("legs_rise.mot");
+    let base = [
+        "analyze",
+        "--motion",
+        p(&motion),
+        "--grf",
+        p(&grf),
+        "--trials",
+        "0",
+        "--no-figures",
+    ];
+    let out = tmp.path().join("a");
+    let o = sitstand(&[&base[..], &["--out", p(&out)]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains(&format!("force file '{}'", grf.display())),
+        "{err}"
+    );
+    assert!(
+        err.contains("plate 'R_ground_force' is named for the right foot but lies under the seat"),
+        "{err}"
+    );
+    assert!(
+        err.contains("--plate R_ground_force=right|left|seat|both|ignore"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    // Given its place, it is the seat: printed and stored.
+    let o = sitstand(
+        &[
+            &base[..],
+            &["--plate", "R_ground_force=seat", "--out", p(&out)],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("plate ground_force_r → right foot: centre of pressure"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("plate R_ground_force → seat: given by --plate R_ground_force=seat"),
+        "{stdout}"
+    );
+    let rec = json(&out.join("recording.json"));
+    let plates = rec["force_plates"].as_array().unwrap();
+    assert_eq!(plates.len(), 3);
+    assert_eq!(plates[2]["side"], "seat");
+    assert_eq!(plates[2]["side_rule"], "given");
+    assert_eq!(plates[0]["side"], "right");
+    assert_eq!(plates[0]["side_rule"], "position");
+    // A chair plate named as one is the seat by position; a bad --plate names the flag.
+    with_chair("chair_force", &grf);
+    let out = tmp.path().join("b");
+    let o = sitstand(&[&base[..], &["--out", p(&out)]].concat());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("plate chair_force → seat: centre of pressure")
+    );
+    let o = sitstand(
+        &[
+            &base[..],
+            &[
+                "--plate",
+                "chair_force=hand",
+                "--out",
+                p(&tmp.path().join("c")),
+            ],
+        ]
+        .concat(),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--plate 'chair_force=hand'") && err.contains("right|left|seat|both|ignore"),
+        "{err}"
+    );
+}
