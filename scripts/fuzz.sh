@@ -14,13 +14,14 @@ cd "$(dirname "$0")/.."
 seconds=${1:-300}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(scenario_toml motion_file muscle_table)
+[[ ${#targets[@]} -gt 0 ]] || targets=(scenario_toml motion_file muscle_table grf_file)
 
 seeds() {
   case $1 in
     scenario_toml) echo fuzz/seeds/scenario_toml ;;
     motion_file) echo fuzz/seeds/motion_file ;;
     muscle_table) echo data/muscles ;;
+    grf_file) echo fuzz/seeds/grf_file ;;
   esac
 }
 

@@ -763,6 +763,19 @@ fn the_fuzzing_bases_are_accepted() {
     let g = sitstand::interop::grf::ground_reactions(&t, &l).unwrap();
     assert_eq!(g.plates.len(), 3);
     assert!(g.plates[2].empty);
+    // The cargo-fuzz target's seeds are force files it reads.
+    let seeds = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/seeds/grf_file");
+    let mut n = 0;
+    for e in std::fs::read_dir(&seeds).unwrap() {
+        let path = e.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let (t, l) = sitstand::interop::sto::StoTable::parse_with_layout(&text).unwrap();
+        sitstand::interop::grf::ground_reactions(&t, &l)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        fuzz_properties::grf(&text);
+        n += 1;
+    }
+    assert!(n >= 5, "{n} seeds");
     sitstand::muscle::table::MuscleTable::from_json_str(
         "embedded",
         sitstand::muscle::table::EMBEDDED_DEFAULT_JSON,
