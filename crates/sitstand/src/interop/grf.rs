@@ -438,7 +438,7 @@ pub fn ground_reactions(table: &StoTable, layout: &Layout) -> Result<GroundReact
         }
     }
     let largest = plates.iter().map(|p| p.peak_force_n).fold(0.0f64, f64::max);
-    if !(largest >= EMPTY_PLATE_N) {
+    if largest < EMPTY_PLATE_N {
         return Err(GrfError::NoLoad {
             line,
             largest_n: largest,
