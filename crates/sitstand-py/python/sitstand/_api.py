@@ -206,7 +206,13 @@ def _advice_arguments(arguments: Dict[str, Any]) -> Dict[str, Any]:
         kw["from_motion"] = _path(kw.pop("motion"))
         kw["model"] = _path(kw["model"])
         kw["grf"] = _path(kw["grf"])
+        kw["plates"] = _plates(kw["plates"])
     return kw
+
+
+def _plates(plates: Optional[Mapping[str, str]]) -> List[str]:
+    """``{"ground_force_3": "seat"}`` as the native ``PREFIX=ROLE`` strings (``--plate``)."""
+    return [f"{k}={v}" for k, v in (plates or {}).items()]
 
 
 def _path(p: Optional[Union[str, "os.PathLike[str]"]]) -> Optional[str]:
@@ -233,15 +239,17 @@ def advise_from_motion(
     fixed_hip_offset: bool = False,
     scenario: Optional[Scenario] = None,
     progress: Progress = None,
+    plates: Optional[Mapping[str, str]] = None,
 ) -> MotionAdvice:
     """The advice for the person of a recording (``sitstand advise --from-motion FILE``): the
     recording (as :func:`analyze` reads it) is analysed without intervals, the seat taken from
     its seat-off hip heights (unless ``seat_height_m`` is given), and the advice for that body
     and seat set beside each measured rise. The person: ``height_m`` (m) and ``mass_kg`` (kg),
     or a scaled OpenSim ``model`` (``--model``); ``grf``: the recording's ground reactions
-    (``--grf``: seat-off from the force); ``from_s``/``to_s`` (s): one rise between these times
-    instead of every rise found (``--from-s``/``--to-s``). The other arguments are
-    :func:`advise`'s."""
+    (``--grf``: seat-off from the force; ``plates`` puts its plates, prefix → ``right``,
+    ``left``, ``seat``, ``both`` or ``ignore``, whatever their position says: ``--plate``);
+    ``from_s``/``to_s`` (s): one rise between these times instead of every rise found
+    (``--from-s``/``--to-s``). The other arguments are :func:`advise`'s."""
     return MotionAdvice(_native.advise(**_advice_arguments(locals())))
 
 
@@ -256,17 +264,30 @@ def analyze(
     trials: Optional[int] = None,
     objective: str = "activation_squared",
     scenario: Optional[Scenario] = None,
+    plates: Optional[Mapping[str, str]] = None,
 ) -> Analysis:
     """One recording (``sitstand analyze --motion FILE``): an OpenSim motion or storage file
     (full-body models, OpenCap, sitstand's exports, recognised by their columns), with its
-    ground reactions ``grf`` when given; the person from ``height_m`` (m) and ``mass_kg`` (kg)
+    ground reactions ``grf`` when given (any number of plates, each placed under a foot or the
+    seat by its centre of pressure; ``plates`` places some by hand, prefix → ``right``, ``left``,
+    ``seat``, ``both`` or ``ignore``, as ``--plate``); the person from ``height_m`` (m) and ``mass_kg`` (kg)
     or a scaled OpenSim ``model``; every rise found (or the one from ``from_s`` to ``to_s``, s),
     both legs, with intervals over ``trials`` random parameter sets (default: the scenario's;
     0: none). For many recordings, call it for each (the command line's
     ``analyze FILES_OR_FOLDERS…`` also writes ``recordings.html``)."""
     return Analysis(
         _native.analyze(
-            _path(motion), _path(grf), height_m, mass_kg, _path(model), from_s, to_s, trials, objective, scenario
+            _path(motion),
+            _path(grf),
+            height_m,
+            mass_kg,
+            _path(model),
+            from_s,
+            to_s,
+            trials,
+            objective,
+            scenario,
+            _plates(plates),
         )
     )
 
