@@ -47,6 +47,7 @@ fn flag(argument: &str) -> String {
         "objectives" => "--objective".into(),
         "shards" => "shards".into(),
         "force" => "--grf".into(),
+        "plates" => "--plate".into(),
         a => format!("--{}", a.replace('_', "-")),
     }
 }

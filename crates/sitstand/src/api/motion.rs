@@ -23,7 +23,7 @@ use crate::recording::analysis::{
     analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
 };
 use crate::recording::paper_map::seat_scenario;
-use crate::recording::plate_assignment::PlateChoice;
+use crate::recording::plate_assignment::{PlateChoice, PlateError};
 use crate::recording::{person, Person};
 use crate::whatif::advise::AdviceRequest;
 
@@ -247,6 +247,12 @@ pub const MAX_RECORDING_TRIALS: u32 = 10_000;
 /// The error of an analysis, naming the file it is about.
 fn recording_error(e: RecordingError, r: &RecordingRequest) -> Error {
     if let (RecordingError::Plate(p), Some(g)) = (&e, &r.grf) {
+        if let PlateError::Unknown { .. } = p {
+            return Error::Argument {
+                argument: "plates",
+                message: format!("force file '{}': {p}", g.name),
+            };
+        }
         return Error::Plate {
             file: g.name.clone(),
             prefix: p.prefix().to_string(),
