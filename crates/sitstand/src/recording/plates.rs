@@ -27,8 +27,9 @@ use crate::study::detail::MovementDetail;
 /// Bottom-up inverse dynamics of one leg over a rise.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LegResidual {
+    /// The plate(s) under this foot, `+`-joined (with those under both feet).
     pub plate: String,
-    /// The plate carried both feet: this leg took half its load.
+    /// A plate carried both feet: this leg took half its load (beside its own plates' whole).
     pub shared_plate: bool,
     /// The ankle's place in the lab (m), as used, and its spread over the rise (SD, m).
     pub ankle_in_lab_m: [f64; 2],
@@ -342,15 +343,41 @@ pub fn leg_residual(
     f0: usize,
     f1: usize,
 ) -> Option<LegResidual> {
-    let foot = plates.feet.iter().find(|f| {
-        f.side == PlateRole::Both
-            || (f.side == PlateRole::Right && leg.side == Side::Right)
-            || (f.side == PlateRole::Left && leg.side == Side::Left)
-    })?;
-    let (side, load) = (foot.side, &foot.at);
-    let prefix = foot.prefixes.join("+");
+    // This foot's plates, and half of those under both feet.
+    let own = match leg.side {
+        Side::Right => PlateRole::Right,
+        Side::Left => PlateRole::Left,
+    };
+    let under: Vec<(&FootLoad, f64)> = plates
+        .feet
+        .iter()
+        .filter_map(|f| match f.side {
+            s if s == own => Some((f, 1.0)),
+            PlateRole::Both => Some((f, 0.5)),
+            _ => None,
+        })
+        .collect();
+    if under.is_empty() {
+        return None;
+    }
+    let shared = under.iter().any(|(f, _)| f.side == PlateRole::Both);
+    let prefix = under
+        .iter()
+        .flat_map(|(f, _)| f.prefixes.iter().map(String::as_str))
+        .collect::<Vec<_>>()
+        .join("+");
+    let load: Vec<[f64; 3]> = (0..kin.time_s.len())
+        .map(|i| {
+            let mut sum = [0.0; 3];
+            for (f, share) in &under {
+                for j in 0..3 {
+                    sum[j] += share * f.at[i][j];
+                }
+            }
+            sum
+        })
+        .collect();
     let ankles = ankle_in_lab(kin, leg, person, family, body)?;
-    let share = if side == PlateRole::Both { 0.5 } else { 1.0 };
     let m = (f1 - f0 + 1) as f64;
     let mean = |c: usize| ankles[f0..=f1].iter().map(|a| a[c]).sum::<f64>() / m;
     let am = [mean(0), mean(1)];
@@ -367,7 +394,7 @@ pub fn leg_residual(
         .map(|(i, fd)| {
             let s = &leg.states[i];
             let ps = pose(body, &s.angles, &s.velocities, &s.accelerations);
-            let [fx, fy, mo] = load[i].map(|v| v * share);
+            let [fx, fy, mo] = load[i];
             // The moment about the ankle: M_a = M_O − a_lab × F.
             let m_ankle = mo - (am[0] * fy - am[1] * fx);
             let bu = bottom_up(body, &ps, [fx, fy], m_ankle);
@@ -386,7 +413,7 @@ pub fn leg_residual(
     let summary = ResidualSummary::of(&frames, body);
     Some(LegResidual {
         plate: prefix,
-        shared_plate: side == PlateRole::Both,
+        shared_plate: shared,
         ankle_in_lab_m: am,
         ankle_in_lab_sd_m: [sd(0), sd(1)],
         frames,
