@@ -49,6 +49,15 @@
       }
       body.appendChild(row);
     }
+    // The force file's plates: where each went and why (as the CLI prints them).
+    const PLACE = { right: 'right foot', left: 'left foot', both: 'both feet', seat: 'seat', ignored: 'ignored' };
+    const plates = $('#plates');
+    plates.innerHTML = '';
+    for (const p of (a.recording.force_plates || [])) {
+      const li = document.createElement('li');
+      li.textContent = `plate ${p.prefix} → ${PLACE[p.side] || p.side}${p.side_rule === 'empty' ? ' (empty)' : ''}: ${p.reason}`;
+      plates.appendChild(li);
+    }
     const w = $('#warnings');
     w.innerHTML = '';
     for (const text of a.warnings) {
