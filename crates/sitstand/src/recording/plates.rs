@@ -370,8 +370,8 @@ pub fn leg_residual(
         .map(|i| {
             let mut sum = [0.0; 3];
             for (f, share) in &under {
-                for j in 0..3 {
-                    sum[j] += share * f.at[i][j];
+                for (s, v) in sum.iter_mut().zip(f.at[i]) {
+                    *s += share * v;
                 }
             }
             sum
