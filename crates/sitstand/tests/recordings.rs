@@ -583,3 +583,34 @@ fn regression_right_left_and_chair_plates_are_read_from_a_file() {
     assert_eq!(a.plates[2].side, PlateRole::Seat);
     assert_eq!(a.plates[2].rule, PlateRule::Given);
 }
+
+#[test]
+fn a_plate_under_both_feet_gives_each_leg_half_beside_its_own_plates() {
+    let s = unfiltered();
+    let motion = read("legs_rise.mot");
+    let grf = read("legs_rise_grf.mot");
+    let given = |r: &str, l: &str| AnalysisOptions {
+        plates: vec![
+            PlateChoice::parse(&format!("ground_force_r={r}")).unwrap(),
+            PlateChoice::parse(&format!("ground_force_l={l}")).unwrap(),
+        ],
+        ..options()
+    };
+    // Both plates under both feet: each leg takes half their sum, which the symmetric fixture
+    // makes nearly its own (its feet differ by about 1 N).
+    let a = run(&s, &motion, Some(&grf), &given("both", "both")).unwrap();
+    for leg in &a.rises[0].legs {
+        let r = leg.residual.as_ref().unwrap();
+        assert!(r.shared_plate);
+        assert_eq!(r.plate, "ground_force_r+ground_force_l");
+        assert!(r.summary.max_force_n < 5.0, "{:?}", r.summary);
+    }
+    // The right plate under both feet, the left under the left: the left leg carries its own
+    // plate and half the right one (≈ 200 N too much), the right leg half its own.
+    let a = run(&s, &motion, Some(&grf), &given("both", "left")).unwrap();
+    let [right, left] = [0, 1].map(|k| a.rises[0].legs[k].residual.clone().unwrap());
+    assert_eq!(left.plate, "ground_force_r+ground_force_l");
+    assert_eq!(right.plate, "ground_force_r");
+    assert!(left.summary.max_force_n > 150.0, "{:?}", left.summary);
+    assert!(right.summary.max_force_n > 150.0, "{:?}", right.summary);
+}
