@@ -87,6 +87,7 @@ fn analyse(d: &Path, trial: &str, plates: bool) -> RecordingResults {
         name: trial.to_string(),
         motion: input(&d.join(format!("ik/{trial}_manual_scaling_ik.mot"))),
         grf: plates.then(|| input(&d.join(format!("grf/{trial}_grf.mot")))),
+        plates: Default::default(),
     };
     let options = RecordingOptions {
         trials: Some(0),
@@ -330,4 +331,9 @@ fn moments_with_plates_agree_with_opensim() {
         assert!(x.rms[1] <= 0.2, "knee {x:?}");
         assert!(x.rms[2] <= 0.15, "ankle {x:?}");
     }
+    // Ankle: r ≥ 0.8 on 24 of 25 legs; on STSweakLegs1's first rise the left ankle's moment is
+    // nearly constant (r 0.23 at an RMS difference of 0.09 N·m/kg): correlation says little there.
+    let low: Vec<_> = f.iter().filter(|x| x.r[2] < 0.8).collect();
+    assert!(low.len() <= 1, "{low:?}");
+    assert!(low.iter().all(|x| x.rms[2] <= 0.1), "{low:?}");
 }

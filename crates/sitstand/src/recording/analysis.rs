@@ -13,7 +13,8 @@ use super::phases::{
     given_rise, kinematic_rises, lean_onset, seat_off_from_feet, seat_off_from_support, NoRise,
     Rise, SupportUndecided,
 };
-use super::plates::{leg_residual, resample, LegResidual};
+use super::plate_assignment::{PlateAssignment, PlateChoice, PlateError, PlateRole};
+use super::plates::{leg_residual, measured_plates, LegResidual};
 use super::plausibility::Plausibility;
 use super::recognition::{recognised_kinematics, RecognitionError};
 use super::segments::{Kinematics, LegKinematics, ReadSettings};
@@ -23,7 +24,7 @@ use crate::body::BodyModel;
 use crate::config::{FilterPadding, Objective};
 use crate::contact::HipContactModel;
 use crate::interop::filter::{LowPass, Padding};
-use crate::interop::grf::{ground_reactions, GrfError, PlateSide};
+use crate::interop::grf::{ground_reactions, GrfError};
 use crate::interop::measured::MotionError;
 use crate::interop::sto::{Layout, StoTable};
 use crate::muscle::table::MuscleTable;
@@ -57,6 +58,8 @@ pub struct AnalysisOptions {
     pub to_s: Option<f64>,
     /// Put each rise on the paper's map (synthetic movements of the same body and seat).
     pub paper_map: bool,
+    /// Plates whose place is given (`--plate PREFIX=ROLE`), over their position and name.
+    pub plates: Vec<PlateChoice>,
 }
 
 /// Why a recording cannot be analysed. [`RecordingError::in_force_file`] tells which file.
@@ -71,6 +74,8 @@ pub enum RecordingError {
     /// The planar hip and the recorded pelvis height disagree ([`super::recognition`]).
     #[error("{0}")]
     Recognition(RecognitionError),
+    #[error("{0}")]
+    Plate(PlateError),
     #[error("line {line}: {source}")]
     GrfSignal { line: usize, source: MotionError },
     #[error(
@@ -121,6 +126,7 @@ impl RecordingError {
         matches!(
             self,
             RecordingError::Grf(_)
+                | RecordingError::Plate(_)
                 | RecordingError::GrfSignal { .. }
                 | RecordingError::GrfRange { .. }
         )
@@ -269,8 +275,9 @@ pub struct RecordingAnalysis {
     pub kinematics: Kinematics,
     pub body: BodyModel,
     pub rises: Vec<RiseAnalysis>,
-    /// The force file's plates (prefix, side, how the side was decided).
-    pub plates: Vec<(String, PlateSide, String)>,
+    /// The force file's plates: where each went (a foot, both feet, the seat, ignored), by
+    /// which rule and why.
+    pub plates: Vec<PlateAssignment>,
     /// The seat's reaction, with force plates under the feet.
     pub seat_reaction: Option<SeatReaction>,
     pub warnings: Vec<String>,
@@ -470,30 +477,40 @@ pub fn analyze_recording(
     };
     // Ground reaction.
     let mut plates_info = Vec::new();
+    let family = map.set.family();
     let plates = match input.grf {
         Some((t, l)) => {
             let g = ground_reactions(t, l).map_err(RecordingError::Grf)?;
-            plates_info = g
-                .plates
-                .iter()
-                .map(|p| (p.prefix.clone(), p.side, p.side_rule.to_string()))
-                .collect();
-            Some(resample(&g, l, settings.filter.as_ref(), time)?)
+            if family.is_some() && kin.pelvis_position_m.is_none() {
+                return Err(RecordingError::GrfUnplaced { set: map.set.key() });
+            }
+            let (p, info) = measured_plates(
+                &g,
+                l,
+                settings.filter.as_ref(),
+                &kin,
+                input.motion,
+                person,
+                family,
+                &body,
+                &options.plates,
+                map.set.key(),
+            )?;
+            plates_info = info;
+            if p.feet.is_empty() {
+                warnings.push("no force plate under the feet (every loaded plate is the seat's or ignored): no bottom-up check of the legs".into());
+            }
+            Some(p)
         }
         None => None,
     };
-    let family = map.set.family();
     let mut seat_reaction = None;
     if let Some(p) = &plates {
-        if family.is_some() && kin.pelvis_position_m.is_none() {
-            return Err(RecordingError::GrfUnplaced { set: map.set.key() });
-        }
         // The seat's reaction, estimated from whole-body dynamics (what the feet do not carry),
-        // and the force rule for seat-off: its share of the body weight falls to zero.
+        // and the force rule for seat-off: the feet's plates (a seat plate is the seat's share
+        // itself) reach the weight they measure while the person stands.
         let support = feet_only_support(&body, &kin);
-        let feet: Vec<f64> = (0..n)
-            .map(|i| p.loads.iter().map(|(_, _, l)| l[i][1]).sum())
-            .collect();
+        let feet: Vec<f64> = (0..n).map(|i| p.feet_vertical_n(i)).collect();
         let estimate = SeatReaction::estimated(
             &support.required_vertical_force_n,
             &feet,
@@ -528,7 +545,7 @@ pub fn analyze_recording(
         seat_reaction = Some(estimate);
     }
     if let Some(p) = &plates {
-        if p.loads.iter().any(|(s, _, _)| *s == PlateSide::Both) {
+        if p.feet.iter().any(|f| f.side == PlateRole::Both) {
             warnings.push(
                 "one force plate under both feet: each leg's bottom-up inverse dynamics takes half its load".into(),
             );

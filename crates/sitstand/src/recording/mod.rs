@@ -9,6 +9,7 @@
 //! - [`phases`]: seat-off and the end of each rise (kinematic and force rules);
 //! - [`bottom_up`]: inverse dynamics from a measured ground reaction and the model's residual;
 //! - [`support`]: the ground reaction and centre of pressure the feet alone would need;
+//! - [`plate_assignment`]: which foot, both feet or the seat each force plate is under;
 //! - [`plates`]: force plates at the motion's frames, the feet's place on them, each leg's residual;
 //! - [`mod@person`]: the person's body (height and mass, or a scaled OpenSim model);
 //! - [`paper_map`]: a rise's seat-off posture beside the synthetic movements of the same body
@@ -31,6 +32,7 @@ pub mod loads;
 pub mod paper_map;
 pub mod person;
 pub mod phases;
+pub mod plate_assignment;
 pub mod plates;
 pub mod plausibility;
 pub mod recognition;
