@@ -615,14 +615,17 @@ fn regression_the_three_addbiomechanics_trials_together_write_every_one_that_suc
             assert!(err.contains(&format!("{t}: motion file")), "{err}");
             assert!(!out.join(t).exists(), "{t}");
         } else {
-            // Five rises, both legs.
-            assert_eq!(mine.len(), 10, "{t}: {mine:?}");
+            // Five rises, both legs — one leg in STSAsym1, whose left foot stands on its toes
+            // (that leg is left out, with a warning).
+            let legs = if t == "STSAsym1_ik" { 1 } else { 2 };
+            assert_eq!(mine.len(), 5 * legs, "{t}: {mine:?}");
             assert!(out.join(t).join("rise_5/movement.json").is_file(), "{t}");
         }
     }
     for t in ["STS1_ik", "STSweakLegs1_ik"] {
         assert!(rows.iter().any(|r| r[0] == t && r[2] == "ok"), "{t}");
     }
+}
 
 /// The legs' force file with a chair plate named `prefix` added, 200 N for the first 0.3 s,
 /// 0.35 m behind the ankles.
