@@ -47,8 +47,16 @@ coordinate (flexion, dorsiflexion), so extensors and plantarflexors come out neg
 moment arms are positive for hip extension, knee extension and ankle plantarflexion:
     r_sitstand = -sign * r_opensim * dq/dtheta     (sign from the mapping's [coordinates]).
 
+Posture-dependent moment arms (--moment-arm-output): for the recording commands' muscle model
+(`muscles.moment_arms = "posture"`), the F0-weighted group moment arm r_j(theta) about each of the
+group's joints is sampled with Muscle.computeMomentArm on the same grid and fitted with the same
+quadratic terms as the fibre-length ratio, in sitstand's signs (metres). It is written to a
+separate companion file, so that the fibre-length table (whose sha256 identifies the paper's
+study in its outputs) stays byte for byte what it was.
+
 Usage (from the repository root; tools/muscle_table/regenerate.sh wraps this in a venv):
-    python tools/muscle_table/generate.py --output data/muscles/rajagopal2016.json
+    python tools/muscle_table/generate.py --output data/muscles/rajagopal2016.json \
+        --moment-arm-output data/muscles/rajagopal2016_moment_arms.json
     python tools/muscle_table/generate.py --model ../shared/models/RajagopalLaiUhlrich2023.osim \
         --output data/muscles/rajagopal_lai_uhlrich2023.json
 """
@@ -70,6 +78,8 @@ DEFAULT_MAPPING = "tools/muscle_table/mapping_rajagopal.toml"
 
 FORMAT_NAME = "sitstand-muscle-table"
 FORMAT_VERSION = 1
+MOMENT_ARM_FORMAT_NAME = "sitstand-moment-arm-table"
+MOMENT_ARM_FORMAT_VERSION = 1
 
 # sitstand's joints and muscle groups, in the order of its arrays (crates/sitstand/src/joint.rs,
 # crates/sitstand/src/muscle/mod.rs).
@@ -346,6 +356,16 @@ class Sampler:
             }
         return out
 
+    def group_moment_arm(self, weights, joints, point, joint):
+        """F0-weighted moment arm (m, sitstand's sign) of a group's members about `joint`, with
+        the group's joints at `point` and the other joints at 0."""
+        self.set_pose(full_pose(joints, point))
+        coord = self.coords[joint]
+        return sum(
+            w * -float(self.members[n].computeMomentArm(self.state, coord)) * self._dq_dtheta(joint)
+            for n, w in weights.items()
+        )
+
     def parameters(self, name):
         m = self.members[name]
         rigid = self._rigid(m)
@@ -589,6 +609,112 @@ def build_table(args):
     }
 
 
+def build_moment_arm_table(args, table_path):
+    """The companion table of posture-dependent moment arms r_j(theta) (see the module docs)."""
+    mapping_path = rel_to_repo(args.mapping)
+    model_path = rel_to_repo(args.model)
+    mapping = tomllib.loads(mapping_path.read_text())
+    groups = {g: dict(mapping["groups"][g]) for g in GROUPS}
+    if args.variant:
+        v = mapping["variants"][args.variant]
+        groups[v["group"]]["members"] = list(v["members"])
+    member_names = [n for g in GROUPS for n in groups[g]["members"]]
+    sampler = Sampler(model_path, mapping, member_names, args.definition, args.ankle_mapping)
+    domain = {}
+    for j in JOINTS:
+        lo, hi = sampler.ranges[j]
+        domain[j] = (max(lo, math.radians(FIT_LOWER_DEG[j])), hi)
+    ma_pose = tuple(math.radians(MOMENT_ARM_POSTURE_DEG[j]) for j in JOINTS)
+    out_groups = []
+    for g in GROUPS:
+        spec = groups[g]
+        joints = list(spec["joints"])
+        names = list(spec["members"])
+        f0 = {n: float(sampler.members[n].getMaxIsometricForce()) for n in names}
+        total = sum(f0.values())
+        weights = {n: f0[n] / total for n in names}
+        pts = grid_points(joints, domain)
+        sts = sts_points(joints, domain)
+        axes = [[domain[j][0], 0.5 * (domain[j][0] + domain[j][1]), domain[j][1]] for j in joints]
+        checks = [(x,) for x in axes[0]] if len(joints) == 1 else [(x, y) for x in axes[0] for y in axes[1]]
+        seat_off = tuple(min(max(ma_pose[JOINTS.index(j)], domain[j][0]), domain[j][1]) for j in joints)
+        if seat_off not in checks:
+            checks.append(seat_off)
+        arms = []
+        for joint in joints:
+            vals = [sampler.group_moment_arm(weights, joints, p, joint) for p in pts]
+            coef, *_ = np.linalg.lstsq(design_matrix(pts), np.asarray(vals), rcond=None)
+            sts_vals = [sampler.group_moment_arm(weights, joints, p, joint) for p in sts]
+            check_points = [
+                {
+                    "angles_rad": list(p),
+                    "model": sampler.group_moment_arm(weights, joints, p, joint),
+                    "fit": float(design_matrix([p])[0] @ coef),
+                }
+                for p in checks
+            ]
+            arms.append(
+                {
+                    "joint": joint,
+                    "coefficients": [float(c) for c in coef],
+                    "fit_error": {
+                        "valid_range": fit_errors(coef, pts, vals),
+                        "sts_region": fit_errors(coef, sts, sts_vals),
+                    },
+                    "check_points": check_points,
+                }
+            )
+        out_groups.append(
+            {
+                "muscle": g,
+                "joints": joints,
+                "terms": terms_for(joints),
+                "members": names,
+                "arms": arms,
+            }
+        )
+    table_file = rel_to_repo(table_path)
+    return {
+        "format": MOMENT_ARM_FORMAT_NAME,
+        "format_version": MOMENT_ARM_FORMAT_VERSION,
+        "source": {
+            "model_file": model_path.name,
+            "model_sha256": sha256_file(model_path),
+            "model_name": sampler.model.getName(),
+            "opensim_version": osim.__version__,
+            "mapping_file": mapping_path.name,
+            "mapping_sha256": sha256_file(mapping_path),
+            "variant": args.variant or "",
+            "fibre_length_table": table_file.name,
+            "generator": "tools/muscle_table/generate.py",
+        },
+        "moment_arms": {
+            "units": "m",
+            "source": (
+                "OpenSim Muscle.computeMomentArm about each coordinate (handles the patella "
+                "coupling), F0-weighted over the group's members"
+            ),
+            "sign_convention": (
+                "sitstand: positive = hip extension, knee extension, ankle plantarflexion; "
+                "= -sign * (OpenSim moment arm, positive when the muscle increases the coordinate) * dq/dtheta"
+            ),
+            "ankle_mapping": args.ankle_mapping,
+            "zero_elsewhere": "a group's moment arm about a joint it does not cross is 0",
+        },
+        "fit": {
+            "method": "least squares (numpy.linalg.lstsq) on the group's F0-weighted mean moment arm",
+            "terms_one_joint": ["1", "x", "x^2"],
+            "terms_two_joint": ["1", "x", "y", "x^2", "y^2", "x*y"],
+            "variables": "x = first, y = second of the group's joints in the order hip, knee, ankle; radians",
+            "domain_rad": {j: list(domain[j]) for j in JOINTS},
+            "grid_step_deg": {j: GRID_STEP_DEG[j] for j in JOINTS},
+            "error_note": "errors are fit minus model moment arm (m) on the grid and on the sit-to-stand region of the fibre-length table",
+            "extrapolation": "outside the domain the quadratic extrapolates, as the fibre-length fits do",
+        },
+        "groups": out_groups,
+    }
+
+
 # ---- deterministic JSON ------------------------------------------------------------------------
 
 
@@ -637,6 +763,11 @@ def main(argv=None):
     ap.add_argument("--variant", default="", help="mapping variant, e.g. hamstrings_bfsh")
     ap.add_argument("--ankle-mapping", choices=["coordinate", "sagittal"], default="coordinate")
     ap.add_argument("--output", required=True, help="JSON file to write (relative to the repo root)")
+    ap.add_argument(
+        "--moment-arm-output",
+        default="",
+        help="also write the posture-dependent moment-arm fits r(theta) to this JSON file",
+    )
     args = ap.parse_args(argv)
 
     table = build_table(args)
@@ -656,6 +787,20 @@ def main(argv=None):
             file=sys.stderr,
         )
     print(f"wrote {out}", file=sys.stderr)
+    if args.moment_arm_output:
+        arms = build_moment_arm_table(args, args.output)
+        out = rel_to_repo(args.moment_arm_output)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(to_json(arms) + "\n")
+        for g in arms["groups"]:
+            for a in g["arms"]:
+                e = a["fit_error"]
+                print(
+                    f"{g['muscle']:18s} r_{a['joint']:5s} rms {e['valid_range']['rms']:.4f} max {e['valid_range']['max_abs']:.4f} m | "
+                    f"sts rms {e['sts_region']['rms']:.4f} max {e['sts_region']['max_abs']:.4f} m",
+                    file=sys.stderr,
+                )
+        print(f"wrote {out}", file=sys.stderr)
 
 
 if __name__ == "__main__":

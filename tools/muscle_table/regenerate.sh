@@ -2,7 +2,8 @@
 # Regenerates the committed muscle fibre-length tables from the OpenSim models in ../shared/models.
 #
 #   tools/muscle_table/regenerate.sh            rewrite data/muscles/rajagopal2016.json and
-#                                               data/muscles/rajagopal_lai_uhlrich2023.json
+#                                               data/muscles/rajagopal_lai_uhlrich2023.json, and
+#                                               their *_moment_arms.json companions
 #   tools/muscle_table/regenerate.sh --check    regenerate into a temporary folder and compare
 #                                               byte for byte with the committed files
 #   tools/muscle_table/regenerate.sh -- ARGS    run generate.py with ARGS (e.g. --definition
@@ -19,10 +20,11 @@ GEN="tools/muscle_table/generate.py"
 source "$ROOT/tools/osim_venv.sh"
 PY="$OSIM_PY"
 
-# model (relative to the repository root) and the committed table it produces
+# model (relative to the repository root), the committed fibre-length table it produces and its
+# companion of posture-dependent moment-arm fits (muscles.moment_arms = "posture")
 TABLES=(
-  "../shared/models/Rajagopal2016.osim data/muscles/rajagopal2016.json"
-  "../shared/models/RajagopalLaiUhlrich2023.osim data/muscles/rajagopal_lai_uhlrich2023.json"
+  "../shared/models/Rajagopal2016.osim data/muscles/rajagopal2016.json data/muscles/rajagopal2016_moment_arms.json"
+  "../shared/models/RajagopalLaiUhlrich2023.osim data/muscles/rajagopal_lai_uhlrich2023.json data/muscles/rajagopal_lai_uhlrich2023_moment_arms.json"
 )
 
 case "${1:-}" in
@@ -35,21 +37,24 @@ case "${1:-}" in
     trap 'rm -rf "$tmp"' EXIT
     status=0
     for entry in "${TABLES[@]}"; do
-      read -r model table <<<"$entry"
-      "$PY" "$GEN" --model "$model" --output "$tmp/$(basename "$table")"
-      if cmp "$tmp/$(basename "$table")" "$table"; then
-        echo "identical: $table" >&2
-      else
-        echo "DIFFERS: $table" >&2
-        status=1
-      fi
+      read -r model table arms <<<"$entry"
+      "$PY" "$GEN" --model "$model" --output "$tmp/$(basename "$table")" \
+        --moment-arm-output "$tmp/$(basename "$arms")"
+      for f in "$table" "$arms"; do
+        if cmp "$tmp/$(basename "$f")" "$f"; then
+          echo "identical: $f" >&2
+        else
+          echo "DIFFERS: $f" >&2
+          status=1
+        fi
+      done
     done
     exit $status
     ;;
   "")
     for entry in "${TABLES[@]}"; do
-      read -r model table <<<"$entry"
-      "$PY" "$GEN" --model "$model" --output "$table"
+      read -r model table arms <<<"$entry"
+      "$PY" "$GEN" --model "$model" --output "$table" --moment-arm-output "$arms"
     done
     ;;
   *)

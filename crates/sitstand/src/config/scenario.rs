@@ -224,6 +224,12 @@ impl MuscleParams {
 #[serde(deny_unknown_fields)]
 pub struct MusclesConfig {
     pub table: String,
+    /// Which moment arms the static optimisation uses ([`MomentArmChoice`]): `auto` (the
+    /// paper's constants for the paper's study, the posture-dependent fits for a person's
+    /// recording), `constant` or `posture`. Left out of the serialised scenario (and its
+    /// digest) at its default, `auto`.
+    #[serde(default, skip_serializing_if = "MomentArmChoice::is_auto")]
+    pub moment_arms: MomentArmChoice,
     pub specific_tension_n_per_cm2: f64,
     pub force_length: ForceLengthConfig,
     pub force_velocity: ForceVelocityConfig,
@@ -237,7 +243,71 @@ pub struct MusclesConfig {
     pub gastrocnemius: MuscleParams,
 }
 
+/// The moment arms of the static optimisation (`muscles.moment_arms`; docs/deviations.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MomentArmChoice {
+    /// The command's own: `constant` for the paper's study (`reproduce`, `movement`,
+    /// `sensitivity`, `sweep`, `advise`), `posture` for a person's recording (`analyze`,
+    /// `advise --from-motion` and the recording's place on the paper's map).
+    #[default]
+    Auto,
+    /// Inai et al. 2018, Table 1: one moment arm per muscle and joint, at the paper's mean
+    /// seat-off posture (hip 120°, knee 109°, ankle 35°), for every posture.
+    Constant,
+    /// r(θ): the muscle table's posture-dependent fits of OpenSim's `computeMomentArm` (the
+    /// same model the fibre lengths come from), plus any offset of the scenario's constants
+    /// from the nominal ones (the sensitivity trials' ± 1 cm).
+    Posture,
+}
+
+impl MomentArmChoice {
+    pub fn is_auto(&self) -> bool {
+        *self == MomentArmChoice::Auto
+    }
+
+    pub fn key(&self) -> &'static str {
+        match self {
+            MomentArmChoice::Auto => "auto",
+            MomentArmChoice::Constant => "constant",
+            MomentArmChoice::Posture => "posture",
+        }
+    }
+}
+
+/// The moment-arm model a computation uses, once `auto` has been decided.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MomentArmModel {
+    /// Table 1's constants (the paper).
+    #[default]
+    Constant,
+    /// The table's r(θ) fits.
+    Posture,
+}
+
+impl MomentArmModel {
+    pub fn is_constant(&self) -> bool {
+        *self == MomentArmModel::Constant
+    }
+
+    pub fn key(&self) -> &'static str {
+        match self {
+            MomentArmModel::Constant => "constant",
+            MomentArmModel::Posture => "posture",
+        }
+    }
+}
+
 impl MusclesConfig {
+    /// The moment-arm model of the paper's study: `auto` is the paper's constants.
+    pub fn moment_arm_model(&self) -> MomentArmModel {
+        match self.moment_arms {
+            MomentArmChoice::Auto | MomentArmChoice::Constant => MomentArmModel::Constant,
+            MomentArmChoice::Posture => MomentArmModel::Posture,
+        }
+    }
+
     /// Parameters of one muscle group.
     pub fn muscle(&self, m: Muscle) -> &MuscleParams {
         match m {

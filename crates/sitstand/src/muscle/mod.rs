@@ -14,6 +14,6 @@ pub mod parameters;
 pub mod table;
 
 pub use curves::{ForceLength, ForceVelocity};
-pub use parameters::MuscleParameters;
+pub use parameters::{MuscleParameters, PostureMomentArms};
 
 pub use crate::muscle_id::{Muscle, MUSCLE_COUNT};

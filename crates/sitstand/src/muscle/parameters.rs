@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use super::curves::{ForceLength, ForceVelocity};
 use super::{Muscle, MUSCLE_COUNT};
-use crate::config::Scenario;
+use crate::config::{MomentArmModel, Scenario};
 use crate::joint::Joint;
 
 /// Everything that sets the muscles' capacity and leverage, per leg.
@@ -14,8 +14,15 @@ pub struct MuscleParameters {
     /// Physiological cross-sectional area per muscle, cm².
     pub pcsa_cm2: [f64; MUSCLE_COUNT],
     /// Signed moment arms r_{j,m} (m), rows hip / knee / ankle, positive for extension /
-    /// plantarflexion \[P Eq. 3, Table 1\].
+    /// plantarflexion \[P Eq. 3, Table 1\]: the constants of the paper's model, or, under the
+    /// posture model, the constants whose offset from [`PostureMomentArms::nominal_moment_arms_m`]
+    /// is added to each frame's r(θ).
     pub moment_arms_m: [[f64; MUSCLE_COUNT]; 3],
+    /// `Some` under `muscles.moment_arms = "posture"`: the optimisation's moment arms are each
+    /// frame's r(θ) (`PreparedFrame::moment_arms_m`) plus `moment_arms_m` − nominal. Left out of
+    /// the serialised parameters for the paper's constants.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub posture_moment_arms: Option<PostureMomentArms>,
     /// σ, N/cm².
     pub specific_tension_n_per_cm2: f64,
     /// Multiplies F_MAX (what-if: weakness); 1 in the paper.
@@ -30,7 +37,44 @@ pub struct MuscleParameters {
     pub force_velocity: ForceVelocity,
 }
 
+/// The posture model's reference: the scenario's nominal constants, so that an offset of
+/// `moment_arms_m` from them (a sensitivity trial's ± 1 cm draw) moves r(θ) by the same amount.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PostureMomentArms {
+    pub nominal_moment_arms_m: [[f64; MUSCLE_COUNT]; 3],
+}
+
 impl MuscleParameters {
+    /// The moment-arm model these parameters use.
+    pub fn moment_arm_model(&self) -> MomentArmModel {
+        match self.posture_moment_arms {
+            None => MomentArmModel::Constant,
+            Some(_) => MomentArmModel::Posture,
+        }
+    }
+
+    /// The moment-arm matrix of a frame whose posture-dependent arms are `posture_m` (r(θ),
+    /// rows hip / knee / ankle): the constants under the paper's model, else r(θ) plus this
+    /// parameter set's offset from the nominal constants (exactly r(θ) for the nominal set).
+    #[inline]
+    pub fn frame_moment_arms(
+        &self,
+        posture_m: &[[f64; MUSCLE_COUNT]; 3],
+    ) -> [[f64; MUSCLE_COUNT]; 3] {
+        match &self.posture_moment_arms {
+            None => self.moment_arms_m,
+            Some(p) => {
+                let mut a = *posture_m;
+                for (j, row) in a.iter_mut().enumerate() {
+                    for (i, r) in row.iter_mut().enumerate() {
+                        *r += self.moment_arms_m[j][i] - p.nominal_moment_arms_m[j][i];
+                    }
+                }
+                a
+            }
+        }
+    }
+
     /// The scenario's nominal parameters.
     pub fn from_scenario(s: &Scenario) -> Self {
         let mu = &s.muscles;
@@ -40,9 +84,14 @@ impl MuscleParameters {
                 moment_arms_m[j.index()][m.index()] = mu.muscle(m).moment_arm_m(j);
             }
         }
+        let posture_moment_arms = (mu.moment_arm_model() == MomentArmModel::Posture)
+            .then_some(PostureMomentArms {
+                nominal_moment_arms_m: moment_arms_m,
+            });
         MuscleParameters {
             pcsa_cm2: Muscle::ALL.map(|m| mu.muscle(m).pcsa_cm2),
             moment_arms_m,
+            posture_moment_arms,
             specific_tension_n_per_cm2: mu.specific_tension_n_per_cm2,
             strength_scale: Muscle::ALL.map(|m| mu.muscle(m).strength_scale),
             normalised_force_scale: [1.0; MUSCLE_COUNT],

@@ -74,11 +74,14 @@ impl StaticOptimiser {
         }
     }
 
-    /// Solves one frame: `f_max_n` the muscles' force limits, `moments_nm` the required moments.
+    /// Solves one frame: `moment_arms_m` the frame's moment-arm matrix r_{j,m} (rows hip / knee /
+    /// ankle; `MuscleParameters::frame_moment_arms`), `f_max_n` the muscles' force limits,
+    /// `moments_nm` the required moments.
     #[inline]
     pub fn solve(
         &mut self,
         params: &MuscleParameters,
+        moment_arms_m: &[[f64; MUSCLE_COUNT]; 3],
         f_max_n: &[f64; MUSCLE_COUNT],
         moments_nm: &[f64; 3],
     ) -> FrameSolution {
@@ -102,7 +105,7 @@ impl StaticOptimiser {
         match self.reserves {
             None => {
                 let problem = Problem {
-                    a: params.moment_arms_m,
+                    a: *moment_arms_m,
                     b: *moments_nm,
                     weights,
                     lower: [0.0; MUSCLE_COUNT],
@@ -129,7 +132,7 @@ impl StaticOptimiser {
                 let mut lo = [-max_torque; MUSCLE_COUNT + 3];
                 let mut hi = [max_torque; MUSCLE_COUNT + 3];
                 for j in 0..3 {
-                    a[j][..MUSCLE_COUNT].copy_from_slice(&params.moment_arms_m[j]);
+                    a[j][..MUSCLE_COUNT].copy_from_slice(&moment_arms_m[j]);
                     a[j][MUSCLE_COUNT + j] = 1.0;
                 }
                 w[..MUSCLE_COUNT].copy_from_slice(&weights);
@@ -227,11 +230,12 @@ mod tests {
             // F_MAX so small that 1/F_MAX² overflows: the muscle counts as having no capacity.
             let mut f_max = [2000.0; MUSCLE_COUNT];
             f_max[5] = 1e-200;
-            let sol = opt.solve(&params, &f_max, &[40.0, 60.0, 10.0]);
+            let arms = params.moment_arms_m;
+            let sol = opt.solve(&params, &arms, &f_max, &[40.0, 60.0, 10.0]);
             assert!(sol.status.is_optimal(), "{:?}", sol.status);
             assert_eq!(sol.forces_n[5], 0.0);
             // Non-finite demands are a frame not solved, not a panic.
-            let sol = opt.solve(&params, &f_max, &[f64::NAN, 0.0, 0.0]);
+            let sol = opt.solve(&params, &arms, &f_max, &[f64::NAN, 0.0, 0.0]);
             assert!(matches!(sol.status, FrameStatus::NotConverged { .. }));
         }
     }

@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{ConfigError, Scenario};
+use crate::config::{ConfigError, MomentArmChoice, Scenario};
 use crate::interop::osim_read::OsimBody;
 use crate::whatif::keys::{self, HipOffsetRule};
 
@@ -78,6 +78,12 @@ pub fn person(
         assignments.push(("body.mass_kg".to_string(), m));
     }
     let mut scenario = keys::apply(base, &assignments, HipOffsetRule::ScaleWithHeight)?;
+    // A person's muscle model: posture-dependent moment arms unless the scenario chose
+    // (docs/deviations.md). The recording, its advice and its place on the paper's map all
+    // take this scenario, so they share the model.
+    if scenario.muscles.moment_arms == MomentArmChoice::Auto {
+        scenario.muscles.moment_arms = MomentArmChoice::Posture;
+    }
     if let Some((_, m)) = model {
         let h = scenario.body.height_m;
         scenario = scenario

@@ -18,14 +18,33 @@ pub use prepare::PreparedStudy;
 pub use results::StudyResults;
 pub use summary::Summary;
 
-use crate::config::Scenario;
+use crate::config::{MomentArmModel, Scenario};
 use crate::muscle::table::{MuscleTable, MuscleTableError};
 
 /// The muscle table a scenario names (`muscles.table`), or the embedded default when it names none.
+/// Under `muscles.moment_arms = "posture"` the table must have its moment-arm fits (the
+/// companion file `NAME_moment_arms.json`; the embedded default has them).
 pub fn load_table(scenario: &Scenario) -> Result<MuscleTable, MuscleTableError> {
-    if scenario.muscles.table.is_empty() {
-        Ok(MuscleTable::embedded_default())
+    let table = if scenario.muscles.table.is_empty() {
+        MuscleTable::embedded_default()
     } else {
-        MuscleTable::from_file(&scenario.muscles.table)
+        MuscleTable::from_file(&scenario.muscles.table)?
+    };
+    if scenario.muscles.moment_arm_model() == MomentArmModel::Posture
+        && table.moment_arm_fits().is_none()
+    {
+        let companion = crate::muscle::table::MomentArmTable::companion_path(
+            std::path::Path::new(&table.source_name),
+        );
+        return Err(MuscleTableError::Invalid {
+            source_name: table.source_name.clone(),
+            group: None,
+            field: None,
+            message: format!(
+                "muscles.moment_arms = \"posture\" needs the table's moment-arm fits, {} (written by tools/muscle_table/regenerate.sh -- --moment-arm-output), which does not exist; allowed values of muscles.moment_arms: \"auto\", \"constant\", \"posture\"",
+                companion.display()
+            ),
+        });
     }
+    Ok(table)
 }

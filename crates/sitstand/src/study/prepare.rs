@@ -33,6 +33,10 @@ pub struct PreparedFrame {
     pub fibre_length_rate_per_s: [f64; MUSCLE_COUNT],
     /// Unit pull directions on the pelvis of the four hip muscles (see [`crate::contact`]).
     pub hip_muscle_directions: [[f64; 2]; 4],
+    /// The table's posture-dependent moment arms r(θ) at this frame (m; rows hip / knee /
+    /// ankle, columns muscles; zeros for a table without them). Used only under
+    /// `muscles.moment_arms = "posture"` (`MuscleParameters::frame_moment_arms`).
+    pub moment_arms_m: [[f64; MUSCLE_COUNT]; 3],
 }
 
 /// Peaks of a movement's joint moments: per joint, the signed value of largest magnitude.
@@ -159,7 +163,8 @@ pub fn prepare_movement(
 }
 
 /// Objective-independent data of one frame at any joint state (prescribed or measured): inverse
-/// dynamics (full and static), fibre-length ratios and rates, and the hip muscles' lines of action.
+/// dynamics (full and static), fibre-length ratios and rates, the hip muscles' lines of action and
+/// the posture-dependent moment arms.
 #[inline]
 pub fn prepare_frame(
     body: &BodyModel,
@@ -184,6 +189,7 @@ pub fn prepare_frame(
         fibre_length_ratio: ratio,
         fibre_length_rate_per_s: rate,
         hip_muscle_directions: contact.directions(&pose),
+        moment_arms_m: table.posture_moment_arms_m(&js.angles),
     }
 }
 

@@ -378,12 +378,13 @@ impl MovementSolver {
         for (i, frame) in frames.into_iter().enumerate() {
             let frame = frame.borrow();
             let f_max = frame_max_forces(params, frame);
+            let arms = params.frame_moment_arms(&frame.moment_arms_m);
             let mut solved = [None; OBJECTIVE_COUNT];
             for o in 0..n {
                 if !running[o] {
                     continue;
                 }
-                let solution = self.optimisers[o].solve(params, &f_max, &frame.moments_nm);
+                let solution = self.optimisers[o].solve(params, &arms, &f_max, &frame.moments_nm);
                 let hjcf_n = contact_force_n(
                     frame.hip_force_n,
                     &solution.forces_n,

@@ -25,15 +25,24 @@
 //! Loading never panics on bad input: every problem is a [`MuscleTableError`] naming the file, the
 //! group and the field.
 //!
+//! With `muscles.moment_arms = "posture"` (a person's recording) the optimisation uses instead
+//! the posture-dependent moment arms r(θ) of the companion file `NAME_moment_arms.json`
+//! ([`MomentArmTable`], `arms.rs`), fitted to the same model.
+//!
 //! Layout: `model.rs` holds the table's types and their evaluation (L̃, dL̃/dt), `load.rs` reads
 //! the JSON file into typed structs, `validate.rs` checks them and assembles the table,
 //! `report.rs` is the summary `sitstand muscles` prints.
 
+mod arms;
 mod load;
 mod model;
 mod report;
 mod validate;
 
+pub use arms::{
+    ArmFit, ArmGroup, MomentArmSource, MomentArmTable, EMBEDDED_MOMENT_ARMS_JSON,
+    EMBEDDED_MOMENT_ARMS_NAME, MAX_MOMENT_ARM_M, MOMENT_ARM_FORMAT_NAME, MOMENT_ARM_FORMAT_VERSION,
+};
 pub use load::{
     MuscleTableError, EMBEDDED_DEFAULT_JSON, EMBEDDED_DEFAULT_NAME, FORMAT_NAME, FORMAT_VERSION,
 };

@@ -220,6 +220,10 @@ pub struct MuscleTable {
     pub(super) groups: Vec<GroupFit>,
     #[serde(skip)]
     pub(super) fits: [Quadratic; MUSCLE_COUNT],
+    /// Posture-dependent moment arms r(θ) from the same model (`muscles.moment_arms =
+    /// "posture"`), when the table has them ([`super::MomentArmTable`]).
+    #[serde(skip)]
+    pub(super) moment_arms: Option<super::MomentArmTable>,
 }
 
 impl MuscleTable {
@@ -282,6 +286,22 @@ impl MuscleTable {
             *o = f.value(&angles.0);
         }
         out
+    }
+
+    /// The table's posture-dependent moment-arm fits, if it has them.
+    pub fn moment_arm_fits(&self) -> Option<&super::MomentArmTable> {
+        self.moment_arms.as_ref()
+    }
+
+    /// r(θ) of every muscle about every joint at `angles` (m, sitstand's signs; rows hip / knee /
+    /// ankle, columns [`Muscle::index`]); zeros when the table has no moment-arm fits (a
+    /// posture-model scenario refuses such a table: [`crate::study::load_table`]).
+    #[inline]
+    pub fn posture_moment_arms_m(&self, angles: &JointAngles) -> [[f64; MUSCLE_COUNT]; 3] {
+        match &self.moment_arms {
+            Some(t) => t.moment_arms_m(angles),
+            None => [[0.0; MUSCLE_COUNT]; 3],
+        }
     }
 
     /// OpenSim's group moment arms at the table's posture (m, sitstand's signs), indexed

@@ -90,7 +90,7 @@ fn joint_list(joints: &[Joint]) -> String {
 }
 
 /// Expected term names for the group's joints, in coefficient order (module docs).
-fn expected_terms(joints: &[Joint]) -> Vec<String> {
+pub(super) fn expected_terms(joints: &[Joint]) -> Vec<String> {
     match joints {
         [x] => vec!["1".into(), x.key().into(), format!("{}^2", x.key())],
         [x, y] => vec![
@@ -226,6 +226,7 @@ impl TableFile {
             moment_arm_posture_deg: self.moment_arms.posture_deg,
             groups,
             fits,
+            moment_arms: None,
         })
     }
 }
