@@ -18,8 +18,7 @@ use serde::Serialize;
 
 use sitstand::api::{Cell, Table};
 use sitstand::api::{
-    LegRise, OutputSet, Padding, Person, RecordingAnalysis, RecordingResults, RecordingSource,
-    RiseAnalysis,
+    LegRise, MomentArmModel, OutputSet, Padding, RecordingAnalysis, RecordingResults, RiseAnalysis,
 };
 use sitstand::output::{body_json, csv_bytes, frames_csv, movement_json, muscles_json, num};
 
@@ -349,14 +348,30 @@ pub fn rows(results: &RecordingResults) -> Vec<RiseRow> {
     out
 }
 
+/// Which muscle model the analysis used (docs/deviations.md, "Moment arms for recordings").
+fn muscle_model_json(results: &RecordingResults) -> serde_json::Value {
+    let posture = results.moment_arms == MomentArmModel::Posture;
+    serde_json::json!({
+        "moment_arms": results.moment_arms.key(),
+        "description": if posture {
+            "posture-dependent moment arms r(θ) fitted to OpenSim's computeMomentArm on the muscle table's model (Rajagopal et al. 2016), plus the scenario's offsets from its constants"
+        } else {
+            "the paper's constant moment arms (Inai et al. 2018, Table 1, at hip 120°, knee 109°, ankle 35°)"
+        },
+        "moment_arm_table": results.moment_arm_table.as_ref().map(|(n, _)| n),
+        "moment_arm_table_digest": results.moment_arm_table.as_ref().map(|(_, d)| d),
+        "muscle_table": results.muscle_table,
+    })
+}
+
 fn rise_json(
-    source: &RecordingSource,
-    person: &Person,
-    a: &RecordingAnalysis,
+    results: &RecordingResults,
     r: &RiseAnalysis,
 ) -> serde_json::Value {
+    let (source, person, a) = (&results.source, &results.person, &results.analysis);
     let mass = a.body.mass_kg;
     serde_json::json!({
+        "muscle_model": muscle_model_json(results),
         "recording": source.name,
         "motion_file": source.motion_file,
         "body": {
@@ -379,14 +394,12 @@ fn rise_json(
     })
 }
 
-fn recording_json(
-    source: &RecordingSource,
-    person: &Person,
-    a: &RecordingAnalysis,
-) -> serde_json::Value {
+fn recording_json(results: &RecordingResults) -> serde_json::Value {
+    let (source, person, a) = (&results.source, &results.person, &results.analysis);
     let k = &a.kinematics;
     let mass = a.body.mass_kg;
     serde_json::json!({
+        "muscle_model": muscle_model_json(results),
         "recording": source.name,
         "motion_file": source.motion_file,
         "force_file": source.grf_file,
@@ -442,10 +455,10 @@ pub fn recording_output(
     results: &RecordingResults,
     figures: bool,
 ) -> Result<OutputSet, ReportError> {
-    let (source, person, a) = (&results.source, &results.person, &results.analysis);
+    let (person, a) = (&results.person, &results.analysis);
     let scenario = &person.scenario;
     let mut files = OutputSet::new();
-    files.add_json("recording.json", &recording_json(source, person, a));
+    files.add_json("recording.json", &recording_json(results));
     files.add("kinematics.csv", kinematics_table(a).to_csv());
     let body = body_json(scenario, &a.body);
     let muscles = muscles_json(
@@ -460,7 +473,7 @@ pub fn recording_output(
         let dir = format!("rise_{}", r.index);
         files.add_json(
             format!("{dir}/movement.json"),
-            &rise_json(source, person, a, r),
+            &rise_json(results, r),
         );
         for leg in &r.legs {
             let side = leg.side.key();

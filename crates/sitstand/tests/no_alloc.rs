@@ -55,9 +55,17 @@ fn the_movement_solver_does_not_allocate() {
     let s = Scenario::paper_default();
     let table = MuscleTable::embedded_default();
     let prepared = PreparedStudy::new(&s, &table);
-    let params = MuscleParameters::from_scenario(&s);
+    // The paper's constant moment arms, and the posture model's r(θ) of each frame.
+    let posture = s
+        .with_toml_value("muscles.moment_arms", "\"posture\"")
+        .unwrap();
     let (mut feasible, mut infeasible) = (0, 0);
-    for k in (0..prepared.movements()).step_by(23) {
+    for (params, k) in [&s, &posture].into_iter().flat_map(|sc| {
+        let params = MuscleParameters::from_scenario(sc);
+        (0..prepared.movements())
+            .step_by(23)
+            .map(move |k| (params.clone(), k))
+    }) {
         for set in [
             ObjectiveSet::all(),
             ObjectiveSet::single(s.optimisation.objectives[1]),

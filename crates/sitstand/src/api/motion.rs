@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::advice::{advised_details, AdviceResults};
 use super::{inputs, Error};
 use crate::body::BodyModel;
-use crate::config::{Objective, Scenario};
+use crate::config::{MomentArmModel, Objective, Scenario};
 use crate::contact::HipContactModel;
 use crate::control::Control;
 use crate::interop::osim_read::read_osim;
@@ -201,6 +201,13 @@ pub struct RecordingResults {
     pub contact: HipContactModel,
     pub muscle_table: String,
     pub muscle_table_digest: String,
+    /// The moment-arm model of the analysis (`muscles.moment_arms` as decided for a person:
+    /// `posture` unless the scenario chose `constant`).
+    #[serde(default)]
+    pub moment_arms: MomentArmModel,
+    /// The posture-dependent moment-arm fits used (name, sha256), under the posture model.
+    #[serde(default)]
+    pub moment_arm_table: Option<(String, String)>,
 }
 
 impl RecordingResults {
@@ -371,6 +378,11 @@ pub fn analyze_motion(
         contact: HipContactModel::from_scenario(scenario),
         muscle_table: subject.table.source_name.clone(),
         muscle_table_digest: subject.table.digest().to_string(),
+        moment_arms: scenario.muscles.moment_arm_model(),
+        moment_arm_table: (scenario.muscles.moment_arm_model() == MomentArmModel::Posture)
+            .then(|| subject.table.moment_arm_fits())
+            .flatten()
+            .map(|t| (t.source_name.clone(), t.digest().to_string())),
     })
 }
 

@@ -221,6 +221,13 @@ impl Scenario {
         let mut here = &mut table;
         loop {
             let part = parts.next().unwrap_or_default();
+            // A key left out of the serialised scenario at its default (`muscles.moment_arms`,
+            // `analyze.coordinate_set`, …) is still a key: the default's value stands in.
+            if parts.peek().is_none() && !here.contains_key(part) {
+                if let Some(d) = default_value(key) {
+                    here.insert(part.to_string(), d);
+                }
+            }
             let Some(slot) = here.get_mut(part) else {
                 return Err(unknown_key(key));
             };
@@ -357,4 +364,19 @@ fn merge(base: &mut Table, overrides: Table, prefix: &str) -> Result<(), ConfigE
         }
     }
     Ok(())
+}
+
+/// The embedded default's value at a dotted key, if it has one.
+fn default_value(key: &str) -> Option<Value> {
+    let table = super::defaults::default_table();
+    let mut here = &table;
+    let mut parts = key.split('.').peekable();
+    while let Some(part) = parts.next() {
+        let v = here.get(part)?;
+        if parts.peek().is_none() {
+            return Some(v.clone());
+        }
+        here = v.as_table()?;
+    }
+    None
 }
