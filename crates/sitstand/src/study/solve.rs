@@ -378,13 +378,21 @@ impl MovementSolver {
         for (i, frame) in frames.into_iter().enumerate() {
             let frame = frame.borrow();
             let f_max = frame_max_forces(params, frame);
-            let arms = params.frame_moment_arms(&frame.moment_arms_m);
+            // The paper's constants by reference; only the posture model builds a matrix.
+            let posture_arms;
+            let arms = match params.posture_moment_arms {
+                None => &params.moment_arms_m,
+                Some(_) => {
+                    posture_arms = params.frame_moment_arms(&frame.moment_arms_m);
+                    &posture_arms
+                }
+            };
             let mut solved = [None; OBJECTIVE_COUNT];
             for o in 0..n {
                 if !running[o] {
                     continue;
                 }
-                let solution = self.optimisers[o].solve(params, &arms, &f_max, &frame.moments_nm);
+                let solution = self.optimisers[o].solve(params, arms, &f_max, &frame.moments_nm);
                 let hjcf_n = contact_force_n(
                     frame.hip_force_n,
                     &solution.forces_n,

@@ -17,7 +17,9 @@
 //! two joints:  r = c0 + c1·x + c2·y + c3·x² + c4·y² + c5·x·y
 //! ```
 //!
-//! A group's moment arm about a joint it does not cross is 0. The file is kept apart from the
+//! A group's moment arm about a joint it does not cross is 0. Beyond the fit domain (the model's
+//! valid range, e.g. hip flexion above 120°) r is held at its value at the domain's edge, where
+//! the fibre-length fits extrapolate. The file is kept apart from the
 //! fibre-length table so that the table's bytes, whose SHA-256 identifies the paper's study in
 //! its outputs, are unchanged.
 
@@ -190,27 +192,42 @@ impl MomentArmTable {
         &self.groups[m.index()]
     }
 
-    /// Fit domain of `joint` (rad), as `(low, high)`; outside it the quadratics extrapolate.
+    /// Fit domain of `joint` (rad), as `(low, high)`; outside it r is held at the edge's value.
     pub fn fit_domain_rad(&self, joint: Joint) -> (f64, f64) {
         let [lo, hi] = self.fit_domain_rad[joint.index()];
         (lo, hi)
     }
 
+    /// The angles at which the fits are evaluated: each joint clamped to its fit domain. Outside
+    /// the model's valid range OpenSim's paths are not valid (docs/muscles.md, trap 2) and a
+    /// quadratic extrapolation of a moment arm is no data (the hamstrings' hip arm would fall to
+    /// 0.2 cm at 128° of hip flexion), so r is held at its value at the domain's edge.
+    #[inline]
+    fn clamped(&self, angles: &JointAngles) -> [f64; 3] {
+        let mut q = angles.0;
+        for (x, [lo, hi]) in q.iter_mut().zip(self.fit_domain_rad.iter()) {
+            *x = x.clamp(*lo, *hi);
+        }
+        q
+    }
+
     /// r of muscle `m` about `joint` at `angles` (m, sitstand's signs; 0 where `m` does not
-    /// cross `joint`).
+    /// cross `joint`; each angle clamped to the fit domain, see [`MomentArmTable::fit_domain_rad`]).
     #[inline]
     pub fn moment_arm_m(&self, m: Muscle, joint: Joint, angles: &JointAngles) -> f64 {
-        self.fits[m.index()][joint.index()].value(&angles.0)
+        self.fits[m.index()][joint.index()].value(&self.clamped(angles))
     }
 
     /// Every r at `angles`, rows hip / knee / ankle, columns [`Muscle::index`]: the layout of
-    /// `MuscleParameters::moment_arms_m` (the matrix of \[P Eq. 3\]).
+    /// `MuscleParameters::moment_arms_m` (the matrix of \[P Eq. 3\]); angles clamped to the fit
+    /// domain as in [`MomentArmTable::moment_arm_m`].
     #[inline]
     pub fn moment_arms_m(&self, angles: &JointAngles) -> [[f64; MUSCLE_COUNT]; 3] {
+        let q = self.clamped(angles);
         let mut a = [[0.0; MUSCLE_COUNT]; 3];
         for (i, per_joint) in self.fits.iter().enumerate() {
-            for (row, q) in a.iter_mut().zip(per_joint.iter()) {
-                row[i] = q.value(&angles.0);
+            for (row, f) in a.iter_mut().zip(per_joint.iter()) {
+                row[i] = f.value(&q);
             }
         }
         a
@@ -458,6 +475,18 @@ mod tests {
                 assert_eq!(a[j.index()][m.index()], t.moment_arm_m(m, j, &q));
             }
         }
+    }
+
+    #[test]
+    fn regression_hamstrings_hip_arm_does_not_vanish_beyond_the_models_range() {
+        // The quadratic extrapolated to 0.2 cm at hip 128° (STSweakLegs1); r is held at 120°.
+        let t = MomentArmTable::embedded_default();
+        let (_, hi) = t.fit_domain_rad(Joint::Hip);
+        let edge = t.moment_arm_m(Muscle::Hamstrings, Joint::Hip, &JointAngles::new(hi, 1.6, 0.2));
+        let beyond = JointAngles::new(128f64.to_radians(), 1.6, 0.2);
+        assert_eq!(t.moment_arm_m(Muscle::Hamstrings, Joint::Hip, &beyond), edge);
+        assert!(edge > 0.01, "{edge}");
+        assert_eq!(t.moment_arms_m(&beyond)[0][Muscle::Hamstrings.index()], edge);
     }
 
     #[test]
