@@ -364,10 +364,7 @@ fn muscle_model_json(results: &RecordingResults) -> serde_json::Value {
     })
 }
 
-fn rise_json(
-    results: &RecordingResults,
-    r: &RiseAnalysis,
-) -> serde_json::Value {
+fn rise_json(results: &RecordingResults, r: &RiseAnalysis) -> serde_json::Value {
     let (source, person, a) = (&results.source, &results.person, &results.analysis);
     let mass = a.body.mass_kg;
     serde_json::json!({
@@ -471,10 +468,7 @@ pub fn recording_output(
     files.add_json("muscles.json", &muscles);
     for r in &a.rises {
         let dir = format!("rise_{}", r.index);
-        files.add_json(
-            format!("{dir}/movement.json"),
-            &rise_json(results, r),
-        );
+        files.add_json(format!("{dir}/movement.json"), &rise_json(results, r));
         for leg in &r.legs {
             let side = leg.side.key();
             files.add(format!("{dir}/frames_{side}.csv"), frames_csv(&leg.detail));

@@ -35,7 +35,12 @@ fn fits_reproduce_the_stored_check_points() {
                     }
                     let r = t.moment_arm_m(g.muscle, a.joint, &JointAngles(q));
                     // The loader's evaluation is the generator's, to rounding.
-                    assert!((r - c.fit).abs() < 1e-9, "{file} {:?} {:?}", g.muscle, a.joint);
+                    assert!(
+                        (r - c.fit).abs() < 1e-9,
+                        "{file} {:?} {:?}",
+                        g.muscle,
+                        a.joint
+                    );
                     // The fit is within its stated maximum error of OpenSim there.
                     assert!(
                         (r - c.model).abs() <= a.fit_error.valid_range.max_abs + 1e-9,
@@ -86,7 +91,9 @@ fn hip_extensor_arms_shorten_with_hip_flexion_as_in_rajagopal() {
 #[test]
 fn moment_arm_is_minus_the_derivative_of_the_fibre_length_for_gluteus_maximus() {
     let table = MuscleTable::embedded_default();
-    let arms = table.moment_arm_fits().expect("the embedded table has r(θ)");
+    let arms = table
+        .moment_arm_fits()
+        .expect("the embedded table has r(θ)");
     let m = Muscle::GluteusMaximus;
     let g = table.group(m);
     assert!(g.members.iter().all(|x| x.rigid_tendon));
@@ -94,8 +101,7 @@ fn moment_arm_is_minus_the_derivative_of_the_fibre_length_for_gluteus_maximus() 
     let mut worst: f64 = 0.0;
     for deg in (0..=120).step_by(10) {
         let q = JointAngles::new((deg as f64).to_radians(), 0.0, 0.0);
-        let (_, dl_dtheta) =
-            table.fibre_length_ratio_rate(m, &q, &JointAngles::new(1.0, 0.0, 0.0));
+        let (_, dl_dtheta) = table.fibre_length_ratio_rate(m, &q, &JointAngles::new(1.0, 0.0, 0.0));
         let from_length = l_o * dl_dtheta;
         let r = arms.moment_arm_m(m, Joint::Hip, &q);
         assert!(r > 0.0 && from_length > 0.0, "at {deg}°");
@@ -104,7 +110,10 @@ fn moment_arm_is_minus_the_derivative_of_the_fibre_length_for_gluteus_maximus() 
     // The derivative of a quadratic L̃ fit is a straight line, the moment-arm fit a quadratic:
     // they agree to the fits' accuracy, a few millimetres, over 0–120° (r falls 6.3 → 2.2 cm).
     assert!(worst < 0.004, "worst |r − l_o ∂L̃/∂θ| = {worst} m");
-    println!("gluteus maximus: r(θ) against l_o ∂L̃/∂θ within {:.1} mm", 1e3 * worst);
+    println!(
+        "gluteus maximus: r(θ) against l_o ∂L̃/∂θ within {:.1} mm",
+        1e3 * worst
+    );
 }
 
 #[test]
@@ -118,10 +127,16 @@ fn the_paper_study_keeps_table_1_and_a_person_takes_the_posture_model() {
         assert!(!s.to_toml_string().contains("moment_arms"));
         // A person of the same scenario (analyze, advise --from-motion, the paper map's twin).
         let person = person(&s, Some(1.68), Some(62.6), None).unwrap();
-        assert_eq!(person.scenario.muscles.moment_arms, MomentArmChoice::Posture);
+        assert_eq!(
+            person.scenario.muscles.moment_arms,
+            MomentArmChoice::Posture
+        );
         let pp = MuscleParameters::from_scenario(&person.scenario);
         assert_eq!(pp.moment_arm_model(), MomentArmModel::Posture);
-        assert!(person.scenario.to_toml_string().contains("moment_arms = \"posture\""));
+        assert!(person
+            .scenario
+            .to_toml_string()
+            .contains("moment_arms = \"posture\""));
     }
     // A person whose scenario chose the constants keeps them.
     let s = Scenario::paper_default()
@@ -155,7 +170,10 @@ fn frames_use_their_own_moment_arms_only_under_the_posture_model() {
         &s.with_toml_value("muscles.moment_arms", "\"posture\"")
             .unwrap(),
     );
-    assert_eq!(posture.frame_moment_arms(&frame.moment_arms_m), frame.moment_arms_m);
+    assert_eq!(
+        posture.frame_moment_arms(&frame.moment_arms_m),
+        frame.moment_arms_m
+    );
     // A sensitivity trial's offset of the constants moves r(θ) by the same amount.
     let mut trial = posture.clone();
     trial.moment_arms_m[0][Muscle::GluteusMaximus.index()] += 0.01;
@@ -171,14 +189,19 @@ fn regression_posture_model_with_a_table_without_moment_arm_fits_is_an_error_not
     let table = dir.join("own.json");
     std::fs::copy(repo().join("data/muscles/rajagopal2016.json"), &table).unwrap();
     let base = Scenario::paper_default()
-        .with_toml_value("muscles.table", &format!("{:?}", table.display().to_string()))
+        .with_toml_value(
+            "muscles.table",
+            &format!("{:?}", table.display().to_string()),
+        )
         .unwrap();
     // Constant arms need no fits.
     assert!(sitstand::study::load_table(&base).is_ok());
     let posture = base
         .with_toml_value("muscles.moment_arms", "\"posture\"")
         .unwrap();
-    let e = sitstand::study::load_table(&posture).unwrap_err().to_string();
+    let e = sitstand::study::load_table(&posture)
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("muscles.moment_arms") && e.contains("own_moment_arms.json"),
         "{e}"
@@ -189,7 +212,9 @@ fn regression_posture_model_with_a_table_without_moment_arm_fits_is_an_error_not
         dir.join("own_moment_arms.json"),
     )
     .unwrap();
-    let e = sitstand::study::load_table(&posture).unwrap_err().to_string();
+    let e = sitstand::study::load_table(&posture)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("another model"), "{e}");
     // Its own fits are found beside it.
     std::fs::copy(
@@ -252,7 +277,8 @@ fn real_rises_are_mostly_solvable_with_posture_dependent_moment_arms() {
         &std::fs::read_to_string(data.join("ik/STS1_manual_scaling_ik.mot")).unwrap(),
     )
     .unwrap();
-    let (grf, gl) = StoTable::parse_with_layout(&two_plates(&data.join("grf/STS1_grf.mot"))).unwrap();
+    let (grf, gl) =
+        StoTable::parse_with_layout(&two_plates(&data.join("grf/STS1_grf.mot"))).unwrap();
     let table = MuscleTable::embedded_default();
     let options = AnalysisOptions {
         objective: Objective::ActivationSquared,
@@ -284,7 +310,11 @@ fn real_rises_are_mostly_solvable_with_posture_dependent_moment_arms() {
                 let frames = &leg.detail.frames;
                 let solved: Vec<_> = frames.iter().filter(|f| f.feasible()).collect();
                 let fraction = solved.len() as f64 / frames.len() as f64;
-                let peak = solved.iter().map(|f| f.hjcf_magnitude_n).fold(0.0, f64::max) / weight;
+                let peak = solved
+                    .iter()
+                    .map(|f| f.hjcf_magnitude_n)
+                    .fold(0.0, f64::max)
+                    / weight;
                 println!(
                     "{choice:8} rise {} {:5}: {}/{} frames solvable ({:.0} %), peak HJCF {peak:.2} BW",
                     r.index,

@@ -77,11 +77,15 @@ const FULL_BODY: [(&str, CoordinateSet); 5] = [
     ("opencap.mot", CoordinateSet::Opencap),
 ];
 
-/// The synthetic movement of the fixture's repetition `t` for one leg.
+/// The synthetic movement of the fixture's repetition `t` for one leg, under the muscle model a
+/// person's recording takes (posture-dependent moment arms, docs/deviations.md): the recording
+/// must equal it frame by frame.
 fn movement_of(t: &serde_json::Value, side: Side) -> MovementDetail {
     let k = side.key();
     movement_detail(
-        &Scenario::paper_default(),
+        &Scenario::paper_default()
+            .with_toml_value("muscles.moment_arms", "\"posture\"")
+            .unwrap(),
         &MuscleTable::embedded_default(),
         t[k]["hip_x_cm"].as_f64().unwrap(),
         t[k]["trunk_deg"].as_f64().unwrap(),

@@ -84,8 +84,8 @@ impl MuscleParameters {
                 moment_arms_m[j.index()][m.index()] = mu.muscle(m).moment_arm_m(j);
             }
         }
-        let posture_moment_arms = (mu.moment_arm_model() == MomentArmModel::Posture)
-            .then_some(PostureMomentArms {
+        let posture_moment_arms =
+            (mu.moment_arm_model() == MomentArmModel::Posture).then_some(PostureMomentArms {
                 nominal_moment_arms_m: moment_arms_m,
             });
         MuscleParameters {

@@ -33,9 +33,9 @@ pub fn load_table(scenario: &Scenario) -> Result<MuscleTable, MuscleTableError> 
     if scenario.muscles.moment_arm_model() == MomentArmModel::Posture
         && table.moment_arm_fits().is_none()
     {
-        let companion = crate::muscle::table::MomentArmTable::companion_path(
-            std::path::Path::new(&table.source_name),
-        );
+        let companion = crate::muscle::table::MomentArmTable::companion_path(std::path::Path::new(
+            &table.source_name,
+        ));
         return Err(MuscleTableError::Invalid {
             source_name: table.source_name.clone(),
             group: None,

@@ -273,7 +273,11 @@ fn validate(source: &str, file: ArmsFile) -> Result<MomentArmTable, MuscleTableE
     }
     let d = &file.fit.domain_rad;
     let mut domain = [[0.0; 2]; 3];
-    for (j, v) in [(Joint::Hip, &d.hip), (Joint::Knee, &d.knee), (Joint::Ankle, &d.ankle)] {
+    for (j, v) in [
+        (Joint::Hip, &d.hip),
+        (Joint::Knee, &d.knee),
+        (Joint::Ankle, &d.ankle),
+    ] {
         match v.as_slice() {
             &[lo, hi]
                 if lo.is_finite()
@@ -306,7 +310,12 @@ fn validate(source: &str, file: ArmsFile) -> Result<MomentArmTable, MuscleTableE
     let mut fits = [[ZERO; 3]; MUSCLE_COUNT];
     for m in Muscle::ALL {
         let Some(g) = slots[m.index()].take() else {
-            return Err(err(source, None, "groups", format!("no group '{}'", m.key())));
+            return Err(err(
+                source,
+                None,
+                "groups",
+                format!("no group '{}'", m.key()),
+            ));
         };
         validate_group(source, &g, &domain, &mut fits[m.index()])?;
         groups.push(g);
@@ -334,7 +343,11 @@ fn validate_group(
             source,
             m,
             "joints",
-            format!("expected {want:?} for {}, found {:?}", g.muscle.key(), g.joints),
+            format!(
+                "expected {want:?} for {}, found {:?}",
+                g.muscle.key(),
+                g.joints
+            ),
         ));
     }
     let terms = expected_terms(&g.joints);
@@ -343,7 +356,10 @@ fn validate_group(
             source,
             m,
             "terms",
-            format!("expected {terms:?} (the coefficient order), found {:?}", g.terms),
+            format!(
+                "expected {terms:?} (the coefficient order), found {:?}",
+                g.terms
+            ),
         ));
     }
     if g.arms.len() != g.joints.len() {
@@ -369,7 +385,12 @@ fn validate_group(
             ));
         }
         if let Some(c) = a.coefficients.iter().find(|c| !c.is_finite()) {
-            return Err(err(source, m, path("coefficients"), format!("not finite: {c}")));
+            return Err(err(
+                source,
+                m,
+                path("coefficients"),
+                format!("not finite: {c}"),
+            ));
         }
         let q = Quadratic::new(&g.joints, &a.coefficients).ok_or_else(|| {
             err(
@@ -414,7 +435,14 @@ fn validate_group(
                 ));
             }
         }
-        within_bounds(source, g.muscle, &g.joints, &q, domain, &path("coefficients"))?;
+        within_bounds(
+            source,
+            g.muscle,
+            &g.joints,
+            &q,
+            domain,
+            &path("coefficients"),
+        )?;
         out[joint.index()] = q;
     }
     Ok(())
@@ -482,11 +510,21 @@ mod tests {
         // The quadratic extrapolated to 0.2 cm at hip 128° (STSweakLegs1); r is held at 120°.
         let t = MomentArmTable::embedded_default();
         let (_, hi) = t.fit_domain_rad(Joint::Hip);
-        let edge = t.moment_arm_m(Muscle::Hamstrings, Joint::Hip, &JointAngles::new(hi, 1.6, 0.2));
+        let edge = t.moment_arm_m(
+            Muscle::Hamstrings,
+            Joint::Hip,
+            &JointAngles::new(hi, 1.6, 0.2),
+        );
         let beyond = JointAngles::new(128f64.to_radians(), 1.6, 0.2);
-        assert_eq!(t.moment_arm_m(Muscle::Hamstrings, Joint::Hip, &beyond), edge);
+        assert_eq!(
+            t.moment_arm_m(Muscle::Hamstrings, Joint::Hip, &beyond),
+            edge
+        );
         assert!(edge > 0.01, "{edge}");
-        assert_eq!(t.moment_arms_m(&beyond)[0][Muscle::Hamstrings.index()], edge);
+        assert_eq!(
+            t.moment_arms_m(&beyond)[0][Muscle::Hamstrings.index()],
+            edge
+        );
     }
 
     #[test]
