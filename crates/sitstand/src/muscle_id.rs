@@ -26,6 +26,9 @@ pub enum Muscle {
 /// Number of muscle groups per leg.
 pub const MUSCLE_COUNT: usize = 8;
 
+/// Number of (muscle, joint) pairs the muscles cross: [`Muscle::CROSSINGS`].
+pub const CROSSING_COUNT: usize = 11;
+
 impl Muscle {
     /// All muscles, in the order used by every array indexed by muscle (the paper's order).
     pub const ALL: [Muscle; MUSCLE_COUNT] = [
@@ -76,6 +79,25 @@ impl Muscle {
             Muscle::Gastrocnemius => "Gastrocnemius",
         }
     }
+
+    /// Every (muscle, joint) pair of the model, in [`Muscle::ALL`] order and each muscle's
+    /// [`Muscle::joints`] order: the non-empty entries of Table 1.
+    pub const CROSSINGS: [(Muscle, crate::joint::Joint); CROSSING_COUNT] = {
+        use crate::joint::Joint::*;
+        [
+            (Muscle::Iliopsoas, Hip),
+            (Muscle::GluteusMaximus, Hip),
+            (Muscle::Vastus, Knee),
+            (Muscle::RectusFemoris, Hip),
+            (Muscle::RectusFemoris, Knee),
+            (Muscle::Hamstrings, Hip),
+            (Muscle::Hamstrings, Knee),
+            (Muscle::TibialisAnterior, Ankle),
+            (Muscle::Soleus, Ankle),
+            (Muscle::Gastrocnemius, Knee),
+            (Muscle::Gastrocnemius, Ankle),
+        ]
+    };
 
     /// The joints this muscle crosses in the paper's model (non-empty entries of Table 1).
     pub const fn joints(self) -> &'static [crate::joint::Joint] {

@@ -170,16 +170,21 @@ fn frames_use_their_own_moment_arms_only_under_the_posture_model() {
         &s.with_toml_value("muscles.moment_arms", "\"posture\"")
             .unwrap(),
     );
-    assert_eq!(
-        posture.frame_moment_arms(&frame.moment_arms_m),
-        frame.moment_arms_m
-    );
+    // The nominal set's matrix is r(θ) at the crossings and 0 elsewhere.
+    let a = posture.frame_moment_arms(&frame.moment_arms_m);
+    for m in Muscle::ALL {
+        for j in Joint::ALL {
+            let k = Muscle::CROSSINGS.iter().position(|p| *p == (m, j));
+            let want = k.map_or(0.0, |k| f64::from(frame.moment_arms_m[k]));
+            assert_eq!(a[j.index()][m.index()], want, "{m:?} {j:?}");
+        }
+    }
     // A sensitivity trial's offset of the constants moves r(θ) by the same amount.
     let mut trial = posture.clone();
-    trial.moment_arms_m[0][Muscle::GluteusMaximus.index()] += 0.01;
-    let a = trial.frame_moment_arms(&frame.moment_arms_m);
     let i = Muscle::GluteusMaximus.index();
-    assert!((a[0][i] - frame.moment_arms_m[0][i] - 0.01).abs() < 1e-15);
+    trial.moment_arms_m[0][i] += 0.01;
+    let b = trial.frame_moment_arms(&frame.moment_arms_m);
+    assert!((b[0][i] - a[0][i] - 0.01).abs() < 1e-15);
 }
 
 #[test]

@@ -16,4 +16,4 @@ pub mod table;
 pub use curves::{ForceLength, ForceVelocity};
 pub use parameters::{MuscleParameters, PostureMomentArms};
 
-pub use crate::muscle_id::{Muscle, MUSCLE_COUNT};
+pub use crate::muscle_id::{Muscle, CROSSING_COUNT, MUSCLE_COUNT};

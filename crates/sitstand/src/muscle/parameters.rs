@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::curves::{ForceLength, ForceVelocity};
-use super::{Muscle, MUSCLE_COUNT};
+use super::{Muscle, CROSSING_COUNT, MUSCLE_COUNT};
 use crate::config::{MomentArmModel, Scenario};
 use crate::joint::Joint;
 
@@ -53,18 +53,19 @@ impl MuscleParameters {
         }
     }
 
-    /// The moment-arm matrix of a frame whose posture-dependent arms are `posture_m` (r(θ),
-    /// rows hip / knee / ankle): the constants under the paper's model, else r(θ) plus this
-    /// parameter set's offset from the nominal constants (exactly r(θ) for the nominal set).
+    /// The moment-arm matrix (rows hip / knee / ankle) of a frame whose posture-dependent arms
+    /// are `posture_m` (r(θ) of each crossing, [`Muscle::CROSSINGS`] order): the constants under
+    /// the paper's model, else r(θ) plus this parameter set's offset from the nominal constants
+    /// (exactly r(θ) for the nominal set, 0 where a muscle does not cross a joint).
     #[inline]
-    pub fn frame_moment_arms(
-        &self,
-        posture_m: &[[f64; MUSCLE_COUNT]; 3],
-    ) -> [[f64; MUSCLE_COUNT]; 3] {
+    pub fn frame_moment_arms(&self, posture_m: &[f32; CROSSING_COUNT]) -> [[f64; MUSCLE_COUNT]; 3] {
         match &self.posture_moment_arms {
             None => self.moment_arms_m,
             Some(p) => {
-                let mut a = *posture_m;
+                let mut a = [[0.0; MUSCLE_COUNT]; 3];
+                for ((m, j), r) in Muscle::CROSSINGS.iter().zip(posture_m) {
+                    a[j.index()][m.index()] = f64::from(*r);
+                }
                 for (j, row) in a.iter_mut().enumerate() {
                     for (i, r) in row.iter_mut().enumerate() {
                         *r += self.moment_arms_m[j][i] - p.nominal_moment_arms_m[j][i];

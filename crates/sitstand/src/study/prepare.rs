@@ -33,10 +33,10 @@ pub struct PreparedFrame {
     pub fibre_length_rate_per_s: [f64; MUSCLE_COUNT],
     /// Unit pull directions on the pelvis of the four hip muscles (see [`crate::contact`]).
     pub hip_muscle_directions: [[f64; 2]; 4],
-    /// The table's posture-dependent moment arms r(θ) at this frame (m; rows hip / knee /
-    /// ankle, columns muscles; zeros for a table without them). Used only under
+    /// The table's posture-dependent moment arms r(θ) at this frame (m, [`Muscle::CROSSINGS`]
+    /// order, f32 to keep frames small; zeros for a table without them). Used only under
     /// `muscles.moment_arms = "posture"` (`MuscleParameters::frame_moment_arms`).
-    pub moment_arms_m: [[f64; MUSCLE_COUNT]; 3],
+    pub moment_arms_m: [f32; crate::muscle::CROSSING_COUNT],
 }
 
 /// Peaks of a movement's joint moments: per joint, the signed value of largest magnitude.

@@ -32,7 +32,7 @@ use super::load::{deserialize_error, hex_sha256, MuscleTableError};
 use super::model::{CheckPoint, FitQuality, Quadratic};
 use super::validate::expected_terms;
 use crate::joint::{Joint, JointAngles};
-use crate::muscle::{Muscle, MUSCLE_COUNT};
+use crate::muscle::{Muscle, CROSSING_COUNT, MUSCLE_COUNT};
 
 /// Value of the file's `format` field.
 pub const MOMENT_ARM_FORMAT_NAME: &str = "sitstand-moment-arm-table";
@@ -216,6 +216,16 @@ impl MomentArmTable {
     #[inline]
     pub fn moment_arm_m(&self, m: Muscle, joint: Joint, angles: &JointAngles) -> f64 {
         self.fits[m.index()][joint.index()].value(&self.clamped(angles))
+    }
+
+    /// r of every crossing at `angles`, in [`Muscle::CROSSINGS`] order, stored compactly as f32
+    /// (what a prepared frame keeps: 44 bytes instead of a 3 × 8 f64 matrix's 192, so that the
+    /// paper's study, which never reads them, does not slow down; f32 resolves 10⁻⁹ m at these
+    /// lengths, far below the fits' millimetre).
+    #[inline]
+    pub fn crossing_arms_m(&self, angles: &JointAngles) -> [f32; CROSSING_COUNT] {
+        let q = self.clamped(angles);
+        Muscle::CROSSINGS.map(|(m, j)| self.fits[m.index()][j.index()].value(&q) as f32)
     }
 
     /// Every r at `angles`, rows hip / knee / ankle, columns [`Muscle::index`]: the layout of
@@ -525,6 +535,21 @@ mod tests {
             t.moment_arms_m(&beyond)[0][Muscle::Hamstrings.index()],
             edge
         );
+    }
+
+    #[test]
+    fn crossings_are_the_muscles_joints_in_order() {
+        let derived: Vec<(Muscle, Joint)> = Muscle::ALL
+            .iter()
+            .flat_map(|&m| m.joints().iter().map(move |&j| (m, j)))
+            .collect();
+        assert_eq!(derived, Muscle::CROSSINGS.to_vec());
+        let t = MomentArmTable::embedded_default();
+        let q = JointAngles::new(1.7, 1.5, 0.3);
+        let full = t.moment_arms_m(&q);
+        for ((m, j), r) in Muscle::CROSSINGS.iter().zip(t.crossing_arms_m(&q)) {
+            assert!((f64::from(r) - full[j.index()][m.index()]).abs() < 1e-8);
+        }
     }
 
     #[test]

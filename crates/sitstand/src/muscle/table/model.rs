@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::joint::{Joint, JointAngles};
-use crate::muscle::{Muscle, MUSCLE_COUNT};
+use crate::muscle::{Muscle, CROSSING_COUNT, MUSCLE_COUNT};
 
 /// Inai et al. 2018, Table 1: constant moment arms (m) at the mean seat-off posture (hip 120°,
 /// knee 109°, ankle 35°), indexed `[Muscle::index()][Joint::index()]`, 0 where the muscle does not
@@ -293,14 +293,14 @@ impl MuscleTable {
         self.moment_arms.as_ref()
     }
 
-    /// r(θ) of every muscle about every joint at `angles` (m, sitstand's signs; rows hip / knee /
-    /// ankle, columns [`Muscle::index`]); zeros when the table has no moment-arm fits (a
-    /// posture-model scenario refuses such a table: [`crate::study::load_table`]).
+    /// r(θ) of every crossing at `angles` (m, sitstand's signs, [`Muscle::CROSSINGS`] order,
+    /// f32: [`super::MomentArmTable::crossing_arms_m`]); zeros when the table has no moment-arm
+    /// fits (a posture-model scenario refuses such a table: [`crate::study::load_table`]).
     #[inline]
-    pub fn posture_moment_arms_m(&self, angles: &JointAngles) -> [[f64; MUSCLE_COUNT]; 3] {
+    pub fn posture_moment_arms_m(&self, angles: &JointAngles) -> [f32; CROSSING_COUNT] {
         match &self.moment_arms {
-            Some(t) => t.moment_arms_m(angles),
-            None => [[0.0; MUSCLE_COUNT]; 3],
+            Some(t) => t.crossing_arms_m(angles),
+            None => [0.0; CROSSING_COUNT],
         }
     }
 
