@@ -137,6 +137,12 @@ fn the_paper_study_keeps_table_1_and_a_person_takes_the_posture_model() {
             .scenario
             .to_toml_string()
             .contains("moment_arms = \"posture\""));
+        // Printouts say which moment arms a result used; the paper's keep their line.
+        assert!(person
+            .scenario
+            .model_line()
+            .contains("posture-dependent r(θ)"));
+        assert!(!s.model_line().contains("Moment arms"));
     }
     // A person whose scenario chose the constants keeps them.
     let s = Scenario::paper_default()

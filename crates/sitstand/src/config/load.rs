@@ -116,8 +116,19 @@ impl Scenario {
         }
     }
 
-    /// The scenario's preset and force–length curve, in one line for printouts.
+    /// The scenario's preset and force–length curve, in one line for printouts; under
+    /// posture-dependent moment arms (a person's recording) it says so too.
     pub fn model_line(&self) -> String {
+        let line = self.preset_model_line();
+        match self.muscles.moment_arm_model() {
+            super::MomentArmModel::Constant => line,
+            super::MomentArmModel::Posture => format!(
+                "{line} Moment arms: posture-dependent r(θ) fitted to OpenSim (the muscle table's model), not the paper's Table 1 constants (docs/deviations.md)."
+            ),
+        }
+    }
+
+    fn preset_model_line(&self) -> String {
         let width = self.muscles.force_length.width;
         let curve = match self.muscles.force_length.curve {
             super::ForceLengthCurve::Constant => "no force–length effect (f_ce = 1)".to_string(),
