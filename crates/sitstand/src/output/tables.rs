@@ -315,6 +315,10 @@ struct LineEntry {
 #[derive(Serialize)]
 struct MusclesFile {
     moment_arm_sign_convention: &'static str,
+    /// Under the posture model only (absent for the paper's constants): what the moment arms
+    /// below are then.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    moment_arms: Option<&'static str>,
     line_of_action_convention: &'static str,
     specific_tension_n_per_cm2: f64,
     muscle_table: String,
@@ -355,6 +359,9 @@ pub fn muscles_json(
             .collect();
     serde_json::to_value(MusclesFile {
         moment_arm_sign_convention: "positive = hip extension, knee extension, ankle plantarflexion; moments M_j = Σ r_jm F_m",
+        moment_arms: params.posture_moment_arms.as_ref().map(|_| {
+            "posture: the optimisation used each frame's r(θ), fitted to OpenSim (recording.json muscle_model); the moment_arm_*_m below are the nominal constants, whose offsets (a sensitivity trial's) are added to r(θ)"
+        }),
         line_of_action_convention: "points in segment frames scaled to the body (m): x anterior, y superior when standing; pelvis and femur points relative to the hip centre, tibia points relative to the knee. e_n points from the pelvic point to the distal point (the muscle's pull on the pelvis); HJCF = ‖v_HJF − Σ F_n e_n‖, v_HJF the force of the thigh on the HAT",
         specific_tension_n_per_cm2: params.specific_tension_n_per_cm2,
         muscle_table: table_name.to_string(),
