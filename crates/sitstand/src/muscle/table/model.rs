@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::joint::{Joint, JointAngles};
-use crate::muscle::{Muscle, MUSCLE_COUNT};
+use crate::muscle::{Muscle, CROSSING_COUNT, MUSCLE_COUNT};
 
 /// Inai et al. 2018, Table 1: constant moment arms (m) at the mean seat-off posture (hip 120°,
 /// knee 109°, ankle 35°), indexed `[Muscle::index()][Joint::index()]`, 0 where the muscle does not
@@ -220,6 +220,10 @@ pub struct MuscleTable {
     pub(super) groups: Vec<GroupFit>,
     #[serde(skip)]
     pub(super) fits: [Quadratic; MUSCLE_COUNT],
+    /// Posture-dependent moment arms r(θ) from the same model (`muscles.moment_arms =
+    /// "posture"`), when the table has them ([`super::MomentArmTable`]).
+    #[serde(skip)]
+    pub(super) moment_arms: Option<super::MomentArmTable>,
 }
 
 impl MuscleTable {
@@ -282,6 +286,22 @@ impl MuscleTable {
             *o = f.value(&angles.0);
         }
         out
+    }
+
+    /// The table's posture-dependent moment-arm fits, if it has them.
+    pub fn moment_arm_fits(&self) -> Option<&super::MomentArmTable> {
+        self.moment_arms.as_ref()
+    }
+
+    /// r(θ) of every crossing at `angles` (m, sitstand's signs, [`Muscle::CROSSINGS`] order,
+    /// f32: [`super::MomentArmTable::crossing_arms_m`]); zeros when the table has no moment-arm
+    /// fits (a posture-model scenario refuses such a table: [`crate::study::load_table`]).
+    #[inline]
+    pub fn posture_moment_arms_m(&self, angles: &JointAngles) -> [f32; CROSSING_COUNT] {
+        match &self.moment_arms {
+            Some(t) => t.crossing_arms_m(angles),
+            None => [0.0; CROSSING_COUNT],
+        }
     }
 
     /// OpenSim's group moment arms at the table's posture (m, sitstand's signs), indexed
