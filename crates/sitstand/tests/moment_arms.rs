@@ -297,6 +297,7 @@ fn real_rises_are_mostly_solvable_with_posture_dependent_moment_arms() {
         from_s: None,
         to_s: None,
         paper_map: false,
+        plates: Vec::new(),
     };
     let mut worst_fraction: f64 = 1.0;
     for choice in ["constant", "posture"] {

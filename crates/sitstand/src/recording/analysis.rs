@@ -35,9 +35,7 @@ use crate::study::prepare::{prepare_frame, PreparedFrame};
 use crate::study::solve::{MovementSolver, ObjectiveSet, Stop};
 use crate::study::stats::Spread;
 
-pub use super::warnings::{FOOT_WARN_DEG, OUT_OF_PLANE_WARN_DEG};
-/// Foot pitch beyond which the rise is refused: the planar model's flat foot does not hold (deg).
-pub const FOOT_REFUSE_DEG: f64 = 20.0;
+pub use super::warnings::{FOOT_REFUSE_DEG, FOOT_WARN_DEG, OUT_OF_PLANE_WARN_DEG};
 
 /// A motion (and optionally its ground reaction) to analyse.
 #[derive(Debug, Clone, Copy)]

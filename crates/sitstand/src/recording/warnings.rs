@@ -16,6 +16,9 @@ use super::phases::STOP_SPEED_RAD_PER_S;
 
 /// Foot pitch beyond which a warning is given (deg): its median over a rise, or its range.
 pub const FOOT_WARN_DEG: f64 = 5.0;
+/// Foot pitch beyond which a leg is left out of the rise (and the rise refused when no leg
+/// remains): the planar model's flat foot does not hold (deg).
+pub const FOOT_REFUSE_DEG: f64 = 20.0;
 /// Out-of-plane angle beyond which a warning is given (deg).
 pub const OUT_OF_PLANE_WARN_DEG: f64 = 15.0;
 
@@ -101,7 +104,7 @@ impl RiseWarning {
             } => format!(
                 "rise {index}, {} leg not analysed: its foot is far from flat (pitch median {median_deg:+.1}°, range {range_deg:.1}°, beyond {}°: {LEG_OUT_WHY})",
                 side.key(),
-                super::analysis::FOOT_REFUSE_DEG
+                FOOT_REFUSE_DEG
             ),
             RiseWarning::AboveInVivo { text, .. } => text.clone(),
         }
@@ -312,7 +315,7 @@ pub fn grouped<'a>(rises: impl IntoIterator<Item = (usize, &'a [RiseWarning])>) 
                     .collect();
                 format!(
                     "legs not analysed, their foot far from flat (beyond {}°: {LEG_OUT_WHY}): {}",
-                    super::analysis::FOOT_REFUSE_DEG,
+                    FOOT_REFUSE_DEG,
                     parts.join("; ")
                 )
             }

@@ -24,7 +24,6 @@ use serde::{Deserialize, Deserializer};
 use serde_path_to_error::Segment;
 use sha2::{Digest, Sha256};
 
-use super::arms::MomentArmTable;
 use super::model::{GroupFit, MuscleTable, PerJoint, TableSource};
 
 /// Value of the table's `format` field.
@@ -82,55 +81,8 @@ fn describe(group: &Option<String>, field: &Option<String>, message: &str) -> St
 }
 
 impl MuscleTable {
-    /// The default table compiled into the library (`data/muscles/rajagopal2016.json`).
-    pub fn embedded_default() -> MuscleTable {
-        // The embedded file is validated by the tests; a failure here is a build defect.
-        let mut t = MuscleTable::from_json_str(EMBEDDED_DEFAULT_NAME, EMBEDDED_DEFAULT_JSON)
-            .expect("the embedded default muscle table is valid");
-        t.moment_arms = Some(MomentArmTable::embedded_default());
-        t
-    }
-
-    /// Reads and validates a table file, with its posture-dependent moment-arm fits when the
-    /// companion file [`MomentArmTable::companion_path`] exists (validated too, and required to
-    /// come from the same OpenSim model).
-    pub fn from_file(path: impl AsRef<Path>) -> Result<MuscleTable, MuscleTableError> {
-        let path = path.as_ref();
-        let mut table = MuscleTable::from_file_alone(path)?;
-        let companion = MomentArmTable::companion_path(path);
-        if companion.exists() {
-            table = table.with_moment_arms(MomentArmTable::from_file(&companion)?)?;
-        }
-        Ok(table)
-    }
-
-    /// The table with `arms` as its posture-dependent moment arms; an error when they come from
-    /// another OpenSim model (their `source.model_sha256` differs from the table's).
-    pub fn with_moment_arms(
-        mut self,
-        arms: MomentArmTable,
-    ) -> Result<MuscleTable, MuscleTableError> {
-        if arms.source.model_sha256 != self.source.model_sha256 {
-            return Err(MuscleTableError::Invalid {
-                source_name: arms.source_name.clone(),
-                group: None,
-                field: Some("source.model_sha256".into()),
-                message: format!(
-                    "the moment-arm fits come from another model ({}, sha256 {}) than the muscle table '{}' ({}, sha256 {})",
-                    arms.source.model_file,
-                    arms.source.model_sha256,
-                    self.source_name,
-                    self.source.model_file,
-                    self.source.model_sha256
-                ),
-            });
-        }
-        self.moment_arms = Some(arms);
-        Ok(self)
-    }
-
     /// Reads and validates a table file without looking for its moment-arm fits.
-    fn from_file_alone(path: &Path) -> Result<MuscleTable, MuscleTableError> {
+    pub(super) fn from_file_alone(path: &Path) -> Result<MuscleTable, MuscleTableError> {
         let name = path.display().to_string();
         let text =
             crate::input::read_text(path, &crate::input::MUSCLE_TABLE).map_err(|source| {

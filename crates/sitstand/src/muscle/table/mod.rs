@@ -34,6 +34,7 @@
 //! `report.rs` is the summary `sitstand muscles` prints.
 
 mod arms;
+mod companion;
 mod load;
 mod model;
 mod report;
