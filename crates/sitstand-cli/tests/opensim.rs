@@ -259,10 +259,16 @@ fn analyze_on_the_exported_motion_reproduces_movement() {
     let tmp = tempfile::tempdir().unwrap();
     let (export, movement, _) = export_and_movement(tmp.path(), "0.001");
     let motion = export.join("motion.mot");
-    // No filtering: only the finite differences (4th order, 1 ms) separate the two.
+    // No filtering: only the finite differences (4th order, 1 ms) separate the two. A person's
+    // analysis takes posture-dependent moment arms; `movement`'s constants are asked for, so
+    // that the two share one muscle model (tests/recordings.rs compares them under r(θ)).
     let unfiltered = write(
         &tmp.path().join("unfiltered.toml"),
-        "[movement]\ntime_step_s = 0.001\n[analyze]\nlowpass_cutoff_hz = 0\n",
+        "[movement]\ntime_step_s = 0.001\n[analyze]\nlowpass_cutoff_hz = 0\n[muscles]\nmoment_arms = \"constant\"\n",
+    );
+    let constant = write(
+        &tmp.path().join("constant.toml"),
+        "[muscles]\nmoment_arms = \"constant\"\n",
     );
     let a0 = tmp.path().join("a0");
     ok(&[
@@ -288,7 +294,15 @@ fn analyze_on_the_exported_motion_reproduces_movement() {
     // The default 6 Hz zero-lag low-pass: gain 1 − (0.32 Hz / 6 Hz)^4 ≈ 1 − 8e-6 on the
     // movement's cosine, even padding at the ends.
     let a6 = tmp.path().join("a6");
-    ok(&["analyze", "--motion", p(&motion), "--out", p(&a6)]);
+    ok(&[
+        "analyze",
+        "--motion",
+        p(&motion),
+        "--config",
+        p(&constant),
+        "--out",
+        p(&a6),
+    ]);
     assert!(max_diff(&a6, &movement, &ANGLES) < 1e-3);
     let m = max_diff(&a6, &movement, &MOMENTS);
     assert!(m < 2e-3 && m > 1e-6, "filtered moments differ by {m} N·m");
@@ -373,7 +387,9 @@ fn analyze_on_a_noisy_motion_still_solves() {
         );
         let config = write(
             &tmp.path().join("filter.toml"),
-            &format!("[analyze]\nlowpass_cutoff_hz = {cutoff}\n"),
+            &format!(
+                "[analyze]\nlowpass_cutoff_hz = {cutoff}\n[muscles]\nmoment_arms = \"constant\"\n"
+            ),
         );
         let out = tmp.path().join(format!("noisy_{sd}"));
         ok(&[
