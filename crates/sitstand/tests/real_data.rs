@@ -244,9 +244,12 @@ fn figures(d: &Path, plates: bool) -> Vec<LegFigures> {
     out
 }
 
-fn worst(f: &[LegFigures], g: impl Fn(&LegFigures) -> f64) -> (f64, f64) {
+fn worst<T: std::borrow::Borrow<LegFigures>>(
+    f: &[T],
+    g: impl Fn(&LegFigures) -> f64,
+) -> (f64, f64) {
     f.iter()
-        .map(g)
+        .map(|x| g(x.borrow()))
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
             (a.min(x), b.max(x))
         })
@@ -336,4 +339,27 @@ fn moments_with_plates_agree_with_opensim() {
     let low: Vec<_> = f.iter().filter(|x| x.r[2] < 0.8).collect();
     assert!(low.len() <= 1, "{low:?}");
     assert!(low.iter().all(|x| x.rms[2] <= 0.1), "{low:?}");
+}
+
+/// The person's muscle model lets the healthy trial do what it did: with the plates every frame
+/// of every STS1 rise is solvable, and every leg's peak is put beside the implants' range.
+#[test]
+fn the_healthy_trial_is_solvable_with_plates_and_each_peak_is_judged() {
+    let Some(d) = data() else { return };
+    let f = figures(&d, true);
+    for x in &f {
+        assert!(x.peak_bw.is_some(), "{x:?}");
+        if x.trial == "STS1" {
+            assert!(x.solved_fraction >= 0.98, "{x:?}");
+        }
+    }
+    // The target (≥ 98 % of frames on every leg, peaks 1.5–3.5 BW) is not met on the other
+    // two trials (VALIDATION.md §6); these bounds only keep what is reached from slipping back.
+    assert!(f.iter().all(|x| x.solved_fraction >= 0.85), "{f:?}");
+    let (lo, hi) = worst(
+        &f.iter().filter(|x| x.trial == "STS1").collect::<Vec<_>>(),
+        |x| x.peak_bw.unwrap(),
+    );
+    println!("STS1 with plates: peak {lo:.2}–{hi:.2} BW");
+    assert!(hi <= 5.0, "{hi}");
 }
