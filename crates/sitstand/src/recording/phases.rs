@@ -297,7 +297,8 @@ pub fn seat_off_from_support(
         .rev()
         .find(|&i| zmp[i - 1] < heel_x_m && zmp[i] >= heel_x_m);
     let Some(i) = crossing else {
-        let over = (from..=peak).all(|i| !(zmp[i] < heel_x_m));
+        // NaN (no vertical support needed) counts as over the feet.
+        let over = (from..=peak).all(|i| zmp[i] >= heel_x_m || zmp[i].is_nan());
         return Err(if over {
             SupportUndecided::AlreadyOverTheFeet
         } else {

@@ -95,7 +95,7 @@ impl Plausibility {
                 })
             })
             .collect();
-        muscles.sort_by(|a, b| b.frames.cmp(&a.frames));
+        muscles.sort_by_key(|m| std::cmp::Reverse(m.frames));
         Some(Plausibility {
             peak_body_weights: peak,
             in_vivo_body_weights: IN_VIVO_STS_BODY_WEIGHTS,
