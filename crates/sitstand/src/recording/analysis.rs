@@ -174,20 +174,6 @@ fn lean_rates(kin: &Kinematics) -> (Vec<f64>, Vec<f64>) {
         .unzip()
 }
 
-/// The frame nearest to `t`.
-fn nearest_frame(time: &[f64], t: f64) -> usize {
-    let i = time.partition_point(|&x| x < t);
-    if i == 0 {
-        0
-    } else if i >= time.len() {
-        time.len() - 1
-    } else if t - time[i - 1] <= time[i] - t {
-        i - 1
-    } else {
-        i
-    }
-}
-
 /// The largest out-of-plane angle of a coordinate over a rise.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OutOfPlane {
@@ -719,7 +705,7 @@ pub fn analyze_recording(
             phase: *r,
             frames_before_seat_off: legs
                 .iter()
-                .map(|l| nearest_frame(time, l.analysed_from_s))
+                .map(|l| super::phases::nearest(time, l.analysed_from_s))
                 .min()
                 .unwrap_or(f0)
                 .saturating_sub(previous_end),

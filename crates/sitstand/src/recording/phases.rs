@@ -120,7 +120,8 @@ pub struct NoRise {
     pub peak_hip_speed_m_per_s: f64,
 }
 
-fn nearest(time: &[f64], t: f64) -> usize {
+/// The frame nearest to `t`.
+pub(crate) fn nearest(time: &[f64], t: f64) -> usize {
     let i = time.partition_point(|&x| x < t);
     if i == 0 {
         0

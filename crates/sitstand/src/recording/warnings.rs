@@ -171,6 +171,34 @@ fn fold(v: impl Iterator<Item = f64>) -> (f64, f64) {
     })
 }
 
+/// Per side, the rises a side's warnings of one kind apply to and the span of their number
+/// (`value` picks the side and the number), each side's part written by `part`.
+fn per_side(
+    of: &[(usize, &RiseWarning)],
+    value: impl Fn(&RiseWarning) -> Option<(Side, f64)>,
+    part: impl Fn(Side, &str, f64, f64) -> String,
+) -> Vec<String> {
+    Side::BOTH
+        .iter()
+        .filter_map(|&s| {
+            let hits: Vec<(usize, f64)> = of
+                .iter()
+                .filter_map(|(i, w)| {
+                    value(w)
+                        .filter(|(side, _)| *side == s)
+                        .map(|(_, v)| (*i, v))
+                })
+                .collect();
+            if hits.is_empty() {
+                return None;
+            }
+            let (lo, hi) = fold(hits.iter().map(|h| h.1));
+            let rises: Vec<usize> = hits.iter().map(|h| h.0).collect();
+            Some(part(s, &rise_list(&rises), lo, hi))
+        })
+        .collect()
+}
+
 /// One line per kind of warning over `rises` (each rise's number and its warnings), naming the
 /// rises and legs (or coordinates) it applies to and the span of its numbers.
 pub fn grouped<'a>(rises: impl IntoIterator<Item = (usize, &'a [RiseWarning])>) -> Vec<String> {
@@ -288,31 +316,22 @@ pub fn grouped<'a>(rises: impl IntoIterator<Item = (usize, &'a [RiseWarning])>) 
                 )
             }
             RiseWarning::LegNotAnalysed { .. } => {
-                let parts: Vec<String> = Side::BOTH
-                    .iter()
-                    .filter_map(|&s| {
-                        let legs: Vec<(usize, f64)> = of
-                            .iter()
-                            .filter_map(|(i, w)| match w {
-                                RiseWarning::LegNotAnalysed {
-                                    side, median_deg, ..
-                                } if *side == s => Some((*i, *median_deg)),
-                                _ => None,
-                            })
-                            .collect();
-                        if legs.is_empty() {
-                            return None;
-                        }
-                        let (m0, m1) = fold(legs.iter().map(|l| l.1));
-                        let rises: Vec<usize> = legs.iter().map(|l| l.0).collect();
-                        Some(format!(
-                            "{} leg in {} (foot pitch median {})",
+                let parts = per_side(
+                    &of,
+                    |w| match w {
+                        RiseWarning::LegNotAnalysed {
+                            side, median_deg, ..
+                        } => Some((*side, *median_deg)),
+                        _ => None,
+                    },
+                    |s, rises, lo, hi| {
+                        format!(
+                            "{} leg in {rises} (foot pitch median {})",
                             s.key(),
-                            rise_list(&rises),
-                            span(m0, m1, true)
-                        ))
-                    })
-                    .collect();
+                            span(lo, hi, true)
+                        )
+                    },
+                );
                 format!(
                     "legs not analysed, their foot far from flat (beyond {}°: {LEG_OUT_WHY}): {}",
                     FOOT_REFUSE_DEG,
@@ -320,32 +339,18 @@ pub fn grouped<'a>(rises: impl IntoIterator<Item = (usize, &'a [RiseWarning])>) 
                 )
             }
             RiseWarning::AboveInVivo { .. } => {
-                let parts: Vec<String> = Side::BOTH
-                    .iter()
-                    .filter_map(|&s| {
-                        let legs: Vec<(usize, f64)> = of
-                            .iter()
-                            .filter_map(|(i, w)| match w {
-                                RiseWarning::AboveInVivo {
-                                    side,
-                                    peak_body_weights,
-                                    ..
-                                } if *side == s => Some((*i, *peak_body_weights)),
-                                _ => None,
-                            })
-                            .collect();
-                        if legs.is_empty() {
-                            return None;
-                        }
-                        let (lo, hi) = fold(legs.iter().map(|l| l.1));
-                        let rises: Vec<usize> = legs.iter().map(|l| l.0).collect();
-                        Some(format!(
-                            "{} hip in {} ({lo:.2}–{hi:.2} BW)",
-                            s.key(),
-                            rise_list(&rises)
-                        ))
-                    })
-                    .collect();
+                let parts = per_side(
+                    &of,
+                    |w| match w {
+                        RiseWarning::AboveInVivo {
+                            side,
+                            peak_body_weights,
+                            ..
+                        } => Some((*side, *peak_body_weights)),
+                        _ => None,
+                    },
+                    |s, rises, lo, hi| format!("{} hip in {rises} ({lo:.2}–{hi:.2} BW)", s.key()),
+                );
                 let (lo, hi) = super::plausibility::IN_VIVO_STS_BODY_WEIGHTS;
                 format!(
                     "peak hip contact force after seat-off above the {lo}–{hi} body weights that instrumented implants measure rising from a chair (Bergmann et al. 2001): {}; each rise's movement.json names the frames and the muscles at their limit",
