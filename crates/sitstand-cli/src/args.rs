@@ -375,6 +375,11 @@ pub struct AnalyzeArgs {
     /// plates are ignored (docs/measured.md).
     #[arg(long)]
     pub grf: Option<PathBuf>,
+    /// The person's own OpenSim static optimisation for one recording: its JointReaction
+    /// result (`…_ReactionLoads.sto`, forces hip_r_on_…_fx/fy/fz and hip_l_…): each rise's peak
+    /// hip reaction there goes beside sitstand's and the implants' range.
+    #[arg(long, value_name = "FILE")]
+    pub opensim_joint_reaction: Option<PathBuf>,
     /// PREFIX=right|left|seat|both|ignore: puts the force file's plate PREFIX (e.g.
     /// ground_force_3) there, whatever its position or name says; repeatable. Applies to every
     /// force file of the run.

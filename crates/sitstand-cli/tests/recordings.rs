@@ -738,3 +738,74 @@ fn regression_a_chair_plate_named_for_a_foot_names_the_plate_and_the_plate_optio
         "{err}"
     );
 }
+
+/// Issue 19, point 5: the person's own OpenSim static optimisation goes beside each peak. A
+/// JointReaction file whose right hip pushes 1,500 N and left 1,200 N at one instant of the rise
+/// (less elsewhere) gives those peaks in body weights; a file without hip reactions is refused,
+/// naming the file and the columns it needs, before anything is written.
+#[test]
+fn an_opensim_joint_reaction_goes_beside_each_peak() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut text = String::from(
+        "ReactionLoads\nversion=1\nnRows=301\nnColumns=7\ninDegrees=no\nendheader\ntime\thip_r_on_femur_r_in_femur_r_fx\thip_r_on_femur_r_in_femur_r_fy\thip_r_on_femur_r_in_femur_r_fz\thip_l_on_femur_l_in_femur_l_fx\thip_l_on_femur_l_in_femur_l_fy\thip_l_on_femur_l_in_femur_l_fz\n",
+    );
+    for i in 0..=300 {
+        let t = i as f64 * 0.01;
+        let (r, l) = if i == 40 {
+            (1500.0, 1200.0)
+        } else {
+            (900.0, 800.0)
+        };
+        text.push_str(&format!("{t}\t0\t{r}\t0\t0\t{l}\t0\n"));
+    }
+    let reaction = tmp.path().join("rise_ReactionLoads.sto");
+    std::fs::write(&reaction, text).unwrap();
+    let out = tmp.path().join("out");
+    ok(&[
+        "analyze",
+        "--motion",
+        p(&fixture("legs_rise.mot")),
+        "--opensim-joint-reaction",
+        p(&reaction),
+        "--height-m",
+        "1.74",
+        "--mass-kg",
+        "73.8",
+        "--trials",
+        "0",
+        "--no-figures",
+        "--out",
+        p(&out),
+    ]);
+    let m = json(&out.join("rise_1/movement.json"));
+    let weight = 73.8 * 9.8;
+    for (leg, force) in m["legs"].as_array().unwrap().iter().zip([1500.0, 1200.0]) {
+        let o = leg["plausibility"]["opensim_peak_body_weights"]
+            .as_f64()
+            .unwrap();
+        assert!((o - force / weight).abs() < 1e-9, "{leg}");
+    }
+    let bad = tmp.path().join("bad.sto");
+    std::fs::write(
+        &bad,
+        "x\nversion=1\nnRows=1\nnColumns=2\nendheader\ntime\tknee_r_on_tibia_r_fx\n0\t1\n",
+    )
+    .unwrap();
+    let out2 = tmp.path().join("out2");
+    let o = sitstand(&[
+        "analyze",
+        "--motion",
+        p(&fixture("legs_rise.mot")),
+        "--opensim-joint-reaction",
+        p(&bad),
+        "--out",
+        p(&out2),
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("bad.sto") && err.contains("hip_r_on_BODY_in_FRAME_fx"),
+        "{err}"
+    );
+    assert!(!out2.exists());
+}

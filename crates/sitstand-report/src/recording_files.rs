@@ -114,6 +114,7 @@ csv_row! {
         in_vivo_low_body_weights: f64,
         in_vivo_high_body_weights: f64,
         peak_vs_in_vivo: Option<String>,
+        opensim_peak_hjcf_body_weights: Option<f64>,
         interval_trials: Option<u32>,
         interval_solved_trials: Option<u32>,
         peak_hjcf_p05_n: Option<f64>,
@@ -413,6 +414,10 @@ pub fn rows(results: &RecordingResults) -> Vec<RiseRow> {
                     .plausibility
                     .as_ref()
                     .map(|p| p.verdict.key().to_string()),
+                opensim_peak_hjcf_body_weights: leg
+                    .plausibility
+                    .as_ref()
+                    .and_then(|p| p.opensim_peak_body_weights),
                 interval_trials: leg.interval.map(|i| i.trials),
                 interval_solved_trials: leg.interval.map(|i| i.solved_trials),
                 peak_hjcf_p05_n: spread.map(|s| s.p05),

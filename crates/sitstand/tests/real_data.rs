@@ -88,6 +88,7 @@ fn analyse(d: &Path, trial: &str, plates: bool) -> RecordingResults {
         motion: input(&d.join(format!("ik/{trial}_manual_scaling_ik.mot"))),
         grf: plates.then(|| input(&d.join(format!("grf/{trial}_grf.mot")))),
         plates: Default::default(),
+        opensim_joint_reaction: None,
     };
     let options = RecordingOptions {
         trials: Some(0),

@@ -30,6 +30,8 @@ struct Job {
     grf: Option<PathBuf>,
     /// `--plate` (for a recording with a force file).
     plates: Vec<api::PlateChoice>,
+    /// `--opensim-joint-reaction`: the person's own OpenSim result, beside sitstand's peaks.
+    opensim: Option<PathBuf>,
 }
 
 impl Job {
@@ -47,6 +49,11 @@ impl Job {
             } else {
                 Vec::new()
             },
+            opensim_joint_reaction: self
+                .opensim
+                .as_deref()
+                .map(|p| MotionInput::read_as(p, "OpenSim joint reaction"))
+                .transpose()?,
         })
     }
 }
@@ -109,9 +116,11 @@ fn describe(r: &RecordingResults) -> String {
             if let Some(p) = &leg.plausibility {
                 let (lo, hi) = p.in_vivo_body_weights;
                 line.push_str(&format!(
-                    ", after seat-off {:.2} BW ({} the in-vivo {lo}–{hi} BW)",
+                    ", after seat-off {:.2} BW ({} the in-vivo {lo}–{hi} BW{})",
                     p.peak_body_weights,
-                    p.verdict.key()
+                    p.verdict.key(),
+                    p.opensim_peak_body_weights
+                        .map_or(String::new(), |o| format!("; OpenSim {o:.2} BW"))
                 ));
             }
         }
@@ -217,6 +226,7 @@ fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
             motion: m.clone(),
             grf,
             plates: Vec::new(),
+            opensim: None,
         });
     }
     for g in &forces {
@@ -309,6 +319,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
                 motion: m.clone(),
                 grf: a.grf.clone(),
                 plates: plates.clone(),
+                opensim: a.opensim_joint_reaction.clone(),
             };
             let done = analyse(&job, &subject, &options, figures)?;
             commit(&done.files, &dest)?;
@@ -356,6 +367,15 @@ fn batch(
             )));
         }
         jobs[0].grf = Some(g.clone());
+    }
+    if let Some(o) = &a.opensim_joint_reaction {
+        if jobs.len() != 1 {
+            return Err(Failure::Input(format!(
+                "--opensim-joint-reaction is for one recording ({} given)",
+                jobs.len()
+            )));
+        }
+        jobs[0].opensim = Some(o.clone());
     }
     let stop = interrupt_flag();
     // Every recording that succeeds has its files put in the result folder's staging area as

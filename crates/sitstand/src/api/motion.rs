@@ -8,6 +8,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::recording::plausibility::OpensimHipReaction;
+
 use super::advice::{advised_details, AdviceResults};
 use super::{inputs, Error};
 use crate::body::BodyModel;
@@ -141,6 +143,9 @@ pub struct RecordingRequest {
     pub grf: Option<MotionInput>,
     /// Plates given a place (right, left, seat, both, ignore), over their position and name.
     pub plates: Vec<PlateChoice>,
+    /// The person's own OpenSim static optimisation: its JointReaction `…_ReactionLoads.sto`,
+    /// whose hip reaction peaks go beside sitstand's (each leg's `plausibility`).
+    pub opensim_joint_reaction: Option<MotionInput>,
 }
 
 impl RecordingRequest {
@@ -153,6 +158,7 @@ impl RecordingRequest {
             name,
             motion,
             grf: None,
+            opensim_joint_reaction: None,
             plates: Vec::new(),
         }
     }
@@ -370,7 +376,20 @@ pub fn analyze_motion(
         motion_table_name = t.name.clone();
         in_degrees = t.in_degrees;
     }
-    let analysis = analysis(
+    let reaction = match &recording.opensim_joint_reaction {
+        Some(r) => {
+            let (t, _) = parse(r, "OpenSim joint reaction")?;
+            Some(
+                OpensimHipReaction::from_table(&t).map_err(|message| Error::File {
+                    what: "OpenSim joint reaction",
+                    file: r.name.clone(),
+                    message,
+                })?,
+            )
+        }
+        None => None,
+    };
+    let mut analysis = analysis(
         subject,
         recording,
         &AnalysisOptions {
@@ -382,6 +401,18 @@ pub fn analyze_motion(
             plates: recording.plates.clone(),
         },
     )?;
+    if let Some(reaction) = &reaction {
+        let weight = analysis.body.mass_kg * analysis.body.gravity_m_per_s2;
+        for rise in &mut analysis.rises {
+            let (from, to) = (rise.phase.seat_off_s, rise.phase.end_s);
+            for leg in &mut rise.legs {
+                if let Some(p) = leg.plausibility.as_mut() {
+                    p.opensim_peak_body_weights =
+                        reaction.peak_body_weights(leg.side, from, to, weight);
+                }
+            }
+        }
+    }
     Ok(RecordingResults {
         source: RecordingSource {
             name: recording.name.clone(),

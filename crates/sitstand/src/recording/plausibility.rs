@@ -9,6 +9,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::coordinates::Side;
+use crate::interop::sto::StoTable;
 use crate::muscle::Muscle;
 use crate::study::detail::MovementDetail;
 
@@ -58,6 +60,10 @@ pub struct Plausibility {
     pub above_to_s: Option<f64>,
     /// Muscles at their limit in those frames, most frames first.
     pub muscles_at_limit: Vec<MuscleAtLimit>,
+    /// The same leg's peak over the same frames in an OpenSim JointReaction result the user
+    /// gave (body weights), when given ([`OpensimHipReaction`]).
+    #[serde(default)]
+    pub opensim_peak_body_weights: Option<f64>,
 }
 
 impl Plausibility {
@@ -110,6 +116,7 @@ impl Plausibility {
             above_from_s: above.first().map(|f| f.time_s),
             above_to_s: above.last().map(|f| f.time_s),
             muscles_at_limit: muscles,
+            opensim_peak_body_weights: None,
         })
     }
 
@@ -143,5 +150,97 @@ impl Plausibility {
             self.above_from_s.unwrap_or(f64::NAN),
             self.above_to_s.unwrap_or(f64::NAN),
         ))
+    }
+}
+
+/// The hip joint reaction OpenSim's JointReaction analysis wrote (its `…_ReactionLoads.sto`),
+/// for a person's own OpenSim static optimisation beside sitstand's: per side the magnitude of
+/// the first force triple `hip_S_on_…_fx/_fy/_fz` (N; any body and frame: the magnitude does not
+/// depend on the frame it is expressed in), S = r, l.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OpensimHipReaction {
+    pub time_s: Vec<f64>,
+    pub right_n: Option<Vec<f64>>,
+    pub left_n: Option<Vec<f64>>,
+}
+
+impl OpensimHipReaction {
+    /// The hip forces of a JointReaction table; an error naming what is missing.
+    pub fn from_table(t: &StoTable) -> Result<OpensimHipReaction, String> {
+        let side = |s: &str| -> Option<Vec<f64>> {
+            let prefix = format!("hip_{s}_on_");
+            let fx = t
+                .labels
+                .iter()
+                .position(|l| l.starts_with(&prefix) && l.ends_with("_fx"))?;
+            let stem = &t.labels[fx][..t.labels[fx].len() - 3];
+            let col = |c: &str| t.labels.iter().position(|l| *l == format!("{stem}_{c}"));
+            let (fy, fz) = (col("fy")?, col("fz")?);
+            Some(
+                (0..t.time.len())
+                    .map(|i| {
+                        let (x, y, z) = (t.columns[fx][i], t.columns[fy][i], t.columns[fz][i]);
+                        (x * x + y * y + z * z).sqrt()
+                    })
+                    .collect(),
+            )
+        };
+        let (right_n, left_n) = (side("r"), side("l"));
+        if right_n.is_none() && left_n.is_none() {
+            return Err("no hip joint reaction: OpenSim's JointReaction result names its forces hip_r_on_BODY_in_FRAME_fx, _fy, _fz (and hip_l_…)".into());
+        }
+        Ok(OpensimHipReaction {
+            time_s: t.time.clone(),
+            right_n,
+            left_n,
+        })
+    }
+
+    /// The peak over `from_s..=to_s` on `side` in body weights of `weight_n`; `None` when the
+    /// side is not in the file or no row falls in the window.
+    pub fn peak_body_weights(
+        &self,
+        side: Side,
+        from_s: f64,
+        to_s: f64,
+        weight_n: f64,
+    ) -> Option<f64> {
+        let v = match side {
+            Side::Right => self.right_n.as_ref(),
+            Side::Left => self.left_n.as_ref(),
+        }?;
+        self.time_s
+            .iter()
+            .zip(v)
+            .filter(|(t, f)| **t >= from_s - 1e-9 && **t <= to_s + 1e-9 && f.is_finite())
+            .map(|(_, f)| *f)
+            .fold(None, |m: Option<f64>, f| Some(m.map_or(f, |m| m.max(f))))
+            .map(|p| p / weight_n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A JointReaction table with one triple per hip: the magnitude's peak in the window.
+    #[test]
+    fn the_hip_reaction_of_a_joint_reaction_file_peaks_in_its_window() {
+        let text = "ReactionLoads\nversion=1\nnRows=3\nnColumns=7\ninDegrees=no\nendheader\ntime\thip_r_on_femur_r_in_femur_r_fx\thip_r_on_femur_r_in_femur_r_fy\thip_r_on_femur_r_in_femur_r_fz\thip_l_on_pelvis_in_ground_fx\thip_l_on_pelvis_in_ground_fy\thip_l_on_pelvis_in_ground_fz\n0.0\t300\t400\t0\t0\t100\t0\n0.1\t0\t1200\t500\t0\t900\t0\n0.2\t0\t2000\t0\t0\t3000\t0\n";
+        let t = StoTable::parse(text).unwrap();
+        let r = OpensimHipReaction::from_table(&t).unwrap();
+        assert_eq!(
+            r.peak_body_weights(Side::Right, 0.0, 0.1, 100.0),
+            Some(13.0)
+        );
+        assert_eq!(r.peak_body_weights(Side::Left, 0.0, 0.15, 100.0), Some(9.0));
+        assert_eq!(r.peak_body_weights(Side::Left, 0.5, 0.6, 100.0), None);
+        let none = StoTable::parse(
+            "x\nversion=1\nnRows=1\nnColumns=2\nendheader\ntime\tknee_r_on_tibia_fx\n0\t1\n",
+        )
+        .unwrap();
+        assert!(OpensimHipReaction::from_table(&none)
+            .unwrap_err()
+            .contains("hip_r_on_BODY_in_FRAME_fx"));
     }
 }
