@@ -74,6 +74,16 @@ fn input(path: &Path) -> MotionInput {
 }
 
 fn analyse(d: &Path, trial: &str, plates: bool) -> RecordingResults {
+    analyse_file(
+        d,
+        &format!("ik/{trial}_manual_scaling_ik.mot"),
+        trial,
+        plates,
+    )
+}
+
+/// `motion` (relative to the data folder) with `trial`'s force file when `plates`.
+fn analyse_file(d: &Path, motion: &str, trial: &str, plates: bool) -> RecordingResults {
     let subject = api::subject(
         &Scenario::paper_default(),
         &PersonRequest {
@@ -85,7 +95,7 @@ fn analyse(d: &Path, trial: &str, plates: bool) -> RecordingResults {
     .unwrap();
     let request = RecordingRequest {
         name: trial.to_string(),
-        motion: input(&d.join(format!("ik/{trial}_manual_scaling_ik.mot"))),
+        motion: input(&d.join(motion)),
         grf: plates.then(|| input(&d.join(format!("grf/{trial}_grf.mot")))),
         plates: Default::default(),
         opensim_joint_reaction: None,
@@ -363,4 +373,34 @@ fn the_healthy_trial_is_solvable_with_plates_and_each_peak_is_judged() {
     );
     println!("STS1 with plates: peak {lo:.2}–{hi:.2} BW");
     assert!(hi <= 5.0, "{hi}");
+}
+
+/// The same trials as AddBiomechanics' own IK wrote them (another scaled model, radians): the
+/// same rises, seat-off within 0.06 s without plates (0.04 s but STSAsym1) and 0.03 s with them.
+#[test]
+fn the_addbiomechanics_ik_of_the_same_trials_gives_the_same_rises() {
+    let Some(d) = data() else { return };
+    let refs = reference(&d);
+    for trial in TRIALS {
+        for plates in [false, true] {
+            let r = analyse_file(&d, &format!("ik/{trial}_ik.mot"), trial, plates);
+            assert_eq!(r.analysis.rises.len(), 5, "{trial} (plates: {plates})");
+            for rise in &r.analysis.rises {
+                let so = rise.phase.seat_off_s;
+                let e = refs
+                    .iter()
+                    .filter(|x| x.trial == trial)
+                    .map(|x| so - x.seat_off_s)
+                    .min_by(|a, b| a.abs().total_cmp(&b.abs()))
+                    .unwrap();
+                let bound = match (plates, trial) {
+                    (true, _) => 0.03,
+                    (false, "STSAsym1") => 0.06,
+                    (false, _) => 0.04,
+                };
+                println!("{trial}_ik (plates: {plates}): seat-off {e:+.3} s");
+                assert!(e.abs() <= bound, "{trial} (plates: {plates}): {e}");
+            }
+        }
+    }
 }
