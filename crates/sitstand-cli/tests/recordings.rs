@@ -719,6 +719,26 @@ fn regression_a_chair_plate_named_for_a_foot_names_the_plate_and_the_plate_optio
     assert!(
         String::from_utf8_lossy(&o.stdout).contains("plate chair_force → seat: centre of pressure")
     );
+    // The seat's reaction is the chair plate's, measured: its 200 N over the first 0.3 s in
+    // body weights, then nothing.
+    let rec = json(&out.join("recording.json"));
+    assert_eq!(rec["seat_reaction"]["source"], "measured", "{rec}");
+    let mut k = csv::Reader::from_path(out.join("kinematics.csv")).unwrap();
+    let h = k.headers().unwrap().clone();
+    let col = h
+        .iter()
+        .position(|c| c == "seat_reaction_body_weights")
+        .unwrap();
+    let seat: Vec<f64> = k
+        .records()
+        .map(|r| r.unwrap()[col].parse::<f64>().unwrap())
+        .collect();
+    assert!(seat[0] > 0.1 && seat[0] < 0.5, "{}", seat[0]);
+    assert!(
+        seat[seat.len() - 1].abs() < 1e-6,
+        "{}",
+        seat[seat.len() - 1]
+    );
     let o = sitstand(
         &[
             &base[..],

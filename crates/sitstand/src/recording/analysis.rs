@@ -495,10 +495,11 @@ pub fn analyze_recording(
         // itself) reach the weight they measure while the person stands.
         let support = feet_only_support(&body, &kin);
         let feet: Vec<f64> = (0..n).map(|i| p.feet_vertical_n(i)).collect();
+        let standing = standing_frames(&rises, &y, &v);
         let estimate = SeatReaction::estimated(
             &support.required_vertical_force_n,
             &feet,
-            &standing_frames(&rises, &y, &v),
+            &standing,
             body.mass_kg,
             body.gravity_m_per_s2,
         );
@@ -526,7 +527,14 @@ pub fn analyze_recording(
             }
         }
         warnings.extend(estimate.warnings());
-        seat_reaction = Some(estimate);
+        // A plate under the seat measures its reaction; otherwise it is estimated.
+        seat_reaction = Some(match &p.seat {
+            Some(seat) => {
+                let seat_n: Vec<f64> = seat.at.iter().map(|f| f[1]).collect();
+                SeatReaction::measured(&seat_n, &estimate, &standing, body.gravity_m_per_s2)
+            }
+            None => estimate,
+        });
     }
     if let Some(p) = &plates {
         if p.feet.iter().any(|f| f.side == PlateRole::Both) {

@@ -80,6 +80,8 @@ impl PeakAfterSeatOff {
 pub enum SeatReactionSource {
     /// Whole-body dynamics minus the feet's plates.
     Estimated,
+    /// A force plate under the seat.
+    Measured,
 }
 
 /// The seat's vertical reaction over the recording, in body weights.
@@ -165,6 +167,31 @@ impl SeatReaction {
             body_weights: share,
             plates_mass_kg: plates_weight.map(|w| w / gravity_m_per_s2),
             given_mass_kg,
+            standing_frames: standing.len(),
+            standing_rms_body_weights: rms,
+        }
+    }
+
+    /// The seat plate's vertical force `seat_n` (N per frame) in the weight the feet's plates
+    /// measure standing (`estimate`'s, else the given mass's; `gravity_m_per_s2`), with its RMS
+    /// over the `standing` frames (≈ 0 when the person stands clear of the seat).
+    pub fn measured(
+        seat_n: &[f64],
+        estimate: &SeatReaction,
+        standing: &[usize],
+        gravity_m_per_s2: f64,
+    ) -> SeatReaction {
+        let weight = estimate.plates_mass_kg.unwrap_or(estimate.given_mass_kg) * gravity_m_per_s2;
+        let share: Vec<f64> = seat_n.iter().map(|s| s / weight).collect();
+        let rms = (!standing.is_empty()).then(|| {
+            (standing.iter().map(|&k| share[k] * share[k]).sum::<f64>() / standing.len() as f64)
+                .sqrt()
+        });
+        SeatReaction {
+            source: SeatReactionSource::Measured,
+            body_weights: share,
+            plates_mass_kg: estimate.plates_mass_kg,
+            given_mass_kg: estimate.given_mass_kg,
             standing_frames: standing.len(),
             standing_rms_body_weights: rms,
         }
