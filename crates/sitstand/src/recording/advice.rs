@@ -9,6 +9,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::study::stats::median;
+
 use super::analysis::{MeasuredPosture, RecordingAnalysis};
 use super::coordinates::Side;
 use super::paper_map::seat_scenario;
@@ -47,16 +49,6 @@ pub struct MotionAdvice {
     pub summary: Vec<String>,
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 /// The advice for the person of `analysis` (`person`: their body), with `request`'s other
 /// constraints (hip-flexion limit, strength, search settings).
 pub fn advise_from_recording(
@@ -70,10 +62,9 @@ pub fn advise_from_recording(
         .iter()
         .flat_map(|r| r.legs.iter().map(|l| l.seat_off.hip_height_m))
         .collect();
-    if heights.is_empty() {
+    let Some(seat_off_hip_height_m) = median(heights) else {
         return Err("the recording has no rise".into());
-    }
-    let seat_off_hip_height_m = median(heights);
+    };
     let base = match request.seat_height_m {
         Some(_) => person.scenario.clone(),
         None => seat_scenario(&person.scenario, seat_off_hip_height_m)?,

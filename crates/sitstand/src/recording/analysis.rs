@@ -33,7 +33,7 @@ use crate::sensitivity::sampling::trial;
 use crate::study::detail::{details_from_prepared, MovementDetail};
 use crate::study::prepare::{prepare_frame, PreparedFrame};
 use crate::study::solve::{MovementSolver, ObjectiveSet, Stop};
-use crate::study::stats::Spread;
+use crate::study::stats::{median, Spread};
 
 pub use super::warnings::{FOOT_REFUSE_DEG, FOOT_WARN_DEG, OUT_OF_PLANE_WARN_DEG};
 
@@ -149,14 +149,14 @@ impl FootPitch {
 /// A leg's foot pitch over frames `f0..=f1` (full-body sets).
 fn foot_pitch(leg: &LegKinematics, f0: usize, f1: usize) -> Option<FootPitch> {
     leg.foot_pitch_rad.as_ref().map(|f| {
-        let mut v: Vec<f64> = f[f0..=f1].iter().map(|x| x.to_degrees()).collect();
+        let v: Vec<f64> = f[f0..=f1].iter().map(|x| x.to_degrees()).collect();
         let (lo, hi) = v
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
                 (a.min(x), b.max(x))
             });
         FootPitch {
-            median_deg: median(&mut v),
+            median_deg: median(v).unwrap_or(f64::NAN),
             min_deg: lo,
             max_deg: hi,
         }
@@ -291,16 +291,6 @@ pub fn low_pass(person: &Person) -> Option<LowPass> {
             FilterPadding::Odd => Padding::Odd,
         },
     })
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
 }
 
 /// Peak HJCF of the rise's frames under each random parameter set.

@@ -17,6 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use super::phases::{Rise, MAX_HESITATION_SINK_M};
 use crate::study::detail::MovementDetail;
+use crate::study::stats::median;
 
 /// Where a leg's joint moments come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -122,19 +123,6 @@ pub fn standing_frames(rises: &[Rise], y: &[f64], v: &[f64]) -> Vec<usize> {
         }
     }
     frames
-}
-
-fn median(mut v: Vec<f64>) -> Option<f64> {
-    v.retain(|x| x.is_finite());
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    (n > 0).then(|| {
-        if n % 2 == 1 {
-            v[n / 2]
-        } else {
-            0.5 * (v[n / 2 - 1] + v[n / 2])
-        }
-    })
 }
 
 impl SeatReaction {

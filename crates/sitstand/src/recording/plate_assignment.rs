@@ -33,6 +33,7 @@ use super::coordinates::Side;
 use crate::interop::grf::{
     GroundReactions, Plate, PlateLabel, EMPTY_PLATE_FRACTION, EMPTY_PLATE_N,
 };
+use crate::study::stats::median;
 
 pub use crate::interop::grf::LOADED_FRACTION;
 
@@ -216,20 +217,6 @@ impl PlateError {
     }
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.retain(|x| x.is_finite());
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 /// What the position alone says about a loaded plate.
 enum Found {
     Feet {
@@ -262,7 +249,9 @@ fn sagittal(plate: &Plate, frames: &[usize], place: &Placement) -> Found {
     let Some([cx, _]) = plate.centre_of_pressure_m else {
         return Found::Undecided("it has no centre of pressure".into());
     };
-    let at = |v: &[f64]| median(frames.iter().filter_map(|&i| v.get(i).copied()).collect());
+    let at = |v: &[f64]| {
+        median(frames.iter().filter_map(|&i| v.get(i).copied()).collect()).unwrap_or(f64::NAN)
+    };
     let ankles: Vec<(Side, f64)> = place.ankles_x_m.iter().map(|(s, v)| (*s, at(v))).collect();
     let hip = at(&place.hip_x_m);
     let heel = ankles
@@ -418,7 +407,8 @@ pub fn assign(
                 }
                 let dz = match (&place.pelvis_z_m, p.centre_of_pressure_z_m) {
                     (Some(pz), Some(z)) => {
-                        let m = median(frames.iter().filter_map(|&i| pz.get(i).copied()).collect());
+                        let m = median(frames.iter().filter_map(|&i| pz.get(i).copied()).collect())
+                            .unwrap_or(f64::NAN);
                         m.is_finite().then_some(z - m)
                     }
                     _ => None,

@@ -113,6 +113,21 @@ pub fn percentile_sorted(sorted: &[f64], q: f64) -> f64 {
 
 /// The signed value of largest magnitude (the "peak" of a moment that may change sign); the
 /// first one wins ties. `None` for an empty sample.
+/// The median of the finite values of `v`; `None` when there are none (the mean of the two
+/// middle values for an even count).
+pub fn median(mut v: Vec<f64>) -> Option<f64> {
+    v.retain(|x| x.is_finite());
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    (n > 0).then(|| {
+        if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        }
+    })
+}
+
 pub fn signed_peak(values: impl IntoIterator<Item = f64>) -> Option<f64> {
     values
         .into_iter()
