@@ -411,12 +411,8 @@ fn analyze(
     });
     // `plates` in the run's identity only when given, as `--plate` on the command line.
     let mut request = request;
-    if !plates.is_empty() {
-        request["plate"] = plates
-            .iter()
-            .map(|p| format!("{}={}", p.prefix, p.role.key()))
-            .collect::<Vec<_>>()
-            .into();
+    if let Some(p) = api::plates_identity(&plates) {
+        request["plate"] = p;
     }
     let (r, run) = py
         .detach(|| {

@@ -16,6 +16,7 @@ use sitstand::api::{
     RecordingResults, Scenario, SeatOffRule,
 };
 use sitstand::interop::sto::StoTable;
+use sitstand::study::stats::correlation;
 
 const TRIALS: [&str; 3] = ["STS1", "STSweakLegs1", "STSAsym1"];
 const HEIGHT_M: f64 = 1.68;
@@ -132,18 +133,6 @@ fn opensim_moments(d: &Path, trial: &str) -> (Vec<f64>, [[Vec<f64>; 3]; 2]) {
     (t.time.clone(), [side("r"), side("l")])
 }
 
-fn correlation(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len() as f64;
-    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
-    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
-    for (x, y) in a.iter().zip(b) {
-        sab += (x - ma) * (y - mb);
-        saa += (x - ma) * (x - ma);
-        sbb += (y - mb) * (y - mb);
-    }
-    sab / (saa * sbb).sqrt()
-}
-
 /// Per leg and rise, what the targets are about.
 #[derive(Debug)]
 struct LegFigures {
@@ -208,7 +197,7 @@ fn figures(d: &Path, plates: bool) -> Vec<LegFigures> {
                     rise: rf.rise,
                     leg: leg.side.key(),
                     seat_off_error_s: rise.phase.seat_off_s - rf.seat_off_s,
-                    r: [0, 1, 2].map(|j| correlation(&ours[j], &theirs[j])),
+                    r: [0, 1, 2].map(|j| correlation(&ours[j], &theirs[j]).unwrap_or(f64::NAN)),
                     rms,
                     solved_fraction: solved as f64 / frames as f64,
                     peak_bw: leg.plausibility.as_ref().map(|p| p.peak_body_weights),

@@ -9,7 +9,7 @@ use sitstand::api::{self, MotionInput, PersonRequest, RecordingOptions, Recordin
 use sitstand::body::BodyModel;
 use sitstand::config::Scenario;
 use sitstand::interop::sto::StoTable;
-use sitstand::recording::analysis::low_pass;
+use sitstand::recording::analysis::{joint_speeds, low_pass};
 use sitstand::recording::person;
 use sitstand::recording::phases::{kinematic_rises, Rise};
 use sitstand::recording::recognition::{recognised_kinematics, MIN_CORRELATION};
@@ -214,19 +214,7 @@ fn rises_in(path: &std::path::Path) -> Vec<Rise> {
             .map(|i| kin.legs.iter().map(|l| f(l)[i]).sum::<f64>() / kin.legs.len() as f64)
             .collect()
     };
-    let (mut w, mut wd) = (vec![0.0; n], vec![0.0; n]);
-    for l in &kin.legs {
-        for (i, s) in l.states.iter().enumerate() {
-            let sp = s.velocities.0.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if sp >= w[i] {
-                w[i] = sp;
-                let dot: f64 = (0..3)
-                    .map(|j| s.velocities.0[j] * s.accelerations.0[j])
-                    .sum();
-                wd[i] = if sp > 0.0 { dot / sp } else { 0.0 };
-            }
-        }
-    }
+    let (w, wd) = joint_speeds(&kin);
     kinematic_rises(
         &kin.time_s,
         &mean(&|l| &l.hip_height_m),

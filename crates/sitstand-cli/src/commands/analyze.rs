@@ -300,12 +300,8 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
     });
     // `--plate` in the run's identity only when given (runs without it keep theirs).
     let mut request = request;
-    if !plates.is_empty() {
-        request["plate"] = plates
-            .iter()
-            .map(|p| format!("{}={}", p.prefix, p.role.key()))
-            .collect::<Vec<_>>()
-            .into();
+    if let Some(p) = api::plates_identity(&plates) {
+        request["plate"] = p;
     }
     let dest = destination(
         &a.out.out,

@@ -54,9 +54,9 @@ mod sweep;
 pub use advice::{advice_trials, advise, AdviceResults};
 pub use error::{Error, ErrorKind};
 pub use motion::{
-    advise_from_motion, analyze_motion, motion_advice_run, subject, MotionAdviceResults,
-    MotionInput, PersonRequest, RecordingOptions, RecordingRequest, RecordingResults,
-    RecordingSource, RiseWindow, Subject, MAX_RECORDING_TRIALS,
+    advise_from_motion, analyze_motion, motion_advice_run, plates_identity, subject,
+    MotionAdviceResults, MotionInput, PersonRequest, RecordingOptions, RecordingRequest,
+    RecordingResults, RecordingSource, RiseWindow, Subject, MAX_RECORDING_TRIALS,
 };
 pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,

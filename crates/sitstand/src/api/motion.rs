@@ -148,6 +148,18 @@ pub struct RecordingRequest {
     pub opensim_joint_reaction: Option<MotionInput>,
 }
 
+/// The plates given a place, as a run's identity names them (`PREFIX=ROLE`, `--plate`'s form);
+/// `None` when none is given, so that runs without them keep the identity they had.
+pub fn plates_identity(plates: &[PlateChoice]) -> Option<serde_json::Value> {
+    (!plates.is_empty()).then(|| {
+        plates
+            .iter()
+            .map(|p| format!("{}={}", p.prefix, p.role.key()))
+            .collect::<Vec<_>>()
+            .into()
+    })
+}
+
 impl RecordingRequest {
     /// A recording of `motion` alone, named by the file's stem.
     pub fn of(motion: MotionInput) -> RecordingRequest {
@@ -548,12 +560,8 @@ pub fn motion_advice_run(
     if let Some(g) = grf {
         r["grf"] = g.into();
     }
-    if !plates.is_empty() {
-        r["plate"] = plates
-            .iter()
-            .map(|p| format!("{}={}", p.prefix, p.role.key()))
-            .collect::<Vec<_>>()
-            .into();
+    if let Some(p) = plates_identity(plates) {
+        r["plate"] = p;
     }
     for (k, v) in [("from_s", window.from_s), ("to_s", window.to_s)] {
         if let Some(v) = v {

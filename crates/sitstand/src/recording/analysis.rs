@@ -357,6 +357,26 @@ fn undecided_warning(hip_speed_s: f64, why: SupportUndecided) -> String {
     )
 }
 
+/// The joints' angular speed ω = max over legs of ‖(θ̇_h, θ̇_k, θ̇_a)‖ (rad/s) per frame, and its
+/// rate ω̇ = θ̇·θ̈ / ‖θ̇‖ (the end-of-rise rule's signals, [`kinematic_rises`]).
+pub fn joint_speeds(kin: &Kinematics) -> (Vec<f64>, Vec<f64>) {
+    let n = kin.time_s.len();
+    let (mut w, mut wd) = (vec![0.0; n], vec![0.0; n]);
+    for l in &kin.legs {
+        for (i, s) in l.states.iter().enumerate() {
+            let sp = s.velocities.0.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if sp >= w[i] {
+                w[i] = sp;
+                let dot: f64 = (0..3)
+                    .map(|j| s.velocities.0[j] * s.accelerations.0[j])
+                    .sum();
+                wd[i] = if sp > 0.0 { dot / sp } else { 0.0 };
+            }
+        }
+    }
+    (w, wd)
+}
+
 /// Analyses one recording for `person`.
 pub fn analyze_recording(
     person: &Person,
@@ -397,6 +417,8 @@ pub fn analyze_recording(
     let y = mean(&|l| &l.hip_height_m);
     let v = mean(&|l| &l.hip_vertical_velocity_m_per_s);
     let a = mean(&|l| &l.hip_vertical_acceleration_m_per_s2);
+    // What the feet alone would need: the seat-off rule and the seat's reaction read it.
+    let support = feet_only_support(&body, &kin);
     let mut rises = if options.from_s.is_some() || options.to_s.is_some() {
         let (from, to) = (
             options.from_s.unwrap_or(time[0]),
@@ -414,24 +436,10 @@ pub fn analyze_recording(
         };
         vec![r]
     } else {
-        // The joints' angular speed and its rate: the largest over the legs.
-        let (mut w, mut wd) = (vec![0.0; n], vec![0.0; n]);
-        for l in &kin.legs {
-            for (i, s) in l.states.iter().enumerate() {
-                let sp = s.velocities.0.iter().map(|x| x * x).sum::<f64>().sqrt();
-                if sp >= w[i] {
-                    w[i] = sp;
-                    let dot: f64 = (0..3)
-                        .map(|j| s.velocities.0[j] * s.accelerations.0[j])
-                        .sum();
-                    wd[i] = if sp > 0.0 { dot / sp } else { 0.0 };
-                }
-            }
-        }
+        let (w, wd) = joint_speeds(&kin);
         let mut rises =
             kinematic_rises(time, &y, &v, &a, &w, &wd).map_err(RecordingError::NoRise)?;
         // Seat-off where the feet alone can first carry the body (the zero-moment point).
-        let support = feet_only_support(&body, &kin);
         let mut earliest = 0;
         for r in &mut rises {
             let hip_speed_s = r.seat_off_s;
@@ -483,7 +491,6 @@ pub fn analyze_recording(
         // The seat's reaction, estimated from whole-body dynamics (what the feet do not carry),
         // and the force rule for seat-off: the feet's plates (a seat plate is the seat's share
         // itself) reach the weight they measure while the person stands.
-        let support = feet_only_support(&body, &kin);
         let feet: Vec<f64> = (0..n).map(|i| p.feet_vertical_n(i)).collect();
         let standing = standing_frames(&rises, &y, &v);
         let estimate = SeatReaction::estimated(

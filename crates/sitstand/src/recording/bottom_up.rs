@@ -31,6 +31,7 @@ use serde::{Deserialize, Serialize};
 use crate::body::kinematics::Pose;
 use crate::body::BodyModel;
 use crate::dynamics::JointLoads;
+use crate::study::stats::correlation;
 
 /// The loads of one leg from a ground reaction `force_n` with moment `moment_about_ankle_nm`
 /// (about +Z, at the ankle), the leg in `pose` (sitstand's frame, ankle fixed).
@@ -147,19 +148,6 @@ pub struct ResidualSummary {
     /// RMS difference bottom-up − top-down per joint (N·m/kg) and correlation of the two.
     pub rms_moment_difference_nm_per_kg: [f64; 3],
     pub correlation: [Option<f64>; 3],
-}
-
-/// Pearson correlation; `None` when either series is constant.
-fn correlation(a: &[f64], b: &[f64]) -> Option<f64> {
-    let n = a.len() as f64;
-    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
-    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
-    for (x, y) in a.iter().zip(b) {
-        sab += (x - ma) * (y - mb);
-        saa += (x - ma) * (x - ma);
-        sbb += (y - mb) * (y - mb);
-    }
-    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
 }
 
 impl ResidualSummary {

@@ -125,6 +125,13 @@ pub fn standing_frames(rises: &[Rise], y: &[f64], v: &[f64]) -> Vec<usize> {
     frames
 }
 
+/// RMS of `share` over the `standing` frames; `None` without any.
+fn standing_rms(share: &[f64], standing: &[usize]) -> Option<f64> {
+    (!standing.is_empty()).then(|| {
+        (standing.iter().map(|&k| share[k] * share[k]).sum::<f64>() / standing.len() as f64).sqrt()
+    })
+}
+
 impl SeatReaction {
     /// S = (W_p / W) F_req − F_feet over W_p: `required_n` the vertical reaction the motion
     /// needs (N, from the given mass, [`super::support`]), `feet_n` the feet's plates' vertical
@@ -146,10 +153,7 @@ impl SeatReaction {
             .zip(feet_n)
             .map(|(r, f)| (wp / weight * r - f) / wp)
             .collect();
-        let rms = (!standing.is_empty()).then(|| {
-            (standing.iter().map(|&k| share[k] * share[k]).sum::<f64>() / standing.len() as f64)
-                .sqrt()
-        });
+        let rms = standing_rms(&share, standing);
         SeatReaction {
             source: SeatReactionSource::Estimated,
             body_weights: share,
@@ -171,10 +175,7 @@ impl SeatReaction {
     ) -> SeatReaction {
         let weight = estimate.plates_mass_kg.unwrap_or(estimate.given_mass_kg) * gravity_m_per_s2;
         let share: Vec<f64> = seat_n.iter().map(|s| s / weight).collect();
-        let rms = (!standing.is_empty()).then(|| {
-            (standing.iter().map(|&k| share[k] * share[k]).sum::<f64>() / standing.len() as f64)
-                .sqrt()
-        });
+        let rms = standing_rms(&share, standing);
         SeatReaction {
             source: SeatReactionSource::Measured,
             body_weights: share,

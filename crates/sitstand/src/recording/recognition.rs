@@ -66,20 +66,9 @@ pub enum RecognitionError {
     },
 }
 
+/// Pearson's correlation, 0 when either series is constant (no agreement to speak of).
 fn correlation(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len() as f64;
-    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
-    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
-    for (x, y) in a.iter().zip(b) {
-        ab += (x - ma) * (y - mb);
-        aa += (x - ma) * (x - ma);
-        bb += (y - mb) * (y - mb);
-    }
-    if aa > 0.0 && bb > 0.0 {
-        ab / (aa * bb).sqrt()
-    } else {
-        0.0
-    }
+    crate::study::stats::correlation(a, b).unwrap_or(0.0)
 }
 
 fn range(v: &[f64]) -> f64 {

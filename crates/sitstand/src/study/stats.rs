@@ -113,6 +113,19 @@ pub fn percentile_sorted(sorted: &[f64], q: f64) -> f64 {
 
 /// The signed value of largest magnitude (the "peak" of a moment that may change sign); the
 /// first one wins ties. `None` for an empty sample.
+/// Pearson's correlation of two series of equal length; `None` when either is constant.
+pub fn correlation(a: &[f64], b: &[f64]) -> Option<f64> {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma) * (x - ma);
+        sbb += (y - mb) * (y - mb);
+    }
+    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
+}
+
 /// The median of the finite values of `v`; `None` when there are none (the mean of the two
 /// middle values for an even count).
 pub fn median(mut v: Vec<f64>) -> Option<f64> {
