@@ -20,6 +20,14 @@ pub const MAX_TRIALS: u32 = 100;
 pub const COARSE_GRID: (f64, f64) = (2.0, 2.0);
 /// Longest display name of an uploaded file, characters.
 pub const MAX_NAME_CHARS: usize = 200;
+/// Most frames of a video's keypoints the server analyses in one request: 5 minutes at the
+/// page's 30 frames/s (the page takes videos of at most 2 minutes). The library reads more
+/// ([`sitstand::recording::keypoints::MAX_KEYPOINT_FRAMES`]); the CLI and Python take those.
+pub const MAX_KEYPOINT_FRAMES: usize = 9_000;
+/// Largest `POST /api/keypoints` body, bytes: [`MAX_KEYPOINT_FRAMES`] frames of 33 points as the
+/// page writes them (≈ 1 kB a frame, coordinates to 0.1 px and visibilities to 0.001) with room
+/// to spare.
+pub const KEYPOINTS_BODY_BYTES: usize = 16 * 1024 * 1024;
 
 /// The objective, as `--objective` spells it in JSON (`activation_squared`, `stress_squared`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]

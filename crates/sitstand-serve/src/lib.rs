@@ -23,6 +23,7 @@ pub mod error;
 pub mod gate;
 pub mod inputs;
 pub mod openapi;
+pub mod pose;
 pub mod routes;
 pub mod views;
 
@@ -47,6 +48,9 @@ pub struct Limits {
     pub max_upload_bytes: usize,
     /// Memory for cached answers to identical requests, bytes (0: no cache).
     pub cache_bytes: usize,
+    /// Largest `POST /api/keypoints` body, bytes: [`inputs::MAX_KEYPOINT_FRAMES`] frames of 33
+    /// points (see [`inputs::KEYPOINTS_BODY_BYTES`]).
+    pub max_keypoints_bytes: usize,
 }
 
 impl Default for Limits {
@@ -58,6 +62,7 @@ impl Default for Limits {
             max_body_bytes: 64 * 1024,
             max_upload_bytes: 32 * 1024 * 1024,
             cache_bytes: 64 * 1024 * 1024,
+            max_keypoints_bytes: inputs::KEYPOINTS_BODY_BYTES,
         }
     }
 }
@@ -68,6 +73,8 @@ pub struct ServeConfig {
     pub bind: IpAddr,
     pub port: u16,
     pub limits: Limits,
+    /// Where the recording page's pose estimator is read from ([`pose`]).
+    pub pose: pose::PoseAssets,
 }
 
 impl Default for ServeConfig {
@@ -76,6 +83,7 @@ impl Default for ServeConfig {
             bind: IpAddr::from([127, 0, 0, 1]),
             port: 8080,
             limits: Limits::default(),
+            pose: pose::PoseAssets::default(),
         }
     }
 }
@@ -102,6 +110,7 @@ impl ServeConfig {
             ("workers", l.workers),
             ("max_body_bytes", l.max_body_bytes),
             ("max_upload_bytes", l.max_upload_bytes),
+            ("max_keypoints_bytes", l.max_keypoints_bytes),
         ] {
             if v == 0 {
                 return Err(ServeError::Limits(format!("{name} must be at least 1")));
@@ -132,7 +141,7 @@ pub async fn serve_until(
         .await
         .map_err(|source| ServeError::Bind { addr, source })?;
     let local = listener.local_addr()?;
-    let state = Arc::new(AppState::new(config.limits));
+    let state = Arc::new(AppState::new(config.limits).with_pose(config.pose.clone()));
     if config.limits.cache_bytes > 0 {
         tokio::spawn(routes::prewarm(state.clone()));
     }
@@ -153,6 +162,17 @@ pub fn run(config: &ServeConfig) -> Result<(), ServeError> {
         .enable_all()
         .build()?;
     let exposed = config.is_exposed();
+    match &config.pose.dir {
+        Some(d) => eprintln!(
+            "sitstand serve: videos' pose estimator (@mediapipe/pose) from {} ({})",
+            d.display(),
+            config.pose.source
+        ),
+        None => eprintln!(
+            "sitstand serve: no pose estimator for videos: {}; the recording page takes motion and keypoint files only (scripts/pose-assets.sh installs it; docs/video.md)",
+            config.pose.source
+        ),
+    }
     let shutdown = {
         let _inside = runtime.enter();
         shutdown_signal()?

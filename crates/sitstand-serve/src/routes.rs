@@ -10,6 +10,7 @@
 //! | `POST /api/advice` | `sitstand advise` |
 //! | `POST /api/study` | `sitstand reproduce` under other conditions (the explore page) |
 //! | `POST /api/recording` | `sitstand analyze --motion` and `advise --from-motion` |
+//! | `GET /pose/NAME` | @mediapipe/pose's files for the recording page's videos ([`crate::pose`]) |
 
 use std::sync::Arc;
 
@@ -47,6 +48,8 @@ pub struct AppState {
     pub base: Scenario,
     /// … or, with `"preset": "paper-calibrated"`, that preset's (`--preset paper-calibrated`).
     pub calibrated: Scenario,
+    /// Where the pose estimator's files are (none: the page says how to get them).
+    pub pose: crate::pose::PoseAssets,
 }
 
 impl AppState {
@@ -59,7 +62,13 @@ impl AppState {
             calibrated: api::load_scenario_with_preset(None, Some(Preset::PaperCalibrated))
                 .expect("the embedded default loads under every preset"),
             limits,
+            pose: crate::pose::PoseAssets::default(),
         }
+    }
+
+    /// The same, serving the pose estimator's files from `pose`.
+    pub fn with_pose(self, pose: crate::pose::PoseAssets) -> AppState {
+        AppState { pose, ..self }
     }
 
     /// The scenario a request under `preset` starts from, as the CLI's under `--preset`.
@@ -93,6 +102,7 @@ pub fn router(state: Arc<AppState>) -> Router {
         .route("/explore", get(|| page("explore.html")))
         .route("/recording", get(|| page("recording.html")))
         .route("/assets/{name}", get(asset))
+        .route("/pose/{name}", get(pose_file))
         .route("/api/openapi.json", get(openapi))
         .route("/api/defaults", get(defaults))
         .route("/api/health", get(health))
@@ -116,10 +126,12 @@ async fn headers(request: Request, next: Next) -> Response {
         ),
         (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
         (header::REFERRER_POLICY, "no-referrer"),
-        (header::CACHE_CONTROL, "no-store"),
     ] {
         h.insert(k, HeaderValue::from_static(v));
     }
+    // The pose estimator's files say how long they may be kept; everything else is not kept.
+    h.entry(header::CACHE_CONTROL)
+        .or_insert(HeaderValue::from_static("no-store"));
     r
 }
 
@@ -137,6 +149,40 @@ async fn asset(Path(name): Path<String>) -> Response {
             ([(header::CONTENT_TYPE, kind)], bytes).into_response()
         }
         _ => not_found().await,
+    }
+}
+
+/// One of @mediapipe/pose's files, by its name only (the list of [`crate::pose::FILES`]: no
+/// path from the request reaches the file system).
+async fn pose_file(State(st): Shared, Path(name): Path<String>) -> Response {
+    let Some((path, kind)) = st.pose.file(&name) else {
+        let message = if st.pose.available() {
+            format!("no pose file '{name}'; the pose estimator's files are those of @mediapipe/pose {}", crate::pose::VERSION)
+        } else {
+            format!("this server has no pose estimator ({}); run scripts/pose-assets.sh and start it with --pose-assets DIR (docs/video.md, In the browser)", st.pose.source)
+        };
+        return ApiError::Input { status: StatusCode::NOT_FOUND, message, argument: None }.into_response();
+    };
+    let read = tokio::task::spawn_blocking(move || std::fs::read(path)).await;
+    match read.unwrap_or_else(|e| Err(std::io::Error::other(e))) {
+        Ok(bytes) => (
+            [
+                (header::CONTENT_TYPE, HeaderValue::from_static(kind)),
+                (
+                    header::CACHE_CONTROL,
+                    HeaderValue::from_str(&format!("max-age={}", crate::pose::MAX_AGE_S))
+                        .expect("an ASCII header"),
+                ),
+            ],
+            bytes,
+        )
+            .into_response(),
+        Err(e) => ApiError::Input {
+            status: StatusCode::NOT_FOUND,
+            message: format!("pose file '{name}' cannot be read from the pose folder: {e}; run scripts/pose-assets.sh again"),
+            argument: None,
+        }
+        .into_response(),
     }
 }
 

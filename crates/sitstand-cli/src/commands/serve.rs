@@ -36,6 +36,14 @@ pub fn run(a: ServeArgs) -> Result<()> {
             "--workers {workers} is out of range; allowed: 1..=1024"
         )));
     }
+    let env = std::env::var(sitstand_serve::pose::ENV).ok();
+    let exe = std::env::current_exe().ok();
+    let pose = sitstand_serve::pose::PoseAssets::locate(
+        a.pose_assets.as_deref(),
+        env.as_deref(),
+        exe.as_deref(),
+    )
+    .map_err(|e| Failure::Input(e.to_string()))?;
     let config = ServeConfig {
         bind: a.bind,
         port: a.port,
@@ -47,6 +55,7 @@ pub fn run(a: ServeArgs) -> Result<()> {
             cache_bytes: (a.cache_mb * 1024.0 * 1024.0) as usize,
             ..defaults
         },
+        pose,
     };
     sitstand_serve::run(&config).map_err(|e| match e {
         sitstand_serve::ServeError::Limits(m) => Failure::Input(m),
