@@ -103,5 +103,6 @@
       $('#analyse').disabled = false;
     }
   });
-  window.sitstandRecording = { answer: () => answer };
+  // The video path (video.js) shows its answer with the same view.
+  window.sitstandRecording = { answer: () => answer, render };
 })();

@@ -42,6 +42,11 @@ const FILES: &[(&str, &str, &str)] = &[
         "text/javascript; charset=utf-8",
         include_str!("../assets/recording.js"),
     ),
+    (
+        "video.js",
+        "text/javascript; charset=utf-8",
+        include_str!("../assets/video.js"),
+    ),
 ];
 
 /// An embedded file's text and content type.

@@ -12,6 +12,9 @@ use sitstand::api::{
     RecordingOptions, RecordingRequest, StrengthGroup, StudyRequest,
 };
 
+use sitstand::recording::coordinates::Side;
+use sitstand::recording::keypoints::KeypointSeries;
+
 use crate::error::ApiError;
 
 /// Most random parameter sets per request (the CLI allows more: a long run belongs there).
@@ -142,6 +145,29 @@ pub struct RecordingInput {
     /// The force file's plates given a place, prefix → right|left|seat|both|ignore (`--plate`).
     #[serde(default)]
     pub plates: BTreeMap<String, String>,
+}
+
+/// `POST /api/keypoints`: a video's keypoints estimated in the browser (docs/video.md, "sitstand
+/// keypoints, JSON"), analysed as `sitstand analyze KEYPOINTS.csv` and `advise --from-motion`
+/// analyse the same keypoints' CSV. The person's fields are those of [`RecordingInput`].
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct KeypointsInput {
+    /// The keypoints, in the JSON form (`{"format": "sitstand-keypoints", "version": 1, …}`).
+    pub keypoints: serde_json::Value,
+    /// The video's name, shown in messages and as the recording's (default `video`).
+    pub name: Option<String>,
+    /// The side of the person facing the camera, `left` or `right` (`--side`; default: the
+    /// more visible).
+    pub side: Option<Side>,
+    pub height_m: Option<f64>,
+    pub mass_kg: Option<f64>,
+    pub objective: Option<ObjectiveName>,
+    pub trials: Option<u32>,
+    pub seat_height_m: Option<f64>,
+    pub max_hip_flexion_deg: Option<f64>,
+    #[serde(default)]
+    pub strength: BTreeMap<String, f64>,
 }
 
 /// Parses a JSON body, naming the field of an error. An empty body is `{}` (every default).
@@ -396,6 +422,100 @@ impl RecordingInput {
                 .into(),
             ..AdviceRequest::default()
         })
+    }
+}
+
+impl KeypointsInput {
+    /// The recording's name: the video's file name without its extension.
+    pub fn name(&self) -> Result<String, ApiError> {
+        let name = self.name.as_deref().unwrap_or("video").trim();
+        if name.is_empty() || name.chars().count() > MAX_NAME_CHARS {
+            return Err(ApiError::input_about(
+                "name",
+                format!("name must be 1 to {MAX_NAME_CHARS} characters"),
+            ));
+        }
+        Ok(name.to_string())
+    }
+
+    /// The keypoints read and checked by the library; more than [`MAX_KEYPOINT_FRAMES`] frames
+    /// answer 422.
+    pub fn series(&self) -> Result<KeypointSeries, ApiError> {
+        if let Some(frames) = self.keypoints.get("frames").and_then(|f| f.as_array()) {
+            if frames.len() > MAX_KEYPOINT_FRAMES {
+                return Err(ApiError::Input {
+                    status: axum::http::StatusCode::UNPROCESSABLE_ENTITY,
+                    message: format!(
+                        "keypoints.frames: {} frames; the server analyses at most {MAX_KEYPOINT_FRAMES} ({} minutes at 30 frames/s): cut the video to the rises, or analyse the keypoints' CSV with `sitstand analyze`",
+                        frames.len(),
+                        MAX_KEYPOINT_FRAMES / 30 / 60
+                    ),
+                    argument: Some("keypoints".into()),
+                });
+            }
+        }
+        KeypointSeries::from_json(&self.keypoints.to_string())
+            .map_err(|e| ApiError::input_about("keypoints", format!("keypoints: {e}")))
+    }
+
+    pub fn person(&self) -> Result<PersonRequest, ApiError> {
+        finite("height_m", self.height_m)?;
+        finite("mass_kg", self.mass_kg)?;
+        Ok(PersonRequest {
+            height_m: self.height_m,
+            mass_kg: self.mass_kg,
+            model: None,
+        })
+    }
+
+    pub fn options(&self) -> Result<RecordingOptions, ApiError> {
+        Ok(RecordingOptions {
+            objective: self
+                .objective
+                .unwrap_or(ObjectiveName::ActivationSquared)
+                .into(),
+            trials: trials(self.trials)?,
+            video: api::VideoOptions {
+                side: self.side,
+                frame_rate_hz: None,
+            },
+            ..RecordingOptions::default()
+        })
+    }
+
+    pub fn advice(&self) -> Result<AdviceRequest, ApiError> {
+        finite("seat_height_m", self.seat_height_m)?;
+        finite("max_hip_flexion_deg", self.max_hip_flexion_deg)?;
+        Ok(AdviceRequest {
+            height_m: self.height_m,
+            mass_kg: self.mass_kg,
+            seat_height_m: self.seat_height_m,
+            max_hip_flexion_deg: self.max_hip_flexion_deg,
+            strength: strength(&self.strength)?,
+            objective: self
+                .objective
+                .unwrap_or(ObjectiveName::ActivationSquared)
+                .into(),
+            ..AdviceRequest::default()
+        })
+    }
+
+    /// The same analysis on the command line (of the page's downloaded keypoints).
+    pub fn command(&self, name: &str) -> String {
+        let mut c = vec![format!("sitstand analyze {name}_keypoints.csv")];
+        if let Some(s) = self.side {
+            c.push(format!("--side {}", s.key()));
+        }
+        for (flag, v) in [("--height-m", self.height_m), ("--mass-kg", self.mass_kg)] {
+            if let Some(v) = v {
+                c.push(format!("{flag} {v}"));
+            }
+        }
+        if let Some(t) = self.trials {
+            c.push(format!("--trials {t}"));
+        }
+        c.push("--out DIR".into());
+        c.join(" ")
     }
 }
 

@@ -107,6 +107,33 @@ fn object(required: &[&str], description: &str) -> Value {
     json!({"type": "object", "required": required, "properties": props, "description": description})
 }
 
+fn keypoints_path(limits: &Limits) -> Value {
+    let mut p = post(
+        "A video's keypoints (sitstand analyze KEYPOINTS.csv, advise --from-motion)",
+        "A side-view video's keypoints, estimated in the browser (the recording page) or by any BlazePose runner, in sitstand's JSON form: turned into the planar model's joint angles (the side facing the camera, the camera's roll and scale, the expected angle error: `video`), then analysed as a recording (each rise per leg, the paper's map, the advice), the answer as /api/recording's.",
+        "KeypointsInput", "RecordingAnswer", limits.max_keypoints_bytes);
+    p["post"]["responses"]["422"] = json!({
+        "description": format!("More than {} frames (the server's limit; the CLI reads more).", crate::inputs::MAX_KEYPOINT_FRAMES),
+        "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Error"}}}
+    });
+    p
+}
+
+/// The example of `POST /api/keypoints`: a person standing still for a second, seen from the
+/// left (too short for a rise: the answer is a 400 naming why).
+fn keypoints_example() -> Value {
+    let frames: Vec<Value> = (0..10)
+        .map(|i| {
+            let mut points = vec![Value::Null; 33];
+            for (k, (x, y)) in [(11, (540.0, 500.0)), (23, (540.0, 950.0)), (25, (545.0, 1350.0)), (27, (540.0, 1750.0)), (29, (500.0, 1790.0)), (31, (640.0, 1800.0))] {
+                points[k] = json!([x, y, 0.99]);
+            }
+            json!({"time_s": f64::from(i) / 30.0, "points": points})
+        })
+        .collect();
+    json!({"keypoints": {"format": "sitstand-keypoints", "version": 1, "model": "blazepose", "image_width_px": 1080, "image_height_px": 1920, "frames": frames}, "name": "standing.mp4", "side": "left", "height_m": 1.7})
+}
+
 /// The document, with the server's limits.
 pub fn document(limits: &Limits) -> Value {
     json!({
@@ -129,6 +156,7 @@ pub fn document(limits: &Limits) -> Value {
                 "A recording (sitstand analyze --motion, advise --from-motion)",
                 "An OpenSim motion (.mot/.sto text) and optionally its ground reactions: each rise found and analysed per leg (recording.json, rise_K/movement.json, the rows of recordings.csv), placed on the paper's map, and the advice for the recording's person and seat.",
                 "RecordingInput", "RecordingAnswer", limits.max_upload_bytes),
+            "/api/keypoints": keypoints_path(limits),
             "/api/defaults": get("The form's defaults (the paper's person), strength groups and the server's limits", "Defaults"),
             "/api/health": get("Whether the server runs", "Health"),
             "/api/openapi.json": get("This document", "Document")
@@ -188,6 +216,55 @@ pub fn document(limits: &Limits) -> Value {
                         "max_hip_flexion_deg": number("For the advice: the hip-flexion limit, °."),
                         "strength": strength(),
                         "plates": {"type": "object", "additionalProperties": {"type": "string", "enum": ["right", "left", "seat", "both", "ignore"]}, "description": "The force file's plates given a place, prefix → right|left|seat|both|ignore, over their position and name: --plate PREFIX=ROLE."}
+                    }
+                },
+                "KeypointsInput": {
+                    "type": "object",
+                    "additionalProperties": false,
+                    "required": ["keypoints"],
+                    "properties": {
+                        "keypoints": {"$ref": "#/components/schemas/Keypoints"},
+                        "name": {"type": "string", "nullable": true, "minLength": 1, "maxLength": crate::inputs::MAX_NAME_CHARS,
+                                 "description": "The video's name (shown in messages; default `video`)."},
+                        "side": {"type": "string", "nullable": true, "enum": ["left", "right", null],
+                                 "description": "The person's side facing the camera (--side; default: the more visible)."},
+                        "height_m": number("Body height, m (default 1.74); it also sets the video's scale."),
+                        "mass_kg": number("Body mass, kg (default 73.8)."),
+                        "objective": objective(),
+                        "trials": trials("each rise's peak-force interval (default 10)"),
+                        "seat_height_m": number("For the advice: the seat (default: from the recording's seat-off hip height)."),
+                        "max_hip_flexion_deg": number("For the advice: the hip-flexion limit, °."),
+                        "strength": strength()
+                    },
+                    "example": keypoints_example()
+                },
+                "Keypoints": {
+                    "type": "object",
+                    "additionalProperties": false,
+                    "required": ["format", "version", "frames"],
+                    "description": "sitstand keypoints, JSON (docs/video.md): BlazePose's 33 landmarks per frame in image pixels (x to the right, y down, origin top-left) with their visibility.",
+                    "properties": {
+                        "format": {"type": "string", "enum": ["sitstand-keypoints"]},
+                        "version": {"type": "integer", "enum": [1]},
+                        "model": {"type": "string", "description": "The pose model (`blazepose`)."},
+                        "image_width_px": {"type": "number", "nullable": true, "exclusiveMinimum": true, "minimum": 0},
+                        "image_height_px": {"type": "number", "nullable": true, "exclusiveMinimum": true, "minimum": 0},
+                        "frames": {
+                            "type": "array",
+                            "minItems": 1,
+                            "maxItems": crate::inputs::MAX_KEYPOINT_FRAMES,
+                            "items": {
+                                "type": "object",
+                                "additionalProperties": false,
+                                "required": ["time_s", "points"],
+                                "properties": {
+                                    "time_s": {"type": "number", "description": "The frame's time, s (increasing)."},
+                                    "points": {"type": "array", "minItems": 33, "maxItems": 33,
+                                               "items": {"type": "array", "nullable": true, "minItems": 3, "maxItems": 3, "items": {"type": "number"}},
+                                               "description": "The 33 landmarks in BlazePose's order, each [x_px, y_px, visibility 0–1] or null when missing."}
+                                }
+                            }
+                        }
                     }
                 },
                 "Error": {

@@ -10,6 +10,7 @@
 //! | `POST /api/advice` | `sitstand advise` |
 //! | `POST /api/study` | `sitstand reproduce` under other conditions (the explore page) |
 //! | `POST /api/recording` | `sitstand analyze --motion` and `advise --from-motion` |
+//! | `POST /api/keypoints` | a video's keypoints (estimated in the page): `sitstand analyze KEYPOINTS.csv` |
 //! | `GET /pose/NAME` | @mediapipe/pose's files for the recording page's videos ([`crate::pose`]) |
 
 use std::sync::Arc;
@@ -28,7 +29,7 @@ use crate::assets;
 use crate::cache::Cache;
 use crate::error::ApiError;
 use crate::gate::Gate;
-use crate::inputs::{self, AdviceInput, RecordingInput, StudyInput};
+use crate::inputs::{self, AdviceInput, KeypointsInput, RecordingInput, StudyInput};
 use crate::views::{AdviceAnswer, RecordingAnswer, StudyAnswer};
 use crate::Limits;
 
@@ -109,6 +110,7 @@ pub fn router(state: Arc<AppState>) -> Router {
         .route("/api/advice", post(advice))
         .route("/api/study", post(study))
         .route("/api/recording", post(recording))
+        .route("/api/keypoints", post(keypoints))
         .fallback(not_found)
         .method_not_allowed_fallback(method_not_allowed)
         .layer(middleware::from_fn(headers))
@@ -122,7 +124,9 @@ async fn headers(request: Request, next: Next) -> Response {
     for (k, v) in [
         (
             header::CONTENT_SECURITY_POLICY,
-            "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data:; connect-src 'self'; frame-ancestors 'none'; form-action 'self'; base-uri 'none'",
+            // 'wasm-unsafe-eval': the pose estimator's WebAssembly (served from /pose/); blob:
+            // media, the video chosen on the recording page, read in the page only.
+            "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; media-src 'self' blob:; connect-src 'self'; frame-ancestors 'none'; form-action 'self'; base-uri 'none'",
         ),
         (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
         (header::REFERRER_POLICY, "no-referrer"),
@@ -253,6 +257,12 @@ async fn defaults(State(st): Shared) -> Response {
             "max_body_bytes": l.max_body_bytes,
             "max_upload_bytes": l.max_upload_bytes,
             "max_trials": inputs::MAX_TRIALS,
+            "max_keypoints_bytes": l.max_keypoints_bytes,
+            "max_keypoint_frames": inputs::MAX_KEYPOINT_FRAMES,
+        },
+        "pose": {
+            "available": st.pose.available(),
+            "version": crate::pose::VERSION,
         },
     }))
     .into_response()
@@ -371,6 +381,39 @@ async fn recording(State(st): Shared, body: Body) -> Result<Response, ApiError> 
         control.check()?;
         // As `advise --from-motion FILE [--grf FILE]`: every rise, seat-off from the force file
         // when there is one (as the analysis's).
+        let a = api::advise_from_motion(
+            &subject,
+            &recording,
+            &advice,
+            &api::RiseWindow::default(),
+            control,
+        )?;
+        to_json(&RecordingAnswer::of(&r, &a, command)?)
+    })
+    .await?;
+    Ok(json_bytes(answer))
+}
+
+async fn keypoints(State(st): Shared, body: Body) -> Result<Response, ApiError> {
+    let bytes = read_body(body, st.limits.max_keypoints_bytes).await?;
+    let input: KeypointsInput = inputs::parse(&bytes)?;
+    let name = input.name()?;
+    let series = input.series()?;
+    let person = input.person()?;
+    let options = input.options()?;
+    let advice = input.advice()?;
+    let command = input.command(&name);
+    let base = st.base.clone();
+    let answer = cached(&st, key("keypoints", &input), move |control| {
+        let subject = api::subject(&base, &person)?;
+        control.check()?;
+        let r = api::analyze_keypoints(&subject, &name, &series, &options)?;
+        control.check()?;
+        // As `advise --from-motion KEYPOINTS.csv`: the keypoints' CSV form read as a motion.
+        let recording = api::RecordingRequest::of(api::MotionInput {
+            name: format!("{name}_keypoints.csv"),
+            text: series.to_csv(),
+        });
         let a = api::advise_from_motion(
             &subject,
             &recording,
