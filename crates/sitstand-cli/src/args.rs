@@ -358,7 +358,9 @@ pub struct AdviseArgs {
 /// `sitstand analyze`.
 #[derive(Debug, Args)]
 pub struct AnalyzeArgs {
-    /// Motion files, or folders of them (every .mot/.sto inside, recursively; NAME_grf.mot or
+    /// Motion files, a video's keypoint files (sitstand's CSV or JSON, Sports2D/Pose2Sim .trc,
+    /// a folder of OpenPose *_keypoints.json; recognised by content, docs/video.md), or folders
+    /// of them (every .mot/.sto/.trc and keypoint file inside, recursively; NAME_grf.mot or
     /// NAME_grf.sto beside NAME.mot is its force file). Writes one folder per recording under
     /// --out, and recordings.csv and recordings.html. Every recording that succeeds is written;
     /// each one that fails is listed with its reason (status `failed` in recordings.csv). Exit
@@ -408,6 +410,8 @@ pub struct AnalyzeArgs {
     #[arg(long)]
     pub no_figures: bool,
     #[command(flatten)]
+    pub video: VideoArgs,
+    #[command(flatten)]
     pub config: ConfigArg,
     #[command(flatten)]
     pub objective: ObjectiveArgs,
@@ -415,6 +419,42 @@ pub struct AnalyzeArgs {
     pub out: OutArg,
     #[command(flatten)]
     pub threads: ThreadsArg,
+}
+
+/// How a video's keypoints are read (keypoint files only; docs/video.md).
+#[derive(Debug, Clone, Args)]
+pub struct VideoArgs {
+    /// The side of the person to analyse in keypoint files (default: the one nearer the
+    /// camera, by the pose estimator's visibility).
+    #[arg(long, value_enum)]
+    pub side: Option<SideArg>,
+    /// Frame rate of OpenPose frames, Hz (their files carry no time).
+    #[arg(long, allow_hyphen_values = true)]
+    pub frame_rate_hz: Option<f64>,
+    /// Low-pass cutoff of keypoints' angles, Hz (default 4, or the scenario's
+    /// analyze.lowpass_cutoff_hz when lower).
+    #[arg(long, allow_hyphen_values = true)]
+    pub keypoint_cutoff_hz: Option<f64>,
+}
+
+impl VideoArgs {
+    pub fn options(&self) -> sitstand::api::VideoOptions {
+        sitstand::api::VideoOptions {
+            side: self.side.map(|s| match s {
+                SideArg::Right => sitstand::recording::coordinates::Side::Right,
+                SideArg::Left => sitstand::recording::coordinates::Side::Left,
+            }),
+            frame_rate_hz: self.frame_rate_hz,
+            lowpass_cutoff_hz: self.keypoint_cutoff_hz,
+        }
+    }
+}
+
+/// A side of the body.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SideArg {
+    Right,
+    Left,
 }
 
 /// `sitstand serve`.

@@ -393,6 +393,7 @@ fn analyze(
         from_s,
         to_s,
         paper_map: true,
+        video: api::VideoOptions::default(),
     };
     // The run as `sitstand analyze --motion FILE` names it (paths as given).
     let shown = |p: &std::path::Path| p.display().to_string();

@@ -111,7 +111,7 @@ fn from_motion(
 ) -> Result<()> {
     let subject =
         super::analyze::the_subject(base, request.height_m, request.mass_kg, a.model.as_deref())?;
-    let mut recording = RecordingRequest::of(MotionInput::read(path)?);
+    let mut recording = RecordingRequest::of(MotionInput::read_recording(path)?);
     recording.grf = a
         .grf
         .as_deref()

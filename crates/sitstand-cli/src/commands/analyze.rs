@@ -38,7 +38,7 @@ impl Job {
     fn request(&self) -> Result<RecordingRequest> {
         Ok(RecordingRequest {
             name: self.name.clone(),
-            motion: MotionInput::read(&self.motion)?,
+            motion: MotionInput::read_recording(&self.motion)?,
             grf: self
                 .grf
                 .as_deref()
@@ -73,6 +73,25 @@ fn describe(r: &RecordingResults) -> String {
     );
     for p in crate::common::plate_lines(&a.plates) {
         line.push_str(&format!("\n  {p}"));
+    }
+    if let Some(v) = &r.video {
+        line.push_str(&format!(
+            "\n  video: {} side ({}), {} of {} frames seen, {:.1} frames/s, roll {:.1}°, {}; angle noise trunk {:.1}°, thigh {:.1}°, shank {:.1}°; low-pass {} Hz",
+            v.side.key(),
+            v.side_chosen_by,
+            v.seen_frames,
+            v.frames,
+            v.frame_rate_hz,
+            v.roll_deg,
+            v.obliquity_deg.map_or("obliquity not estimated (the far side is not seen)".to_string(), |o| format!(
+                "≈ {o:.0}° from side-on (joint angles within ±{:.1}°)",
+                v.expected_joint_error_deg
+            )),
+            v.noise.trunk_deg,
+            v.noise.thigh_deg,
+            v.noise.shank_deg,
+            v.lowpass_cutoff_hz
+        ));
     }
     for rise in &a.rises {
         let rule = rise.phase.rule.describe();
@@ -151,13 +170,50 @@ fn analyse(
     })
 }
 
+/// Whether a file is a recording: a motion or storage file, a `.trc`, or a CSV or JSON file
+/// whose beginning is a keypoint file's (`sitstand::recording::keypoints::readers`).
 fn is_motion(p: &Path) -> bool {
-    p.extension()
+    let ext = p
+        .extension()
         .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("mot") || e.eq_ignore_ascii_case("sto"))
+        .map(str::to_ascii_lowercase)
+        .unwrap_or_default();
+    match ext.as_str() {
+        "mot" | "sto" | "trc" => true,
+        "csv" | "json" => {
+            // `*_keypoints.json` are OpenPose frames: their folder is the recording.
+            !stem(p).ends_with("_keypoints") && begins_like_keypoints(p)
+        }
+        _ => false,
+    }
+}
+
+/// The first 64 kB of `p` recognised as keypoints.
+fn begins_like_keypoints(p: &Path) -> bool {
+    use std::io::Read;
+    let mut head = Vec::new();
+    let ok = std::fs::File::open(p)
+        .and_then(|f| f.take(64 * 1024).read_to_end(&mut head))
+        .is_ok();
+    ok && api::KeypointSeries::looks_like(&String::from_utf8_lossy(&head))
+}
+
+/// A folder of OpenPose frames (`*_keypoints.json`): one recording.
+fn is_openpose_folder(dir: &Path) -> bool {
+    std::fs::read_dir(dir).is_ok_and(|mut entries| {
+        entries.any(|e| {
+            e.ok()
+                .and_then(|e| e.file_name().to_str().map(|n| n.ends_with("_keypoints.json")))
+                .unwrap_or(false)
+        })
+    })
 }
 
 fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
+    if is_openpose_folder(dir) {
+        out.push(dir.to_path_buf());
+        return Ok(());
+    }
     let entries = std::fs::read_dir(dir)
         .map_err(|e| Failure::Input(format!("cannot read folder '{}': {e}", dir.display())))?;
     let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
@@ -173,6 +229,12 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
 }
 
 fn stem(p: &Path) -> String {
+    if p.is_dir() {
+        return p
+            .file_name()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+    }
     p.file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default()
@@ -240,7 +302,7 @@ fn collect(inputs: &[PathBuf]) -> Result<Vec<Job>> {
     }
     if jobs.is_empty() {
         return Err(Failure::Input(
-            "no motion files (.mot or .sto) in the given files and folders".into(),
+            "no recordings (.mot or .sto motion files, keypoint files, OpenPose folders) in the given files and folders".into(),
         ));
     }
     Ok(jobs)
@@ -282,6 +344,7 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
         from_s: a.from_s,
         to_s: a.to_s,
         paper_map: true,
+        video: a.video.options(),
     };
     let figures = !a.no_figures;
     let shown = |p: &Path| p.display().to_string();
@@ -298,8 +361,18 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
         "objective": options.objective,
         "figures": figures,
     });
-    // `--plate` in the run's identity only when given (runs without it keep theirs).
+    // `--plate` and the video options in the run's identity only when given (runs without
+    // them keep theirs).
     let mut request = request;
+    for (key, v) in [
+        ("side", a.video.side.map(|s| serde_json::json!(format!("{s:?}").to_lowercase()))),
+        ("frame_rate_hz", a.video.frame_rate_hz.map(|v| serde_json::json!(v))),
+        ("keypoint_cutoff_hz", a.video.keypoint_cutoff_hz.map(|v| serde_json::json!(v))),
+    ] {
+        if let Some(v) = v {
+            request[key] = v;
+        }
+    }
     if let Some(p) = api::plates_identity(&plates) {
         request["plate"] = p;
     }

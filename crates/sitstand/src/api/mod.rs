@@ -14,7 +14,8 @@
 //! | [`run_sweep`] | the study over a range of configuration values | [`SweepResult`] |
 //! | [`advise`] | the movement of least hip contact force for one person | [`AdviceResults`] |
 //! | [`subject`] | the person of recordings: body from height, mass or a scaled model | [`Subject`] |
-//! | [`analyze_motion`] | a recording (OpenSim `.mot`/`.sto` text): every rise, both legs | [`RecordingResults`] |
+//! | [`analyze_motion`] | a recording (OpenSim `.mot`/`.sto` text, or a keypoint file): every rise, both legs | [`RecordingResults`] |
+//! | [`analyze_keypoints`] | a video's 2-D keypoints: the side nearer the camera | [`RecordingResults`] |
 //! | [`advise_from_motion`] | the advice for a recording's person, beside each rise | [`MotionAdviceResults`] |
 //!
 //! Every call takes a validated-or-not [`Scenario`] (it is validated again, so a scenario edited
@@ -44,6 +45,7 @@
 
 mod advice;
 mod error;
+mod keypoints;
 pub mod limits;
 mod motion;
 mod movement;
@@ -53,8 +55,11 @@ mod sweep;
 
 pub use advice::{advice_trials, advise, AdviceResults};
 pub use error::{Error, ErrorKind};
+pub use keypoints::{analyze_keypoints, NOISE_TRIALS};
+pub use crate::recording::coordinates::Side;
+pub use crate::recording::keypoints::{KeypointSeries, VideoOptions, VideoSummary};
 pub use motion::{
-    advise_from_motion, analyze_motion, motion_advice_run, plates_identity, subject,
+    advise_from_motion, analyze_motion, motion_advice_run, openpose_files, plates_identity, subject,
     MotionAdviceResults, MotionInput, PersonRequest, RecordingOptions, RecordingRequest,
     RecordingResults, RecordingSource, RiseWindow, Subject, MAX_RECORDING_TRIALS,
 };

@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::recording::keypoints::{KeypointSeries, VideoOptions, VideoSummary};
 use crate::recording::plausibility::OpensimHipReaction;
 
 use super::advice::{advised_details, AdviceResults};
@@ -70,6 +71,74 @@ impl MotionInput {
         })?;
         Ok(MotionInput { name, text })
     }
+
+    /// A recording given by path: a file ([`MotionInput::read`]) or a folder of OpenPose's
+    /// per-frame `*_keypoints.json` files, joined in file-name order into one text
+    /// ([`crate::recording::keypoints::readers::openpose_lines`]; their frame rate is given in
+    /// [`crate::recording::keypoints::VideoOptions::frame_rate_hz`]). Each frame file is read
+    /// up to 1 MiB, and at most [`crate::recording::keypoints::MAX_KEYPOINT_FRAMES`] of them.
+    pub fn read_recording(path: &std::path::Path) -> Result<MotionInput, Error> {
+        if !path.is_dir() {
+            return Self::read(path);
+        }
+        let frames = openpose_files(path)?;
+        let limit = crate::input::Limit {
+            what: "OpenPose frame file",
+            max_bytes: 1 << 20,
+        };
+        let texts = frames
+            .iter()
+            .map(|f| crate::input::read_text(f, &limit))
+            .collect::<Result<Vec<String>, _>>()
+            .map_err(|e| Error::Argument {
+                argument: "motion",
+                message: e.to_string(),
+            })?;
+        Ok(MotionInput {
+            name: path.display().to_string(),
+            text: crate::recording::keypoints::readers::openpose_lines(&texts),
+        })
+    }
+}
+
+/// The `*_keypoints.json` files of an OpenPose folder, in file-name order.
+pub fn openpose_files(dir: &std::path::Path) -> Result<Vec<std::path::PathBuf>, Error> {
+    let not_read = |e: std::io::Error| Error::Argument {
+        argument: "motion",
+        message: format!("cannot read folder '{}': {e}", dir.display()),
+    };
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir).map_err(not_read)? {
+        let p = entry.map_err(not_read)?.path();
+        if p.is_file()
+            && p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.ends_with("_keypoints.json"))
+        {
+            files.push(p);
+        }
+        if files.len() > crate::recording::keypoints::MAX_KEYPOINT_FRAMES {
+            return Err(Error::Argument {
+                argument: "motion",
+                message: format!(
+                    "folder '{}' holds more than {} OpenPose frames",
+                    dir.display(),
+                    crate::recording::keypoints::MAX_KEYPOINT_FRAMES
+                ),
+            });
+        }
+    }
+    if files.is_empty() {
+        return Err(Error::Argument {
+            argument: "motion",
+            message: format!(
+                "folder '{}' holds no OpenPose frames (*_keypoints.json)",
+                dir.display()
+            ),
+        });
+    }
+    files.sort();
+    Ok(files)
 }
 
 /// Who was recorded: height and mass (each optional: the scenario's otherwise), or a scaled
@@ -88,7 +157,7 @@ pub struct PersonRequest {
 #[derive(Debug, Clone)]
 pub struct Subject {
     pub person: Person,
-    table: MuscleTable,
+    pub(super) table: MuscleTable,
 }
 
 /// The person of `scenario` with the body `request` gives.
@@ -188,6 +257,8 @@ pub struct RecordingOptions {
     pub to_s: Option<f64>,
     /// Put each rise on the paper's map (synthetic movements of the same body and seat).
     pub paper_map: bool,
+    /// How a video's keypoints are read (ignored for motion files).
+    pub video: VideoOptions,
 }
 
 impl Default for RecordingOptions {
@@ -198,6 +269,7 @@ impl Default for RecordingOptions {
             from_s: None,
             to_s: None,
             paper_map: true,
+            video: VideoOptions::default(),
         }
     }
 }
@@ -231,6 +303,9 @@ pub struct RecordingResults {
     /// The posture-dependent moment-arm fits used (name, sha256), under the posture model.
     #[serde(default)]
     pub moment_arm_table: Option<(String, String)>,
+    /// What was read from a video's keypoints (`None` for a motion file).
+    #[serde(default)]
+    pub video: Option<VideoSummary>,
 }
 
 impl RecordingResults {
@@ -252,7 +327,7 @@ pub struct RiseWindow {
 
 impl RiseWindow {
     /// An input error naming `from_s` or `to_s` when it is not a finite time.
-    fn check(&self) -> Result<(), Error> {
+    pub(super) fn check(&self) -> Result<(), Error> {
         for (argument, v) in [("from_s", self.from_s), ("to_s", self.to_s)] {
             if let Some(v) = v.filter(|v| !v.is_finite()) {
                 return Err(Error::Argument {
@@ -315,6 +390,19 @@ fn analysis(
     recording: &RecordingRequest,
     options: &AnalysisOptions,
 ) -> Result<RecordingAnalysis, Error> {
+    if KeypointSeries::looks_like(&recording.motion.text) {
+        let video = VideoOptions::default();
+        let series = super::keypoints::read_series(recording, &video)?;
+        return super::keypoints::keypoint_analysis(
+            subject,
+            &series,
+            &recording.motion.name,
+            options,
+            &video,
+            false,
+        )
+        .map(|(a, _, _)| a);
+    }
     let motion = parse(&recording.motion, "motion")?;
     let grf = recording
         .grf
@@ -367,15 +455,11 @@ pub fn analyze_motion(
     recording: &RecordingRequest,
     options: &RecordingOptions,
 ) -> Result<RecordingResults, Error> {
-    let scenario = &subject.person.scenario;
-    let trials = options.trials.unwrap_or(scenario.sensitivity.trials);
-    if trials > MAX_RECORDING_TRIALS {
-        return Err(Error::OutOfRange {
-            argument: "trials",
-            value: trials.to_string(),
-            allowed: format!("[0, {MAX_RECORDING_TRIALS}]"),
-        });
+    if KeypointSeries::looks_like(&recording.motion.text) {
+        return super::keypoints::analyze_keypoint_file(subject, recording, options);
     }
+    let scenario = &subject.person.scenario;
+    let trials = recording_trials(scenario, options)?;
     RiseWindow {
         from_s: options.from_s,
         to_s: options.to_s,
@@ -425,15 +509,50 @@ pub fn analyze_motion(
             }
         }
     }
-    Ok(RecordingResults {
-        source: RecordingSource {
+    Ok(results(
+        subject,
+        &subject.person,
+        RecordingSource {
             name: recording.name.clone(),
             motion_file: recording.motion.name.clone(),
             grf_file: recording.grf.as_ref().map(|g| g.name.clone()),
             table_name: motion_table_name,
             in_degrees,
         },
-        person: subject.person.clone(),
+        analysis,
+        None,
+    ))
+}
+
+/// The random parameter sets of each rise's interval, checked.
+pub(super) fn recording_trials(
+    scenario: &Scenario,
+    options: &RecordingOptions,
+) -> Result<u32, Error> {
+    let trials = options.trials.unwrap_or(scenario.sensitivity.trials);
+    if trials > MAX_RECORDING_TRIALS {
+        return Err(Error::OutOfRange {
+            argument: "trials",
+            value: trials.to_string(),
+            allowed: format!("[0, {MAX_RECORDING_TRIALS}]"),
+        });
+    }
+    Ok(trials)
+}
+
+/// A recording's results with every parameter as used (`person`: the subject's, or its
+/// variant for video).
+pub(super) fn results(
+    subject: &Subject,
+    person: &Person,
+    source: RecordingSource,
+    analysis: RecordingAnalysis,
+    video: Option<VideoSummary>,
+) -> RecordingResults {
+    let scenario = &person.scenario;
+    RecordingResults {
+        source,
+        person: person.clone(),
         analysis,
         params: MuscleParameters::from_scenario(scenario),
         contact: HipContactModel::from_scenario(scenario),
@@ -444,7 +563,8 @@ pub fn analyze_motion(
             .then(|| subject.table.moment_arm_fits())
             .flatten()
             .map(|t| (t.source_name.clone(), t.digest().to_string())),
-    })
+        video,
+    }
 }
 
 /// The advice for the person of a recording, beside each of its rises. Serialises (and

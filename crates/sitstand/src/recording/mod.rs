@@ -5,6 +5,7 @@
 //!
 //! - [`coordinates`]: coordinate sets recognised by column names, columns and signs;
 //! - [`segments`]: segment orientations from the coordinates and sitstand's joint states;
+//! - [`keypoints`]: a video's 2-D keypoints as the legs set's joint angles (`docs/video.md`);
 //! - [`recognition`]: the mapping checked against the recorded pelvis height (`pelvis_ty`);
 //! - [`phases`]: seat-off and the end of each rise (kinematic and force rules);
 //! - [`bottom_up`]: inverse dynamics from a measured ground reaction and the model's residual;
@@ -28,6 +29,7 @@ pub mod advice;
 pub mod analysis;
 pub mod bottom_up;
 pub mod coordinates;
+pub mod keypoints;
 pub mod loads;
 pub mod paper_map;
 pub mod person;
