@@ -3,7 +3,7 @@
 # table of all stage times closes the run. What it needs and how long each stage takes: README.md.
 #
 #   SITSTAND_SKIP_OPENSIM=1   skip the OpenSim stage (e.g. offline: it needs PyPI once)
-#   SITSTAND_SKIP_BROWSER=1   skip the headless-Chromium stages
+#   SITSTAND_SKIP_BROWSER=1   skip the headless-Chromium stages (the video's among them)
 #   SITSTAND_SKIP_API=1       skip the API fuzzing stage (it needs PyPI once)
 #   SITSTAND_SKIP_LOAD=1      skip the load test
 #   SITSTAND_SKIP_PYTHON=1    skip the Python package's stage (e.g. offline: it needs PyPI once)
@@ -85,10 +85,23 @@ serve_browser() {
   command -v chromium >/dev/null || (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium)
   (cd tests/browser && { [[ -d node_modules/playwright-core ]] || npm ci --no-audit --no-fund; } && npm run test:serve)
 }
+video_browser() {
+  # The recording page's video path: the side video of ../shared/data/videos/side_5xsts, its pose
+  # estimated in the page by @mediapipe/pose (scripts/pose-assets.sh installs it beside the binary
+  # when missing; npm, its checksum verified), five rises, the seat-off times written to
+  # target/video-browser-seat-off.json. ≈ 10 min on 2 idle cores (BENCHMARKS.md); skips with one
+  # line without the video.
+  command -v chromium >/dev/null || (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium)
+  [[ -f target/release/pose-assets/pose.js ]] || scripts/pose-assets.sh target/release/pose-assets
+  (cd tests/browser && { [[ -d node_modules/playwright-core ]] || npm ci --no-audit --no-fund; } && npm run test:video)
+}
 if [[ "${SITSTAND_SKIP_BROWSER:-0}" != 1 ]]; then
   seen_by_browser="--files tests/browser tests/fixtures --artefact $binary --tool node npm chromium"
   once "report in headless Chromium (tests/browser)" "$seen_by_browser" browser
   once "web application in headless Chromium (tests/browser/serve.test.mjs)" "$seen_by_browser" serve_browser
+  once "a video's pose in the recording page (tests/browser/video.test.mjs)" \
+    "--files tests/browser tests/fixtures scripts/pose-assets.sh scripts/pose-assets --artefact $binary --tool node npm chromium" \
+    video_browser
 fi
 
 # The JSON API fuzzed against its own OpenAPI document (schemathesis from PyPI in .venv-api,

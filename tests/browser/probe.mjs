@@ -22,5 +22,9 @@ while (true) {
   console.log(((Date.now() - t0) / 1000).toFixed(0), s.state, s.status);
   if (s.state !== 'pose' || s.n >= limit) { console.log(JSON.stringify({ ...s.st, quality: undefined, frames_done: s.n })); break; }
 }
+console.log('error box:', await page.locator('#video-error').innerText());
+const fs = await import('node:fs');
+fs.writeFileSync('/tmp/probe/kp-' + (process.env.RATE || '5') + '-' + (process.env.MODEL || '1') + '.json', JSON.stringify(await page.evaluate(() => window.sitstandVideo.keypoints())));
+fs.writeFileSync('/tmp/probe/stats-' + (process.env.RATE || '5') + '-' + (process.env.MODEL || '1') + '.json', JSON.stringify(await page.evaluate(() => window.sitstandVideo.stats())));
 await page.screenshot({ path: '/tmp/probe/shot.png', fullPage: false });
 await browser.close(); child.kill('SIGINT');

@@ -58,6 +58,18 @@
       li.textContent = `plate ${p.prefix} → ${PLACE[p.side] || p.side}${p.side_rule === 'empty' ? ' (empty)' : ''}: ${p.reason}`;
       plates.appendChild(li);
     }
+    // A video's keypoints: what was read from them.
+    const vs = $('#video-summary');
+    vs.innerHTML = '';
+    vs.hidden = !a.video;
+    if (a.video) {
+      const v = a.video;
+      const lines = [
+        `Video: the ${v.side} side (${v.side_chosen_by}), seen in ${v.seen_frames} of ${v.frames} frames, ${fmt(v.from_s, 2)}–${fmt(v.to_s, 2)} s at ${fmt(v.frame_rate_hz, 1)} frames/s${v.interpolated_s && v.interpolated_s.length ? `, ${v.interpolated_s.length} gap${v.interpolated_s.length > 1 ? 's' : ''} interpolated` : ''}.`,
+        `Camera: roll ${fmt(v.roll_deg, 1)}° (from ${v.roll_from}), ${fmt(v.scale_m_per_px * 1000, 2)} mm per pixel${v.obliquity_deg !== null && v.obliquity_deg !== undefined ? `, ${fmt(v.obliquity_deg, 0)}° from side-on` : ''}; expected angle error up to ${fmt(v.expected_segment_error_deg, 1)}° per segment, ${fmt(v.expected_joint_error_deg, 1)}° per joint.`,
+      ];
+      for (const text of lines) { const li = document.createElement('li'); li.textContent = text; vs.appendChild(li); }
+    }
     const w = $('#warnings');
     w.innerHTML = '';
     for (const text of a.warnings) {

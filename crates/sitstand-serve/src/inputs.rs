@@ -12,8 +12,7 @@ use sitstand::api::{
     RecordingOptions, RecordingRequest, StrengthGroup, StudyRequest,
 };
 
-use sitstand::recording::coordinates::Side;
-use sitstand::recording::keypoints::KeypointSeries;
+use sitstand::api::{KeypointSeries, Side};
 
 use crate::error::ApiError;
 
@@ -477,7 +476,7 @@ impl KeypointsInput {
             trials: trials(self.trials)?,
             video: api::VideoOptions {
                 side: self.side,
-                frame_rate_hz: None,
+                ..api::VideoOptions::default()
             },
             ..RecordingOptions::default()
         })

@@ -125,13 +125,75 @@ fn keypoints_example() -> Value {
     let frames: Vec<Value> = (0..10)
         .map(|i| {
             let mut points = vec![Value::Null; 33];
-            for (k, (x, y)) in [(11, (540.0, 500.0)), (23, (540.0, 950.0)), (25, (545.0, 1350.0)), (27, (540.0, 1750.0)), (29, (500.0, 1790.0)), (31, (640.0, 1800.0))] {
+            for (k, (x, y)) in [
+                (11, (540.0, 500.0)),
+                (23, (540.0, 950.0)),
+                (25, (545.0, 1350.0)),
+                (27, (540.0, 1750.0)),
+                (29, (500.0, 1790.0)),
+                (31, (640.0, 1800.0)),
+            ] {
                 points[k] = json!([x, y, 0.99]);
             }
             json!({"time_s": f64::from(i) / 30.0, "points": points})
         })
         .collect();
     json!({"keypoints": {"format": "sitstand-keypoints", "version": 1, "model": "blazepose", "image_width_px": 1080, "image_height_px": 1920, "frames": frames}, "name": "standing.mp4", "side": "left", "height_m": 1.7})
+}
+
+fn keypoints_input_schema() -> Value {
+    json!({
+        "type": "object",
+        "additionalProperties": false,
+        "required": ["keypoints"],
+        "properties": {
+            "keypoints": {"$ref": "#/components/schemas/Keypoints"},
+            "name": {"type": "string", "nullable": true, "minLength": 1, "maxLength": crate::inputs::MAX_NAME_CHARS,
+                     "description": "The video's name (shown in messages; default `video`)."},
+            "side": {"type": "string", "nullable": true, "enum": ["left", "right", null],
+                     "description": "The person's side facing the camera (--side; default: the more visible)."},
+            "height_m": number("Body height, m (default 1.74); it also sets the video's scale."),
+            "mass_kg": number("Body mass, kg (default 73.8)."),
+            "objective": objective(),
+            "trials": trials("each rise's peak-force interval (default 10)"),
+            "seat_height_m": number("For the advice: the seat (default: from the recording's seat-off hip height)."),
+            "max_hip_flexion_deg": number("For the advice: the hip-flexion limit, °."),
+            "strength": strength()
+        },
+        "example": keypoints_example()
+    })
+}
+
+fn keypoints_schema() -> Value {
+    json!({
+        "type": "object",
+        "additionalProperties": false,
+        "required": ["format", "version", "frames"],
+        "description": "sitstand keypoints, JSON (docs/video.md): BlazePose's 33 landmarks per frame in image pixels (x to the right, y down, origin top-left) with their visibility.",
+        "properties": {
+            "format": {"type": "string", "enum": ["sitstand-keypoints"]},
+            "version": {"type": "integer", "enum": [1]},
+            "model": {"type": "string", "description": "The pose model (`blazepose`)."},
+            "image_width_px": {"type": "number", "nullable": true, "exclusiveMinimum": true, "minimum": 0},
+            "image_height_px": {"type": "number", "nullable": true, "exclusiveMinimum": true, "minimum": 0},
+            "frames": {
+                "type": "array",
+                "minItems": 1,
+                "maxItems": crate::inputs::MAX_KEYPOINT_FRAMES,
+                "items": {
+                    "type": "object",
+                    "additionalProperties": false,
+                    "required": ["time_s", "points"],
+                    "properties": {
+                        "time_s": {"type": "number", "description": "The frame's time, s (increasing)."},
+                        "points": {"type": "array", "minItems": 33, "maxItems": 33,
+                                   "items": {"type": "array", "nullable": true, "minItems": 3, "maxItems": 3, "items": {"type": "number"}},
+                                   "description": "The 33 landmarks in BlazePose's order, each [x_px, y_px, visibility 0–1] or null when missing."}
+                    }
+                }
+            }
+        }
+    })
 }
 
 /// The document, with the server's limits.
@@ -218,55 +280,8 @@ pub fn document(limits: &Limits) -> Value {
                         "plates": {"type": "object", "additionalProperties": {"type": "string", "enum": ["right", "left", "seat", "both", "ignore"]}, "description": "The force file's plates given a place, prefix → right|left|seat|both|ignore, over their position and name: --plate PREFIX=ROLE."}
                     }
                 },
-                "KeypointsInput": {
-                    "type": "object",
-                    "additionalProperties": false,
-                    "required": ["keypoints"],
-                    "properties": {
-                        "keypoints": {"$ref": "#/components/schemas/Keypoints"},
-                        "name": {"type": "string", "nullable": true, "minLength": 1, "maxLength": crate::inputs::MAX_NAME_CHARS,
-                                 "description": "The video's name (shown in messages; default `video`)."},
-                        "side": {"type": "string", "nullable": true, "enum": ["left", "right", null],
-                                 "description": "The person's side facing the camera (--side; default: the more visible)."},
-                        "height_m": number("Body height, m (default 1.74); it also sets the video's scale."),
-                        "mass_kg": number("Body mass, kg (default 73.8)."),
-                        "objective": objective(),
-                        "trials": trials("each rise's peak-force interval (default 10)"),
-                        "seat_height_m": number("For the advice: the seat (default: from the recording's seat-off hip height)."),
-                        "max_hip_flexion_deg": number("For the advice: the hip-flexion limit, °."),
-                        "strength": strength()
-                    },
-                    "example": keypoints_example()
-                },
-                "Keypoints": {
-                    "type": "object",
-                    "additionalProperties": false,
-                    "required": ["format", "version", "frames"],
-                    "description": "sitstand keypoints, JSON (docs/video.md): BlazePose's 33 landmarks per frame in image pixels (x to the right, y down, origin top-left) with their visibility.",
-                    "properties": {
-                        "format": {"type": "string", "enum": ["sitstand-keypoints"]},
-                        "version": {"type": "integer", "enum": [1]},
-                        "model": {"type": "string", "description": "The pose model (`blazepose`)."},
-                        "image_width_px": {"type": "number", "nullable": true, "exclusiveMinimum": true, "minimum": 0},
-                        "image_height_px": {"type": "number", "nullable": true, "exclusiveMinimum": true, "minimum": 0},
-                        "frames": {
-                            "type": "array",
-                            "minItems": 1,
-                            "maxItems": crate::inputs::MAX_KEYPOINT_FRAMES,
-                            "items": {
-                                "type": "object",
-                                "additionalProperties": false,
-                                "required": ["time_s", "points"],
-                                "properties": {
-                                    "time_s": {"type": "number", "description": "The frame's time, s (increasing)."},
-                                    "points": {"type": "array", "minItems": 33, "maxItems": 33,
-                                               "items": {"type": "array", "nullable": true, "minItems": 3, "maxItems": 3, "items": {"type": "number"}},
-                                               "description": "The 33 landmarks in BlazePose's order, each [x_px, y_px, visibility 0–1] or null when missing."}
-                                }
-                            }
-                        }
-                    }
-                },
+                "KeypointsInput": keypoints_input_schema(),
+                "Keypoints": keypoints_schema(),
                 "Error": {
                     "type": "object",
                     "required": ["error", "kind"],
@@ -278,7 +293,7 @@ pub fn document(limits: &Limits) -> Value {
                 },
                 "AdviceAnswer": object(&["advice", "command", "figures"], "advice: advice.json; command: the same on the command line; advised/typical: the movements frame by frame (time, stick figure, contact force); figures: SVG documents."),
                 "StudyAnswer": object(&["summary", "comparison", "conditions", "figures"], "summary: summary.json; comparison: comparison.json; conditions: what ran; figures: Figs 5a–d as SVG."),
-                "RecordingAnswer": object(&["recording", "rises", "rows", "warnings", "figures", "advice", "command"], "recording: recording.json; rises: rise_K/movement.json; rows: recordings.csv's rows; figures: the rises on the paper's map (SVG); advice: advice.json and from_motion.json of advise --from-motion."),
+                "RecordingAnswer": object(&["recording", "rises", "rows", "warnings", "figures", "advice", "command"], "recording: recording.json; rises: rise_K/movement.json; rows: recordings.csv's rows; figures: the rises on the paper's map (SVG); advice: advice.json and from_motion.json of advise --from-motion; video: for keypoints, what was read from them (side, roll, scale, obliquity, expected angle error, noise), else null."),
                 "Defaults": object(&["height_m", "mass_kg", "seat_height_m", "strength_groups", "limits"], "The paper's person and the server's limits."),
                 "Health": object(&["status"], "`ok` while the server runs."),
                 "Document": object(&["openapi", "paths"], "An OpenAPI 3.0 document.")

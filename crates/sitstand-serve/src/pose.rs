@@ -29,13 +29,28 @@ pub const ENV: &str = "SITSTAND_POSE_ASSETS";
 /// The files of `@mediapipe/pose` served, with their content types.
 pub const FILES: &[(&str, &str)] = &[
     ("pose.js", "text/javascript; charset=utf-8"),
-    ("pose_solution_packed_assets_loader.js", "text/javascript; charset=utf-8"),
-    ("pose_solution_simd_wasm_bin.js", "text/javascript; charset=utf-8"),
-    ("pose_solution_wasm_bin.js", "text/javascript; charset=utf-8"),
+    (
+        "pose_solution_packed_assets_loader.js",
+        "text/javascript; charset=utf-8",
+    ),
+    (
+        "pose_solution_simd_wasm_bin.js",
+        "text/javascript; charset=utf-8",
+    ),
+    (
+        "pose_solution_wasm_bin.js",
+        "text/javascript; charset=utf-8",
+    ),
     ("pose_solution_simd_wasm_bin.wasm", "application/wasm"),
     ("pose_solution_wasm_bin.wasm", "application/wasm"),
-    ("pose_solution_packed_assets.data", "application/octet-stream"),
-    ("pose_solution_simd_wasm_bin.data", "application/octet-stream"),
+    (
+        "pose_solution_packed_assets.data",
+        "application/octet-stream",
+    ),
+    (
+        "pose_solution_simd_wasm_bin.data",
+        "application/octet-stream",
+    ),
     ("pose_web.binarypb", "application/octet-stream"),
     ("pose_landmark_lite.tflite", "application/octet-stream"),
     ("pose_landmark_full.tflite", "application/octet-stream"),
@@ -71,27 +86,49 @@ impl PoseAssets {
     /// The folder, looked up in the documented order. `flag` (`--pose-assets`) and the
     /// environment variable, when given, must hold `pose.js` (an error says so); the places
     /// beside the executable are only tried.
-    pub fn locate(flag: Option<&Path>, env: Option<&str>, exe: Option<&Path>) -> Result<PoseAssets, NoAssets> {
+    pub fn locate(
+        flag: Option<&Path>,
+        env: Option<&str>,
+        exe: Option<&Path>,
+    ) -> Result<PoseAssets, NoAssets> {
         if let Some(d) = flag {
             return if holds_pose(d) {
-                Ok(PoseAssets { dir: Some(d.to_path_buf()), source: "--pose-assets".into() })
+                Ok(PoseAssets {
+                    dir: Some(d.to_path_buf()),
+                    source: "--pose-assets".into(),
+                })
             } else {
-                Err(NoAssets { what: "--pose-assets", dir: d.display().to_string() })
+                Err(NoAssets {
+                    what: "--pose-assets",
+                    dir: d.display().to_string(),
+                })
             };
         }
         if let Some(d) = env.filter(|d| !d.is_empty()) {
             let d = PathBuf::from(d);
             return if holds_pose(&d) {
-                Ok(PoseAssets { dir: Some(d), source: format!("${ENV}") })
+                Ok(PoseAssets {
+                    dir: Some(d),
+                    source: format!("${ENV}"),
+                })
             } else {
-                Err(NoAssets { what: "$SITSTAND_POSE_ASSETS", dir: d.display().to_string() })
+                Err(NoAssets {
+                    what: "$SITSTAND_POSE_ASSETS",
+                    dir: d.display().to_string(),
+                })
             };
         }
         let mut looked = Vec::new();
         if let Some(bin) = exe.and_then(Path::parent) {
-            for d in [bin.join("pose-assets"), bin.join("../share/sitstand/pose-assets")] {
+            for d in [
+                bin.join("pose-assets"),
+                bin.join("../share/sitstand/pose-assets"),
+            ] {
                 if holds_pose(&d) {
-                    return Ok(PoseAssets { dir: Some(d), source: "beside the executable".into() });
+                    return Ok(PoseAssets {
+                        dir: Some(d),
+                        source: "beside the executable".into(),
+                    });
                 }
                 looked.push(d.display().to_string());
             }
@@ -100,7 +137,11 @@ impl PoseAssets {
             dir: None,
             source: format!(
                 "not found (no --pose-assets, no ${ENV}; looked in {})",
-                if looked.is_empty() { "no folder".to_string() } else { looked.join(", ") }
+                if looked.is_empty() {
+                    "no folder".to_string()
+                } else {
+                    looked.join(", ")
+                }
             ),
         })
     }
@@ -133,7 +174,15 @@ mod tests {
         let (path, kind) = p.file("pose_solution_wasm_bin.wasm").unwrap();
         assert_eq!(kind, "application/wasm");
         assert_eq!(path, tmp.path().join("pose_solution_wasm_bin.wasm"));
-        for bad in ["../Cargo.toml", "..", "", "pose.js/../../etc/passwd", "%2e%2e", "/etc/passwd", "POSE.JS"] {
+        for bad in [
+            "../Cargo.toml",
+            "..",
+            "",
+            "pose.js/../../etc/passwd",
+            "%2e%2e",
+            "/etc/passwd",
+            "POSE.JS",
+        ] {
             assert!(p.file(bad).is_none(), "{bad}");
         }
     }

@@ -161,11 +161,19 @@ async fn asset(Path(name): Path<String>) -> Response {
 async fn pose_file(State(st): Shared, Path(name): Path<String>) -> Response {
     let Some((path, kind)) = st.pose.file(&name) else {
         let message = if st.pose.available() {
-            format!("no pose file '{name}'; the pose estimator's files are those of @mediapipe/pose {}", crate::pose::VERSION)
+            format!(
+                "no pose file '{name}'; the pose estimator's files are those of @mediapipe/pose {}",
+                crate::pose::VERSION
+            )
         } else {
             format!("this server has no pose estimator ({}); run scripts/pose-assets.sh and start it with --pose-assets DIR (docs/video.md, In the browser)", st.pose.source)
         };
-        return ApiError::Input { status: StatusCode::NOT_FOUND, message, argument: None }.into_response();
+        return ApiError::Input {
+            status: StatusCode::NOT_FOUND,
+            message,
+            argument: None,
+        }
+        .into_response();
     };
     let read = tokio::task::spawn_blocking(move || std::fs::read(path)).await;
     match read.unwrap_or_else(|e| Err(std::io::Error::other(e))) {

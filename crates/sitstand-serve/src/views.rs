@@ -159,6 +159,9 @@ pub struct RecordingAnswer {
     /// `sitstand advise --from-motion`: `advice.json`, `from_motion.json`, the advised movement.
     pub advice: MotionAdviceAnswer,
     pub command: String,
+    /// For a video's keypoints: what was read from them (the side, the camera's roll, scale and
+    /// obliquity, the expected angle error, the noise; `api::VideoSummary`); `null` otherwise.
+    pub video: Option<Value>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -207,6 +210,7 @@ impl RecordingAnswer {
                 figures: svgs(advice_figures),
             },
             command,
+            video: r.video.as_ref().map(to_value).transpose()?,
         })
     }
 }

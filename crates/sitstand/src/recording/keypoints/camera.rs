@@ -48,12 +48,14 @@ pub fn choose_side(right: f64, left: f64, given: Option<Side>) -> (Side, String)
     match given {
         Some(s) => (
             s,
-            format!(
-                "given (mean chain visibility right {right:.2}, left {left:.2})"
-            ),
+            format!("given (mean chain visibility right {right:.2}, left {left:.2})"),
         ),
         None => {
-            let s = if left > right { Side::Left } else { Side::Right };
+            let s = if left > right {
+                Side::Left
+            } else {
+                Side::Right
+            };
             (
                 s,
                 format!(
@@ -181,7 +183,11 @@ mod tests {
                 .fold(0.0, f64::max);
             assert_abs_diff_eq!(segment_angle_error(psi), worst, epsilon = 1e-4);
         }
-        assert_abs_diff_eq!(segment_angle_error(20f64.to_radians()).to_degrees(), 1.78, epsilon = 0.01);
+        assert_abs_diff_eq!(
+            segment_angle_error(20f64.to_radians()).to_degrees(),
+            1.78,
+            epsilon = 0.01
+        );
     }
 
     #[test]
@@ -212,7 +218,10 @@ mod tests {
         let h = 1.7;
         let psi = 25f64.to_radians();
         let seps = [
-            (SHOULDER_WIDTH_PER_HEIGHT * h * psi.sin(), SHOULDER_WIDTH_PER_HEIGHT),
+            (
+                SHOULDER_WIDTH_PER_HEIGHT * h * psi.sin(),
+                SHOULDER_WIDTH_PER_HEIGHT,
+            ),
             (HIP_WIDTH_PER_HEIGHT * h * psi.sin(), HIP_WIDTH_PER_HEIGHT),
         ];
         assert_abs_diff_eq!(obliquity(&seps, h).unwrap(), psi, epsilon = 1e-12);

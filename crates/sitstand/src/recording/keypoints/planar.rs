@@ -270,7 +270,12 @@ pub fn planar_motion(
         None => {
             let chain: Vec<(Point, Point)> = mine
                 .iter()
-                .filter_map(|p| Some((up(seen(p[slot(Part::Ankle)])?), up(seen(p[slot(Part::Hip)])?))))
+                .filter_map(|p| {
+                    Some((
+                        up(seen(p[slot(Part::Ankle)])?),
+                        up(seen(p[slot(Part::Hip)])?),
+                    ))
+                })
                 .collect();
             match standing_roll(&chain) {
                 Some(r) => {
@@ -278,7 +283,9 @@ pub fn planar_motion(
                     (r, "the standing frames (ankle → hip)".to_string())
                 }
                 None => {
-                    warnings.push("no foot nor standing frame seen: the camera is taken as level".into());
+                    warnings.push(
+                        "no foot nor standing frame seen: the camera is taken as level".into(),
+                    );
                     (0.0, "none found: taken as level".to_string())
                 }
             }
@@ -320,7 +327,10 @@ pub fn planar_motion(
         for &t in &time[i..gap_end] {
             let w = (t - t0) / (t1 - t0);
             chain.push(std::array::from_fn(|k| {
-                [interpolate(a[k][0], b[k][0], w), interpolate(a[k][1], b[k][1], w)]
+                [
+                    interpolate(a[k][0], b[k][0], w),
+                    interpolate(a[k][1], b[k][1], w),
+                ]
             }));
         }
         interpolated.push([time[i], time[gap_end - 1]]);
@@ -334,8 +344,14 @@ pub fn planar_motion(
             interpolated
                 .iter()
                 .map(|s| {
-                    let a = span_time.iter().rposition(|t| *t < s[0]).map_or(s[0], |k| span_time[k]);
-                    let b = span_time.iter().position(|t| *t > s[1]).map_or(s[1], |k| span_time[k]);
+                    let a = span_time
+                        .iter()
+                        .rposition(|t| *t < s[0])
+                        .map_or(s[0], |k| span_time[k]);
+                    let b = span_time
+                        .iter()
+                        .position(|t| *t > s[1])
+                        .map_or(s[1], |k| span_time[k]);
                     b - a
                 })
                 .fold(0.0, f64::max)
@@ -350,9 +366,16 @@ pub fn planar_motion(
     let knee_x: Vec<f64> = chain.iter().map(|c| c[2][0] - c[1][0]).collect();
     let forward = facing(&feet_x, &knee_x).unwrap_or(1.0);
     let dist = |a: Point, b: Point| (a[0] - b[0]).hypot(a[1] - b[1]);
-    let leg_px = median(chain.iter().map(|c| dist(c[1], c[2]) + dist(c[2], c[3])).collect())
-        .filter(|v| *v > 0.0)
-        .ok_or_else(|| KeypointError::Unusable("the hip, knee and ankle coincide in every frame".into()))?;
+    let leg_px = median(
+        chain
+            .iter()
+            .map(|c| dist(c[1], c[2]) + dist(c[2], c[3]))
+            .collect(),
+    )
+    .filter(|v| *v > 0.0)
+    .ok_or_else(|| {
+        KeypointError::Unusable("the hip, knee and ankle coincide in every frame".into())
+    })?;
     let scale = (body.thigh.length_m + body.shank.length_m) / leg_px;
     let mut separations = Vec::new();
     for f in first..=last {
@@ -416,7 +439,10 @@ pub fn planar_motion(
             let w = ((t - span_time[j]) / (span_time[j + 1] - span_time[j])).clamp(0.0, 1.0);
             let (a, b) = (chain[j], chain[j + 1]);
             out.push(std::array::from_fn(|p| {
-                [interpolate(a[p][0], b[p][0], w), interpolate(a[p][1], b[p][1], w)]
+                [
+                    interpolate(a[p][0], b[p][0], w),
+                    interpolate(a[p][1], b[p][1], w),
+                ]
             }));
             ts.push(t);
         }
