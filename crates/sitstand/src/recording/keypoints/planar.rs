@@ -30,7 +30,7 @@ use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
 use super::camera::{
-    choose_side, facing, floor_roll, level, obliquity, segment_angle_error, side_visibility, slot,
+    choose_side, expected_errors, facing, floor_roll, level, obliquity, side_visibility, slot,
     standing_roll, up, Point, HIP_WIDTH_PER_HEIGHT, MIN_VISIBILITY, SHOULDER_WIDTH_PER_HEIGHT,
 };
 use super::landmarks::Part;
@@ -123,7 +123,8 @@ pub struct VideoSummary {
     pub scale_m_per_px: f64,
     /// The camera's angle from side-on (deg), when both sides' shoulders or hips are seen.
     pub obliquity_deg: Option<f64>,
-    /// The largest error of a segment's and of a joint's angle expected from it (deg).
+    /// The largest error of a segment's and of a joint's angle expected from it (deg;
+    /// [`super::camera::expected_errors`]: a camera at hip height at least 3 m away).
     pub expected_segment_error_deg: f64,
     pub expected_joint_error_deg: f64,
     pub lowpass_cutoff_hz: f64,
@@ -389,14 +390,14 @@ pub fn planar_motion(
         }
     }
     let psi = obliquity(&separations, body.height_m);
-    let seg_err = psi.map_or(0.0, segment_angle_error);
+    let (seg_err, joint_err) = psi.map_or((0.0, 0.0), expected_errors);
     if let Some(p) = psi.filter(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG) {
         warnings.push(format!(
             "the camera is ≈ {:.0}° from side-on (from the left–right separation of the shoulders and hips, ±30 %): \
              segment angles may be off by up to {:.1}°, joint angles by up to {:.1}° — film from the side",
             p.to_degrees(),
             seg_err.to_degrees(),
-            2.0 * seg_err.to_degrees()
+            joint_err.to_degrees()
         ));
     }
 
@@ -562,7 +563,7 @@ pub fn planar_motion(
         scale_m_per_px: scale,
         obliquity_deg: psi.map(f64::to_degrees),
         expected_segment_error_deg: seg_err.to_degrees(),
-        expected_joint_error_deg: 2.0 * seg_err.to_degrees(),
+        expected_joint_error_deg: joint_err.to_degrees(),
         lowpass_cutoff_hz: cutoff,
         noise,
         foot_pitch_deg,
