@@ -203,7 +203,11 @@ fn is_openpose_folder(dir: &Path) -> bool {
     std::fs::read_dir(dir).is_ok_and(|mut entries| {
         entries.any(|e| {
             e.ok()
-                .and_then(|e| e.file_name().to_str().map(|n| n.ends_with("_keypoints.json")))
+                .and_then(|e| {
+                    e.file_name()
+                        .to_str()
+                        .map(|n| n.ends_with("_keypoints.json"))
+                })
                 .unwrap_or(false)
         })
     })
@@ -365,9 +369,20 @@ pub fn run(a: AnalyzeArgs) -> Result<()> {
     // them keep theirs).
     let mut request = request;
     for (key, v) in [
-        ("side", a.video.side.map(|s| serde_json::json!(format!("{s:?}").to_lowercase()))),
-        ("frame_rate_hz", a.video.frame_rate_hz.map(|v| serde_json::json!(v))),
-        ("keypoint_cutoff_hz", a.video.keypoint_cutoff_hz.map(|v| serde_json::json!(v))),
+        (
+            "side",
+            a.video
+                .side
+                .map(|s| serde_json::json!(format!("{s:?}").to_lowercase())),
+        ),
+        (
+            "frame_rate_hz",
+            a.video.frame_rate_hz.map(|v| serde_json::json!(v)),
+        ),
+        (
+            "keypoint_cutoff_hz",
+            a.video.keypoint_cutoff_hz.map(|v| serde_json::json!(v)),
+        ),
     ] {
         if let Some(v) = v {
             request[key] = v;

@@ -14,8 +14,8 @@ use crate::recording::keypoints::planar::RiseNoise;
 use crate::recording::keypoints::{
     planar_motion, KeypointSeries, PlanarMotion, VideoOptions, VideoSummary,
 };
-use crate::recording::RecordingAnalysis;
 use crate::recording::Person;
+use crate::recording::RecordingAnalysis;
 use crate::study::stats::MeanSd;
 
 /// Re-analyses with the measured keypoint noise added, for each peak's noise spread.
@@ -268,8 +268,12 @@ fn rise_noise(
                 side: leg.side,
                 trials: NOISE_TRIALS,
                 solved: peaks.len() as u32,
-                peak_hjcf_sd_n: MeanSd::of(peaks.iter().copied()).filter(|m| m.n >= 2).map(|m| m.sd),
-                seat_off_sd_s: MeanSd::of(seat_offs.iter().copied()).filter(|m| m.n >= 2).map(|m| m.sd),
+                peak_hjcf_sd_n: MeanSd::of(peaks.iter().copied())
+                    .filter(|m| m.n >= 2)
+                    .map(|m| m.sd),
+                seat_off_sd_s: MeanSd::of(seat_offs.iter().copied())
+                    .filter(|m| m.n >= 2)
+                    .map(|m| m.sd),
                 parameter_p05_p95_n: None,
             });
         }

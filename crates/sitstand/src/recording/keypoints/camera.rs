@@ -48,12 +48,14 @@ pub fn choose_side(right: f64, left: f64, given: Option<Side>) -> (Side, String)
     match given {
         Some(s) => (
             s,
-            format!(
-                "given (mean chain visibility right {right:.2}, left {left:.2})"
-            ),
+            format!("given (mean chain visibility right {right:.2}, left {left:.2})"),
         ),
         None => {
-            let s = if left > right { Side::Left } else { Side::Right };
+            let s = if left > right {
+                Side::Left
+            } else {
+                Side::Right
+            };
             (
                 s,
                 format!(
@@ -151,17 +153,52 @@ pub fn obliquity(separations_m: &[(f64, f64)], height_m: f64) -> Option<f64> {
     median(estimates)
 }
 
-/// The largest error (rad) in a sagittal segment's angle seen from ψ off side-on: the image
-/// shortens the forward component by cos ψ, so an angle θ from vertical is seen as
-/// atan(tan θ cos ψ); the difference is largest at tan θ = 1/√cos ψ, where it is
-/// atan(1/√cos ψ) − atan(√cos ψ) (1.8° at 20°, 4.1° at 30°, 7.6° at 40°). A joint angle, the
-/// difference or sum of two segments', is off by up to twice this.
+/// The largest error (rad) in a sagittal segment's angle seen from ψ off side-on by a distant
+/// (orthographic) camera: the image shortens the forward component by cos ψ, so an angle θ from
+/// vertical is seen as atan(tan θ cos ψ); the difference is largest at tan θ = 1/√cos ψ, where
+/// it is atan(1/√cos ψ) − atan(√cos ψ) (1.8° at 20°, 4.1° at 30°, 7.6° at 40°).
 pub fn segment_angle_error(obliquity_rad: f64) -> f64 {
     let c = obliquity_rad.cos().max(0.0).sqrt();
     if c == 0.0 {
         return std::f64::consts::FRAC_PI_2;
     }
     (1.0 / c).atan() - c.atan()
+}
+
+/// Largest vertical reach of a segment's end from the camera's height over the camera's
+/// distance, for a camera at hip height (0.5–1.0 m) at least 3 m away (`docs/video.md`).
+pub const REACH_OVER_DISTANCE: f64 = 1.0 / 6.0;
+
+/// Largest camera height over distance for the floor line (a camera at most 1 m high, at least
+/// 3 m away).
+pub const FLOOR_DEPTH_OVER_DISTANCE: f64 = 1.0 / 3.0;
+
+/// The errors expected at obliquity ψ (rad): (segment, joint), each the largest over the
+/// segments and joints.
+///
+/// - orthographic foreshortening e_o ([`segment_angle_error`]);
+/// - perspective: a segment's ends differ in depth by up to L sin ψ, which changes their
+///   vertical image scale by that over the distance; with the ends at most
+///   [`REACH_OVER_DISTANCE`] × distance above or below the camera, e_p = atan(r sin ψ);
+/// - the trunk: BlazePose's shoulders are wider apart than its hips
+///   ([`SHOULDER_WIDTH_PER_HEIGHT`] against [`HIP_WIDTH_PER_HEIGHT`]), so the near
+///   hip → shoulder line leaves the sagittal plane by half the difference over a trunk of
+///   0.30 H: e_t = atan(0.117 sin ψ);
+/// - the roll: the floor line lies below the camera, so perspective tilts it toward the
+///   vanishing point of the sagittal direction by atan((h/D) tan ψ) ≤ atan(tan ψ / 3); it
+///   moves the shank's and trunk's leans (θ_a, φ) and cancels in θ_h and θ_k.
+///
+/// Segment: e_o + e_p + e_t. Joint: the larger of the hip's 2(e_o + e_p) + e_t (trunk and
+/// thigh), the knee's 2(e_o + e_p) and the ankle's e_o + e_p + e_r.
+pub fn expected_errors(obliquity_rad: f64) -> (f64, f64) {
+    let s = obliquity_rad.sin();
+    let e_o = segment_angle_error(obliquity_rad);
+    let e_p = (REACH_OVER_DISTANCE * s).atan();
+    let half_gap = 0.5 * (SHOULDER_WIDTH_PER_HEIGHT - HIP_WIDTH_PER_HEIGHT) / 0.30;
+    let e_t = (half_gap * s).atan();
+    let e_r = (FLOOR_DEPTH_OVER_DISTANCE * obliquity_rad.tan()).atan();
+    let joint = (2.0 * (e_o + e_p) + e_t).max(e_o + e_p + e_r);
+    (e_o + e_p + e_t, joint)
 }
 
 #[cfg(test)]
@@ -181,7 +218,11 @@ mod tests {
                 .fold(0.0, f64::max);
             assert_abs_diff_eq!(segment_angle_error(psi), worst, epsilon = 1e-4);
         }
-        assert_abs_diff_eq!(segment_angle_error(20f64.to_radians()).to_degrees(), 1.78, epsilon = 0.01);
+        assert_abs_diff_eq!(
+            segment_angle_error(20f64.to_radians()).to_degrees(),
+            1.78,
+            epsilon = 0.01
+        );
     }
 
     #[test]
@@ -212,7 +253,10 @@ mod tests {
         let h = 1.7;
         let psi = 25f64.to_radians();
         let seps = [
-            (SHOULDER_WIDTH_PER_HEIGHT * h * psi.sin(), SHOULDER_WIDTH_PER_HEIGHT),
+            (
+                SHOULDER_WIDTH_PER_HEIGHT * h * psi.sin(),
+                SHOULDER_WIDTH_PER_HEIGHT,
+            ),
             (HIP_WIDTH_PER_HEIGHT * h * psi.sin(), HIP_WIDTH_PER_HEIGHT),
         ];
         assert_abs_diff_eq!(obliquity(&seps, h).unwrap(), psi, epsilon = 1e-12);

@@ -30,7 +30,7 @@ use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
 use super::camera::{
-    choose_side, facing, floor_roll, level, obliquity, segment_angle_error, side_visibility, slot,
+    choose_side, expected_errors, facing, floor_roll, level, obliquity, side_visibility, slot,
     standing_roll, up, Point, HIP_WIDTH_PER_HEIGHT, MIN_VISIBILITY, SHOULDER_WIDTH_PER_HEIGHT,
 };
 use super::landmarks::Part;
@@ -123,7 +123,8 @@ pub struct VideoSummary {
     pub scale_m_per_px: f64,
     /// The camera's angle from side-on (deg), when both sides' shoulders or hips are seen.
     pub obliquity_deg: Option<f64>,
-    /// The largest error of a segment's and of a joint's angle expected from it (deg).
+    /// The largest error of a segment's and of a joint's angle expected from it (deg;
+    /// [`super::camera::expected_errors`]: a camera at hip height at least 3 m away).
     pub expected_segment_error_deg: f64,
     pub expected_joint_error_deg: f64,
     pub lowpass_cutoff_hz: f64,
@@ -270,7 +271,12 @@ pub fn planar_motion(
         None => {
             let chain: Vec<(Point, Point)> = mine
                 .iter()
-                .filter_map(|p| Some((up(seen(p[slot(Part::Ankle)])?), up(seen(p[slot(Part::Hip)])?))))
+                .filter_map(|p| {
+                    Some((
+                        up(seen(p[slot(Part::Ankle)])?),
+                        up(seen(p[slot(Part::Hip)])?),
+                    ))
+                })
                 .collect();
             match standing_roll(&chain) {
                 Some(r) => {
@@ -278,7 +284,9 @@ pub fn planar_motion(
                     (r, "the standing frames (ankle → hip)".to_string())
                 }
                 None => {
-                    warnings.push("no foot nor standing frame seen: the camera is taken as level".into());
+                    warnings.push(
+                        "no foot nor standing frame seen: the camera is taken as level".into(),
+                    );
                     (0.0, "none found: taken as level".to_string())
                 }
             }
@@ -320,7 +328,10 @@ pub fn planar_motion(
         for &t in &time[i..gap_end] {
             let w = (t - t0) / (t1 - t0);
             chain.push(std::array::from_fn(|k| {
-                [interpolate(a[k][0], b[k][0], w), interpolate(a[k][1], b[k][1], w)]
+                [
+                    interpolate(a[k][0], b[k][0], w),
+                    interpolate(a[k][1], b[k][1], w),
+                ]
             }));
         }
         interpolated.push([time[i], time[gap_end - 1]]);
@@ -334,8 +345,14 @@ pub fn planar_motion(
             interpolated
                 .iter()
                 .map(|s| {
-                    let a = span_time.iter().rposition(|t| *t < s[0]).map_or(s[0], |k| span_time[k]);
-                    let b = span_time.iter().position(|t| *t > s[1]).map_or(s[1], |k| span_time[k]);
+                    let a = span_time
+                        .iter()
+                        .rposition(|t| *t < s[0])
+                        .map_or(s[0], |k| span_time[k]);
+                    let b = span_time
+                        .iter()
+                        .position(|t| *t > s[1])
+                        .map_or(s[1], |k| span_time[k]);
                     b - a
                 })
                 .fold(0.0, f64::max)
@@ -350,9 +367,16 @@ pub fn planar_motion(
     let knee_x: Vec<f64> = chain.iter().map(|c| c[2][0] - c[1][0]).collect();
     let forward = facing(&feet_x, &knee_x).unwrap_or(1.0);
     let dist = |a: Point, b: Point| (a[0] - b[0]).hypot(a[1] - b[1]);
-    let leg_px = median(chain.iter().map(|c| dist(c[1], c[2]) + dist(c[2], c[3])).collect())
-        .filter(|v| *v > 0.0)
-        .ok_or_else(|| KeypointError::Unusable("the hip, knee and ankle coincide in every frame".into()))?;
+    let leg_px = median(
+        chain
+            .iter()
+            .map(|c| dist(c[1], c[2]) + dist(c[2], c[3]))
+            .collect(),
+    )
+    .filter(|v| *v > 0.0)
+    .ok_or_else(|| {
+        KeypointError::Unusable("the hip, knee and ankle coincide in every frame".into())
+    })?;
     let scale = (body.thigh.length_m + body.shank.length_m) / leg_px;
     let mut separations = Vec::new();
     for f in first..=last {
@@ -366,14 +390,14 @@ pub fn planar_motion(
         }
     }
     let psi = obliquity(&separations, body.height_m);
-    let seg_err = psi.map_or(0.0, segment_angle_error);
+    let (seg_err, joint_err) = psi.map_or((0.0, 0.0), expected_errors);
     if let Some(p) = psi.filter(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG) {
         warnings.push(format!(
             "the camera is ≈ {:.0}° from side-on (from the left–right separation of the shoulders and hips, ±30 %): \
              segment angles may be off by up to {:.1}°, joint angles by up to {:.1}° — film from the side",
             p.to_degrees(),
             seg_err.to_degrees(),
-            2.0 * seg_err.to_degrees()
+            joint_err.to_degrees()
         ));
     }
 
@@ -416,7 +440,10 @@ pub fn planar_motion(
             let w = ((t - span_time[j]) / (span_time[j + 1] - span_time[j])).clamp(0.0, 1.0);
             let (a, b) = (chain[j], chain[j + 1]);
             out.push(std::array::from_fn(|p| {
-                [interpolate(a[p][0], b[p][0], w), interpolate(a[p][1], b[p][1], w)]
+                [
+                    interpolate(a[p][0], b[p][0], w),
+                    interpolate(a[p][1], b[p][1], w),
+                ]
             }));
             ts.push(t);
         }
@@ -536,7 +563,7 @@ pub fn planar_motion(
         scale_m_per_px: scale,
         obliquity_deg: psi.map(f64::to_degrees),
         expected_segment_error_deg: seg_err.to_degrees(),
-        expected_joint_error_deg: 2.0 * seg_err.to_degrees(),
+        expected_joint_error_deg: joint_err.to_degrees(),
         lowpass_cutoff_hz: cutoff,
         noise,
         foot_pitch_deg,

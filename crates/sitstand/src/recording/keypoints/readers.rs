@@ -56,13 +56,11 @@ pub fn read(text: &str, frame_rate_hz: Option<f64>) -> Result<KeypointSeries, Ke
         Some(Form::Json) => return KeypointSeries::from_json(text),
         Some(Form::OpenposeLines) => read_openpose_lines(text, frame_rate_hz)?,
         Some(Form::Trc) => read_trc(text)?,
-        None => {
-            return Err(KeypointError::Format(
-                "not a keypoint file: neither sitstand's CSV (header 'time_s,NAME_x_px,…') or JSON \
+        None => return Err(KeypointError::Format(
+            "not a keypoint file: neither sitstand's CSV (header 'time_s,NAME_x_px,…') or JSON \
                  ('\"format\": \"sitstand-keypoints\"'), nor OpenPose frames, nor a .trc file"
-                    .into(),
-            ))
-        }
+                .into(),
+        )),
     };
     series.check()?;
     Ok(series)
@@ -140,7 +138,9 @@ fn read_csv(text: &str) -> Result<KeypointSeries, KeypointError> {
             None => unknown.push(name.to_string()),
         }
         if !seen.insert(name) {
-            return Err(KeypointError::Format(format!("column '{name}' appears twice")));
+            return Err(KeypointError::Format(format!(
+                "column '{name}' appears twice"
+            )));
         }
     }
     if !unknown.is_empty() {
@@ -151,7 +151,11 @@ fn read_csv(text: &str) -> Result<KeypointSeries, KeypointError> {
         )));
     }
     let has_visibility: Vec<bool> = (0..BLAZEPOSE.len())
-        .map(|k| kinds.iter().any(|c| matches!(c, Cell::Visibility(j) if *j == k)))
+        .map(|k| {
+            kinds
+                .iter()
+                .any(|c| matches!(c, Cell::Visibility(j) if *j == k))
+        })
         .collect();
     let mut frames = Vec::new();
     for record in reader.records() {
@@ -253,7 +257,9 @@ fn centre_and_height(points: &[Option<[f64; 3]>]) -> Option<([f64; 2], f64)> {
     ];
     let (lo, hi) = seen
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p[1]), hi.max(p[1]))
+        });
     Some((c, hi - lo))
 }
 
@@ -428,7 +434,9 @@ fn read_trc(text: &str) -> Result<KeypointSeries, KeypointError> {
             })?;
         let mut points = vec![None; BLAZEPOSE.len()];
         for &(col, k) in &slots {
-            let x = cells.get(col).map_or(Ok(None), |c| number(c, line, names[col]))?;
+            let x = cells
+                .get(col)
+                .map_or(Ok(None), |c| number(c, line, names[col]))?;
             let y = cells
                 .get(col + 1)
                 .map_or(Ok(None), |c| number(c, line, names[col]))?;
@@ -478,9 +486,12 @@ mod tests {
 
     #[test]
     fn csv_unknown_column_is_named() {
-        let e = read("time_s,left_hip_x_px,left_hip_y_px,elbow_x_px\n0,1,2,3\n", None)
-            .unwrap_err()
-            .to_string();
+        let e = read(
+            "time_s,left_hip_x_px,left_hip_y_px,elbow_x_px\n0,1,2,3\n",
+            None,
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("unknown column(s) elbow_x_px"), "{e}");
     }
 
@@ -533,7 +544,9 @@ mod tests {
         assert_eq!(s.frames[1].points[hip].unwrap()[0], 113.0);
         assert_eq!(s.frames[1].time_s, 0.04);
         assert!(s.frames[2].points.iter().all(Option::is_none));
-        let e = read(&openpose_lines(&frames), None).unwrap_err().to_string();
+        let e = read(&openpose_lines(&frames), None)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("frame_rate_hz"), "{e}");
     }
 

@@ -238,18 +238,27 @@ mod tests {
     fn json_errors_name_the_place() {
         let mut s = series(2);
         s.frames[1].points[3] = Some([1.0, 2.0, 1.5]);
-        let e = KeypointSeries::from_json(&s.to_json()).unwrap_err().to_string();
-        assert!(e.contains("frame 1") && e.contains("left_eye_outer visibility 1.5"), "{e}");
-        let e = KeypointSeries::from_json(r#"{"format":"sitstand-keypoints","version":1,"frames":[],"fps":3}"#)
+        let e = KeypointSeries::from_json(&s.to_json())
             .unwrap_err()
             .to_string();
+        assert!(
+            e.contains("frame 1") && e.contains("left_eye_outer visibility 1.5"),
+            "{e}"
+        );
+        let e = KeypointSeries::from_json(
+            r#"{"format":"sitstand-keypoints","version":1,"frames":[],"fps":3}"#,
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("fps"), "{e}");
         let e = KeypointSeries::from_json(r#"{"format":"other","version":1,"frames":[]}"#)
             .unwrap_err()
             .to_string();
         assert!(e.contains("format 'other'"), "{e}");
         s.frames[1].time_s = 0.0;
-        let e = KeypointSeries::from_json(&s.to_json()).unwrap_err().to_string();
+        let e = KeypointSeries::from_json(&s.to_json())
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("increasing"), "{e}");
     }
 }
