@@ -355,3 +355,44 @@ pub fn within<T: Send + 'static>(
         }
     }
 }
+
+/// A video's keypoint file (`sitstand::recording::keypoints::readers`), read at 30 frames/s
+/// for OpenPose lines: accepted series hold 33 points per frame at finite, increasing times
+/// with visibility in [0, 1]; refused ones say why. An accepted series then either maps to the
+/// legs set's motion with finite angles at evenly spaced times or is refused with a reason.
+pub fn keypoints(text: &str) {
+    use sitstand::body::BodyModel;
+    use sitstand::recording::keypoints::{planar_motion, readers, VideoOptions};
+    match readers::read(text, Some(30.0)) {
+        Ok(series) => {
+            assert!(!series.frames.is_empty());
+            let mut previous = f64::NEG_INFINITY;
+            for f in &series.frames {
+                assert_eq!(f.points.len(), 33);
+                assert!(f.time_s.is_finite() && f.time_s > previous);
+                previous = f.time_s;
+                for [x, y, v] in f.points.iter().flatten() {
+                    assert!(x.is_finite() && y.is_finite() && (0.0..=1.0).contains(v));
+                }
+            }
+            let body = BodyModel::from_scenario(&Scenario::paper_default());
+            match planar_motion(
+                &series,
+                &body,
+                &VideoOptions::default(),
+                6.0,
+                4,
+                (None, None),
+            ) {
+                Ok(p) => {
+                    let t = &p.table;
+                    assert!(t.rows() >= 10);
+                    assert!(t.time.windows(2).all(|w| w[1] > w[0]));
+                    assert!(t.columns.iter().flatten().all(|v| v.is_finite()));
+                }
+                Err(e) => assert!(!e.to_string().is_empty()),
+            }
+        }
+        Err(e) => assert!(!e.to_string().is_empty()),
+    }
+}
