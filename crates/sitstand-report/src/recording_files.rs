@@ -496,7 +496,7 @@ fn recording_json(results: &RecordingResults) -> serde_json::Value {
     let (source, person, a) = (&results.source, &results.person, &results.analysis);
     let k = &a.kinematics;
     let mass = a.body.mass_kg;
-    serde_json::json!({
+    let mut json = serde_json::json!({
         "muscle_model": muscle_model_json(results),
         "recording": source.name,
         "motion_file": source.motion_file,
@@ -562,7 +562,13 @@ fn recording_json(results: &RecordingResults) -> serde_json::Value {
             "peak_hjcf_n_per_kg": r.legs.iter().map(|l| (l.side.key(), l.detail.outcome.feasible.then(|| l.detail.outcome.peak_hjcf_n / mass))).collect::<std::collections::BTreeMap<_, _>>(),
         })).collect::<Vec<_>>(),
         "warnings": a.grouped_warnings(),
-    })
+    });
+    // A video's keypoints: what was read and how well (docs/video.md); motion files keep
+    // their bytes.
+    if let (Some(v), Some(map)) = (&results.video, json.as_object_mut()) {
+        map.insert("video".into(), serde_json::to_value(v).expect("plain data"));
+    }
+    json
 }
 
 /// Every file of one recording, relative to its folder (the per-rise figures with `figures`).
