@@ -482,6 +482,9 @@ pub struct ServeArgs {
     /// Memory for answers to identical requests, MB (0: no cache). Nothing is kept on disk.
     #[arg(long, default_value_t = 64.0)]
     pub cache_mb: f64,
+    /// Largest body of POST /api/keypoints (a video's keypoints from the recording page), MB.
+    #[arg(long, default_value_t = 16.0)]
+    pub max_keypoints_mb: f64,
     /// Folder of @mediapipe/pose's files for the recording page's videos (scripts/pose-assets.sh
     /// fills it). Default: $SITSTAND_POSE_ASSETS, else pose-assets/ beside the executable.
     #[arg(long, value_name = "DIR")]

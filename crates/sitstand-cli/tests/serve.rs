@@ -769,3 +769,129 @@ fn regression_sigint_right_after_the_url_stops_a_server_started_with_sigint_igno
         assert!(exit.success(), "{exit:?}");
     }
 }
+
+/// `POST /api/keypoints` (the recording page's video path) and `GET /pose/NAME`: the pose
+/// estimator's files served from the folder given, and no other name; the keypoints' errors
+/// those of `sitstand analyze` on the same keypoints' CSV; too many frames 422, too large 413.
+#[test]
+fn the_keypoints_endpoint_and_the_pose_files() {
+    let pose = tempfile::tempdir().unwrap();
+    std::fs::write(pose.path().join("pose.js"), "// the pose estimator\n").unwrap();
+    std::fs::write(
+        pose.path().join("pose_landmark_full.tflite"),
+        [0u8, 1, 2, 3],
+    )
+    .unwrap();
+    std::fs::write(pose.path().join("secret.txt"), "not served").unwrap();
+    let dir = pose.path().to_str().unwrap();
+    let server = Server::start(&["--pose-assets", dir, "--max-keypoints-mb", "0.5"]);
+    let a = &server.addr;
+
+    let r = request(a, "GET", "/pose/pose.js", b"");
+    assert_eq!(r.status, 200);
+    assert_eq!(r.body, b"// the pose estimator\n");
+    assert!(r
+        .header("content-type")
+        .unwrap()
+        .starts_with("text/javascript"));
+    assert!(r.header("cache-control").unwrap().starts_with("max-age="));
+    let r = request(a, "GET", "/pose/pose_landmark_full.tflite", b"");
+    assert_eq!((r.status, r.body.as_slice()), (200, &[0u8, 1, 2, 3][..]));
+    for p in [
+        "/pose/secret.txt",
+        "/pose/../Cargo.toml",
+        "/pose/%2e%2e%2fCargo.toml",
+        "/pose/..%2fsecret.txt",
+        "/pose/",
+    ] {
+        assert_eq!(request(a, "GET", p, b"").status, 404, "{p}");
+    }
+    // A listed name missing from the folder: 404 saying to install again.
+    let r = request(a, "GET", "/pose/pose_landmark_lite.tflite", b"");
+    assert_eq!(r.status, 404);
+    assert!(r.json()["error"]
+        .as_str()
+        .unwrap()
+        .contains("pose-assets.sh"));
+    let d = request(a, "GET", "/api/defaults", b"").json();
+    assert_eq!(d["pose"]["available"], true);
+    // The page's policy: WebAssembly and blob: video allowed, every request to this server.
+    let csp = request(a, "GET", "/recording", b"")
+        .header("content-security-policy")
+        .unwrap()
+        .to_string();
+    assert!(csp.contains("'wasm-unsafe-eval'") && csp.contains("media-src 'self' blob:"));
+    assert!(csp.contains("connect-src 'self';") && !csp.contains("http"));
+
+    // The documented example: a person standing still, no rise; the CLI's message for the
+    // keypoints' CSV (the names aside).
+    let doc = request(a, "GET", "/api/openapi.json", b"").json();
+    assert!(doc["paths"]["/api/keypoints"]["post"]["responses"]["422"].is_object());
+    let example = doc["components"]["schemas"]["KeypointsInput"]["example"].clone();
+    let r = post(a, "/api/keypoints", &example);
+    assert_eq!(r.status, 400);
+    let api_error = r.json()["error"].as_str().unwrap().to_string();
+    assert!(api_error.contains("no rise found"), "{api_error}");
+    let work = tempfile::tempdir().unwrap();
+    let series =
+        sitstand::api::KeypointSeries::from_json(&example["keypoints"].to_string()).unwrap();
+    std::fs::write(work.path().join("standing.csv"), series.to_csv()).unwrap();
+    let out = cli(
+        &[
+            "analyze",
+            "standing.csv",
+            "--side",
+            "left",
+            "--height-m",
+            "1.7",
+            "--out",
+            "x",
+        ],
+        work.path(),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        api_error.replace("'standing.mp4'", "'standing.csv'"),
+        cli_error(&out)
+    );
+
+    // Wrong side, wrong format, unknown field: 400 naming the field.
+    let mut bad = example.clone();
+    bad["side"] = json!("up");
+    let r = post(a, "/api/keypoints", &bad);
+    assert_eq!(r.status, 400);
+    assert!(r.json()["error"].as_str().unwrap().starts_with("side: "));
+    let mut bad = example.clone();
+    bad["keypoints"]["format"] = json!("openpose");
+    let r = post(a, "/api/keypoints", &bad);
+    assert_eq!(
+        (r.status, r.json()["argument"].as_str()),
+        (400, Some("keypoints"))
+    );
+    assert!(r.json()["error"]
+        .as_str()
+        .unwrap()
+        .starts_with("keypoints: "));
+    let mut bad = example.clone();
+    bad["fps"] = json!(30);
+    assert_eq!(post(a, "/api/keypoints", &bad).status, 400);
+
+    // More frames than the server analyses: 422 saying how many are allowed.
+    let frames: Vec<Value> = (0..9001)
+        .map(|i| json!({"time_s": f64::from(i) / 30.0, "points": []}))
+        .collect();
+    let r = post(
+        a,
+        "/api/keypoints",
+        &json!({"keypoints": {"format": "sitstand-keypoints", "version": 1, "frames": frames}}),
+    );
+    assert_eq!(r.status, 422);
+    let e = r.json()["error"].as_str().unwrap().to_string();
+    assert!(
+        e.contains("9001 frames") && e.contains("at most 9000"),
+        "{e}"
+    );
+    // A body over --max-keypoints-mb: 413.
+    let big = vec![b' '; 600 * 1024];
+    assert_eq!(request(a, "POST", "/api/keypoints", &big).status, 413);
+}

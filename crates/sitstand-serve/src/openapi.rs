@@ -318,6 +318,27 @@ mod tests {
     }
 
     #[test]
+    fn the_keypoints_example_is_a_request_and_every_field_is_documented() {
+        let d = document(&Limits::default());
+        let s = &d["components"]["schemas"];
+        let k: crate::inputs::KeypointsInput =
+            parse(s["KeypointsInput"]["example"].to_string().as_bytes()).unwrap();
+        let series = k.series().unwrap();
+        assert_eq!(series.frames.len(), 10);
+        k.options().unwrap();
+        let value = serde_json::to_value(&k).unwrap();
+        let documented = s["KeypointsInput"]["properties"].as_object().unwrap();
+        for key in value.as_object().unwrap().keys() {
+            assert!(
+                documented.contains_key(key),
+                "KeypointsInput.{key} is not documented"
+            );
+        }
+        assert_eq!(documented.len(), value.as_object().unwrap().len());
+        assert!(d["paths"]["/api/keypoints"]["post"]["responses"]["422"].is_object());
+    }
+
+    #[test]
     fn every_input_field_is_documented() {
         let d = document(&Limits::default());
         let s = &d["components"]["schemas"];

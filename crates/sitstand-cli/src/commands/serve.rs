@@ -22,6 +22,13 @@ pub fn run(a: ServeArgs) -> Result<()> {
             a.max_upload_mb
         )));
     }
+    if !(a.max_keypoints_mb.is_finite() && a.max_keypoints_mb > 0.0 && a.max_keypoints_mb <= 1024.0)
+    {
+        return Err(Failure::Input(format!(
+            "--max-keypoints-mb {} is out of range; allowed: (0, 1024]",
+            a.max_keypoints_mb
+        )));
+    }
     if !(a.cache_mb.is_finite() && (0.0..=65536.0).contains(&a.cache_mb)) {
         return Err(Failure::Input(format!(
             "--cache-mb {} is out of range; allowed: [0, 65536]",
@@ -53,6 +60,7 @@ pub fn run(a: ServeArgs) -> Result<()> {
             time_limit: Duration::from_secs_f64(a.time_limit_s),
             max_upload_bytes: (a.max_upload_mb * 1024.0 * 1024.0) as usize,
             cache_bytes: (a.cache_mb * 1024.0 * 1024.0) as usize,
+            max_keypoints_bytes: (a.max_keypoints_mb * 1024.0 * 1024.0) as usize,
             ..defaults
         },
         pose,
