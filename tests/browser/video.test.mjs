@@ -12,7 +12,7 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -166,6 +166,18 @@ test('the recording page: a side video, its pose in the page, five rises — all
   assert.equal(csv[1].split(',').length, 1 + 33 * 3);
   assert.match(csv[1], /^time_s,nose_x_px,nose_y_px,nose_visibility,/);
   assert.equal(csv.length - 2, stats.frames, 'one row per frame');
+  // The downloaded keypoints through `sitstand analyze`: the page's rises, number for number.
+  const cli = spawnSync(bin, ['analyze', csvPath, '--trials', '10', '--out', path.join(tmp, 'analysed')], { encoding: 'utf8' });
+  assert.equal(cli.status, 0, cli.stderr);
+  const table = fs.readFileSync(path.join(tmp, 'analysed', 'recordings.csv'), 'utf8').trim().split('\n').map((l) => l.split(','));
+  const col = (name) => table[0].indexOf(name);
+  assert.equal(table.length - 1, answer.rows.length, 'the same rises and legs');
+  for (const line of table.slice(1)) {
+    const row = answer.rows.find((r) => r.repetition === Number(line[col('repetition')]) && r.leg === line[col('leg')]);
+    assert.ok(row, `rise ${line[col('repetition')]} ${line[col('leg')]}`);
+    assert.ok(Math.abs(row.seat_off_s - Number(line[col('seat_off_s')])) < 1e-9, `seat-off ${row.seat_off_s} vs ${line[col('seat_off_s')]}`);
+    assert.ok(Math.abs(row.peak_hjcf_n - Number(line[col('peak_hjcf_n')])) <= 1e-6 * Math.abs(row.peak_hjcf_n), `peak ${row.peak_hjcf_n} vs ${line[col('peak_hjcf_n')]}`);
+  }
   await tabTo(page, 'pose-scrub');
   await page.keyboard.press('Home');
   await page.waitForFunction(() => document.querySelector('#video-form').dataset.frame === '0');
