@@ -200,7 +200,8 @@ test('the recording page: a side video, its pose in the page, five rises — all
     frames: stats.frames,
     frames_with_pose: stats.with_pose,
     side: answer.video.side,
-    seat_off: seatOff,
+    seat_off_s: seatOff.map((s) => s.seat_off_s),
+    rises: seatOff,
     pose_seconds: stats.seconds,
     frames_per_second: stats.frames / stats.seconds,
     seek_seconds_per_frame: stats.seek_s / stats.frames,
@@ -208,6 +209,16 @@ test('the recording page: a side video, its pose in the page, five rises — all
   }, null, 2) + '\n');
   console.log(`pose of ${stats.frames} frames (${stats.model}) in ${stats.seconds.toFixed(0)} s: ${(stats.frames / stats.seconds).toFixed(2)} frames/s (seek ${(stats.seek_s / stats.frames).toFixed(2)} s, pose ${(stats.pose_s / stats.frames).toFixed(2)} s a frame); the page's whole path ${seconds.toFixed(0)} s; seat-off ${seatOff.map((s) => s.seat_off_s.toFixed(2)).join(', ')} s → ${path.relative(root, out)}; screenshot in ${tmp}`);
 
+  // The Python path's seat-off times of the same video (tests/python/test_video.py), when it has
+  // run here: the same within one frame (1/30 s).
+  const python = path.join(root, 'target', 'video-python-seat-off.json');
+  if (fs.existsSync(python) && Number(rate) === 30) {
+    const py = JSON.parse(fs.readFileSync(python, 'utf8')).seat_off_s;
+    assert.equal(py.length, seatOff.length, `Python ${py.join(', ')} vs the browser's ${seatOff.map((s) => s.seat_off_s).join(', ')}`);
+    seatOff.forEach((s, i) => assert.ok(Math.abs(s.seat_off_s - py[i]) <= 1 / 30 + 1e-9, `rise ${i + 1}: browser ${s.seat_off_s} s, Python ${py[i]} s`));
+  } else {
+    console.log(`no ${path.relative(root, python)} at 30 frames/s: the Python path's comparison is left to tests/python`);
+  }
   assert.deepEqual(errors, [], 'no console errors');
   assert.deepEqual(outside, [], 'no request leaves this server');
   assert.ok(local.some((u) => u.endsWith('/pose/pose.js')) && local.some((u) => u.includes('/api/keypoints')));
