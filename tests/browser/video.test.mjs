@@ -143,7 +143,7 @@ test('the recording page: a side video, its pose in the page, five rises — all
   assert.equal(answer.video.side, 'left', 'his left side faces the camera');
   assert.equal(await page.locator('#rises tbody tr').count(), answer.rows.length);
   assert.match(await page.locator('#video-summary').innerText(), /the left side/);
-  assert.match(answer.command, /^sitstand analyze five_times_sit_to_stand_left_side\.mp4_keypoints\.csv/);
+  assert.match(answer.command, /^sitstand analyze five_times_sit_to_stand_left_side_keypoints\.csv /);
 
   // The skeleton is drawn over the frame: the overlay has painted pixels.
   const painted = await page.evaluate(() => {

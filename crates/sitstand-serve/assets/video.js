@@ -261,7 +261,9 @@
       await seek(seekTo);
       const s1 = performance.now();
       lastResults = null;
-      await pose.send({ image: video });
+      // The video's own time as the timestamp (ms): the landmarks' smoothing then depends on the
+      // frames, not on how long each took here.
+      await pose.send({ image: video }, time * 1000);
       stats.seek_s += (s1 - s0) / 1000;
       stats.pose_s += (performance.now() - s1) / 1000;
       const lm = lastResults && lastResults.poseLandmarks;
