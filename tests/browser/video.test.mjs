@@ -29,6 +29,9 @@ const videoDir = path.resolve(root, '..', 'shared', 'data', 'videos', 'side_5xst
 const video = path.join(videoDir, 'five_times_sit_to_stand_left_side.mp4');
 const rate = process.env.SITSTAND_VIDEO_RATE || '30';
 const model = (process.env.SITSTAND_VIDEO_MODEL || 'full') === 'lite' ? '0' : '1';
+// Where the model runs: '' (the page's choice: the processor when WebGL is software, as here),
+// 'gpu' or 'cpu'.
+const inference = process.env.SITSTAND_VIDEO_INFERENCE || '';
 const out = path.join(root, 'target', 'video-browser-seat-off.json');
 
 function startServer() {
@@ -106,7 +109,7 @@ test('the recording page: a side video, its pose in the page, five rises — all
 
   // Keyboard only: Tab reaches the video's fields in reading order, after the motion form's.
   const order = await tabTo(page, 'analyse-video');
-  const want = ['motion', 'analyse', 'video', 'video-side', 'video-rate', 'video-model', 'analyse-video'];
+  const want = ['motion', 'analyse', 'video', 'video-side', 'video-rate', 'video-model', 'video-inference', 'analyse-video'];
   const positions = want.map((id) => order.indexOf(id));
   assert.ok(positions.every((p) => p >= 0), `Tab reaches each: ${order.join(', ')}`);
   assert.deepEqual([...positions].sort((a, b) => a - b), positions, `in reading order: ${order.join(', ')}`);
@@ -121,6 +124,8 @@ test('the recording page: a side video, its pose in the page, five rises — all
   await page.selectOption('#video-rate', rate);
   await page.focus('#video-model');
   await page.selectOption('#video-model', model);
+  await page.focus('#video-inference');
+  await page.selectOption('#video-inference', inference);
   await page.keyboard.press('Tab');
   assert.equal(await page.evaluate(() => document.activeElement.id), 'analyse-video');
   const t0 = Date.now();
@@ -195,7 +200,7 @@ test('the recording page: a side video, its pose in the page, five rises — all
   fs.mkdirSync(path.dirname(out), { recursive: true });
   fs.writeFileSync(out, JSON.stringify({
     video: path.relative(path.resolve(root, '..'), video),
-    pose: `@mediapipe/pose, model ${stats.model}, headless Chromium (software WebGL)`,
+    pose: `@mediapipe/pose, model ${stats.model}, inference on the ${stats.inference === 'cpu' ? 'processor (WebAssembly)' : 'WebGL'}, headless Chromium (software WebGL)`,
     frame_rate_hz: Number(rate),
     frames: stats.frames,
     frames_with_pose: stats.with_pose,
@@ -207,7 +212,7 @@ test('the recording page: a side video, its pose in the page, five rises — all
     seek_seconds_per_frame: stats.seek_s / stats.frames,
     pose_seconds_per_frame: stats.pose_s / stats.frames,
   }, null, 2) + '\n');
-  console.log(`pose of ${stats.frames} frames (${stats.model}) in ${stats.seconds.toFixed(0)} s: ${(stats.frames / stats.seconds).toFixed(2)} frames/s (seek ${(stats.seek_s / stats.frames).toFixed(2)} s, pose ${(stats.pose_s / stats.frames).toFixed(2)} s a frame); the page's whole path ${seconds.toFixed(0)} s; seat-off ${seatOff.map((s) => s.seat_off_s.toFixed(2)).join(', ')} s → ${path.relative(root, out)}; screenshot in ${tmp}`);
+  console.log(`pose of ${stats.frames} frames (${stats.model}, ${stats.inference}) in ${stats.seconds.toFixed(0)} s: ${(stats.frames / stats.seconds).toFixed(2)} frames/s (seek ${(stats.seek_s / stats.frames).toFixed(2)} s, pose ${(stats.pose_s / stats.frames).toFixed(2)} s a frame); the page's whole path ${seconds.toFixed(0)} s; seat-off ${seatOff.map((s) => s.seat_off_s.toFixed(2)).join(', ')} s → ${path.relative(root, out)}; screenshot in ${tmp}`);
 
   // The Python path's seat-off times of the same video (tests/python/test_video.py), when it has
   // run here: the same within one frame (1/30 s).

@@ -73,10 +73,28 @@
     });
   }
 
-  async function getPose(model) {
-    if (poseReady && poseModel === model) return poseReady;
+  /**
+   * Whether the model's inference runs faster on the processor here: when the browser's WebGL
+   * is a software renderer (SwiftShader, llvmpipe: no graphics card), whose inference is slower
+   * than WebAssembly's (BENCHMARKS.md).
+   */
+  function softwareGraphics() {
+    try {
+      const gl = document.createElement('canvas').getContext('webgl2');
+      if (!gl) return true;
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      const renderer = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+      return /swiftshader|llvmpipe|softpipe|software/i.test(renderer);
+    } catch (_) {
+      return false;
+    }
+  }
+
+  async function getPose(model, cpu) {
+    const key = `${model} ${cpu}`;
+    if (poseReady && poseModel === key) return poseReady;
     if (poseReady) { const old = await poseReady.catch(() => null); if (old) await old.close().catch(() => {}); }
-    poseModel = model;
+    poseModel = key;
     poseReady = (async () => {
       await loadScript();
       // eslint-disable-next-line no-undef
@@ -87,6 +105,9 @@
         enableSegmentation: false,
         minDetectionConfidence: 0.5,
         minTrackingConfidence: 0.5,
+        // The landmark model's inference on the processor (TFLite in WebAssembly) or on WebGL;
+        // the image steps stay on WebGL either way.
+        useCpuInference: cpu,
       });
       pose.onResults((r) => { lastResults = r; });
       await pose.initialize();
@@ -229,7 +250,7 @@
     throw Object.assign(new Error(message), { fromPage: true });
   }
 
-  async function estimate(file, rate, model) {
+  async function estimate(file, rate, model, cpu) {
     if (file.size > MAX_BYTES) fail(`${file.name} is ${(file.size / 1048576).toFixed(0)} MB; the page takes videos of at most 500 MB (at most 2 minutes): cut the video to the rises.`);
     if (blobURL) URL.revokeObjectURL(blobURL);
     blobURL = URL.createObjectURL(file);
@@ -246,10 +267,10 @@
     $('#pose-view').hidden = false;
     const n = Math.max(1, Math.floor(duration * rate + 1e-6));
     series = { format: 'sitstand-keypoints', version: 1, model: 'blazepose', image_width_px: W, image_height_px: H, frames: [] };
-    stats = { quality: [], frames: n, with_pose: 0, low: 0, rate_hz: rate, model: model === 0 ? 'lite' : 'full', seconds: 0, seek_s: 0, pose_s: 0 };
+    stats = { quality: [], frames: n, with_pose: 0, low: 0, rate_hz: rate, model: model === 0 ? 'lite' : 'full', inference: cpu ? 'cpu' : 'gpu', seconds: 0, seek_s: 0, pose_s: 0 };
     progress.max = n; progress.value = 0;
     status.textContent = 'Loading the pose estimator…';
-    const pose = await getPose(model);
+    const pose = await getPose(model, cpu);
     scrub.max = String(n - 1);
     const t0 = performance.now();
     for (let i = 0; i < n; i++) {
@@ -281,7 +302,7 @@
       progress.value = i + 1;
       const el = (performance.now() - t0) / 1000;
       const left = (el / (i + 1)) * (n - i - 1);
-      status.textContent = `Pose: frame ${i + 1} of ${n} (${stats.with_pose} with a person), ${(((i + 1) / el) || 0).toFixed(1)} frames/s, about ${Math.ceil(left)} s left.`;
+      status.textContent = `Pose (${stats.model}, on the ${cpu ? 'processor' : 'graphics'}): frame ${i + 1} of ${n} (${stats.with_pose} with a person), ${(((i + 1) / el) || 0).toFixed(1)} frames/s, about ${Math.ceil(left)} s left.`;
     }
     stats.seconds = (performance.now() - t0) / 1000;
     return stats;
@@ -295,6 +316,8 @@
     if (!file) { showError(errorBox, new Error('Choose a video file first.')); input.focus(); return; }
     const rate = Math.min(30, Number($('#video-rate').value) || 30);
     const model = Number($('#video-model').value) === 0 ? 0 : 1;
+    const where = $('#video-inference').value;
+    const cpu = where === 'cpu' || (where === '' && softwareGraphics());
     $('#analyse-video').disabled = true;
     $('#download-keypoints').disabled = true;
     $('#stop-video').disabled = false;
@@ -302,7 +325,7 @@
     form.dataset.state = 'pose';
     stopRequested = false;
     try {
-      const st = await estimate(file, rate, model);
+      const st = await estimate(file, rate, model, cpu);
       $('#download-keypoints').disabled = false;
       $('#stop-video').disabled = true;
       const share = st.with_pose / st.frames;
