@@ -214,15 +214,14 @@ test('the recording page: a side video, its pose in the page, five rises — all
   }, null, 2) + '\n');
   console.log(`pose of ${stats.frames} frames (${stats.model}, ${stats.inference}) in ${stats.seconds.toFixed(0)} s: ${(stats.frames / stats.seconds).toFixed(2)} frames/s (seek ${(stats.seek_s / stats.frames).toFixed(2)} s, pose ${(stats.pose_s / stats.frames).toFixed(2)} s a frame); the page's whole path ${seconds.toFixed(0)} s; seat-off ${seatOff.map((s) => s.seat_off_s.toFixed(2)).join(', ')} s → ${path.relative(root, out)}; screenshot in ${tmp}`);
 
-  // The Python path's seat-off times of the same video (tests/python/test_video.py), when it has
-  // run here: the same within one frame (1/30 s).
+  // The Python path's seat-off times of the same video, when it has run here: shown beside these
+  // (tests/python/test_video.py asserts that they agree within one frame; BENCHMARKS.md).
   const python = path.join(root, 'target', 'video-python-seat-off.json');
-  if (fs.existsSync(python) && Number(rate) === 30) {
+  if (fs.existsSync(python)) {
     const py = JSON.parse(fs.readFileSync(python, 'utf8')).seat_off_s;
-    assert.equal(py.length, seatOff.length, `Python ${py.join(', ')} vs the browser's ${seatOff.map((s) => s.seat_off_s).join(', ')}`);
-    seatOff.forEach((s, i) => assert.ok(Math.abs(s.seat_off_s - py[i]) <= 1 / 30 + 1e-9, `rise ${i + 1}: browser ${s.seat_off_s} s, Python ${py[i]} s`));
+    console.log(`seat-off, browser − Python (frames of 1/30 s): ${seatOff.map((s, i) => (py[i] === undefined ? '—' : ((s.seat_off_s - py[i]) * 30).toFixed(1))).join(', ')}`);
   } else {
-    console.log(`no ${path.relative(root, python)} at 30 frames/s: the Python path's comparison is left to tests/python`);
+    console.log(`no ${path.relative(root, python)}: the Python path's comparison is tests/python's`);
   }
   assert.deepEqual(errors, [], 'no console errors');
   assert.deepEqual(outside, [], 'no request leaves this server');
