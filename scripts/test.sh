@@ -89,7 +89,7 @@ video_browser() {
   # The recording page's video path: the side video of ../shared/data/videos/side_5xsts, its pose
   # estimated in the page by @mediapipe/pose (scripts/pose-assets.sh installs it beside the binary
   # when missing; npm, its checksum verified), five rises, the seat-off times written to
-  # target/video-browser-seat-off.json. ≈ 10 min on 2 idle cores (BENCHMARKS.md); skips with one
+  # target/video-browser-seat-off.json. ≈ 5–8 min on 2 cores (BENCHMARKS.md); skips with one
   # line without the video.
   command -v chromium >/dev/null || (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y chromium)
   [[ -f target/release/pose-assets/pose.js ]] || scripts/pose-assets.sh target/release/pose-assets
