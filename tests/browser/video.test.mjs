@@ -193,6 +193,32 @@ test('the recording page: a side video, its pose in the page, five rises — all
   await page.waitForFunction((n) => document.querySelector('#video-form').dataset.frame === String(n - 1), stats.frames);
   await page.screenshot({ path: path.join(tmp, 'video.png'), fullPage: true });
 
+  // No person in view, and a video over 2 minutes: the page says so and sends nothing (videos
+  // made here with ffmpeg, when it is installed).
+  if (spawnSync('ffmpeg', ['-version']).status === 0) {
+    const empty = path.join(tmp, 'empty_room.mp4');
+    const long = path.join(tmp, 'long.mp4');
+    for (const [file, seconds, size] of [[empty, 2, '320x240'], [long, 121, '16x16']]) {
+      const r = spawnSync('ffmpeg', ['-loglevel', 'error', '-f', 'lavfi', '-i', `color=c=gray:s=${size}:d=${seconds}:r=30`,
+        '-pix_fmt', 'yuv420p', '-c:v', 'libx264', '-y', file], { encoding: 'utf8' });
+      assert.equal(r.status, 0, r.stderr);
+    }
+    const posts = local.filter((u) => u.includes('/api/keypoints')).length;
+    await page.setInputFiles('#video', long);
+    await page.click('#analyse-video');
+    await page.waitForFunction(() => document.querySelector('#video-form').dataset.state === 'error', null, { timeout: 120000 });
+    assert.match(await page.locator('#video-error').innerText(), /121 s long; the page takes videos of at most 2 minutes/);
+    await page.setInputFiles('#video', empty);
+    await page.selectOption('#video-rate', '5');
+    await page.click('#analyse-video');
+    await page.waitForFunction(() => document.querySelector('#video-form').dataset.state === 'error', null, { timeout: 10 * 60 * 1000 });
+    assert.match(await page.locator('#video-error').innerText(), /A person was found in only 0 of 10 frames/);
+    assert.equal(await page.getAttribute('#pose-scrub', 'data-quality'), 'none');
+    assert.equal(local.filter((u) => u.includes('/api/keypoints')).length, posts, 'nothing sent without a person');
+  } else {
+    console.log('no ffmpeg: the empty and the too-long video are not tried');
+  }
+
   // The seat-off times of the browser path, for the Python path's comparison.
   const seatOff = answer.rows
     .filter((r) => r.leg === answer.video.side)
