@@ -9,6 +9,7 @@ mod results;
 mod run;
 mod scenario;
 mod tables;
+mod video;
 
 use std::sync::Arc;
 
@@ -470,6 +471,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(merge_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(advise, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
+    m.add_function(wrap_pyfunction!(video::analyze_keypoints, m)?)?;
     m.add_function(wrap_pyfunction!(muscles, m)?)?;
     Ok(())
 }

@@ -518,6 +518,29 @@ handle! {
         fn warnings(&self) -> Vec<String> {
             self.inner.warnings()
         }
+        /// The video's summary (side, scale, roll, obliquity, noise, …) as JSON, `None` for a
+        /// recording that is not keypoints.
+        fn video_json(&self) -> Option<String> {
+            self.inner.video.as_ref().map(json)
+        }
+        /// Each rise's figures (those `write` puts under `rise_N/`), `rise_N/NAME` → SVG text.
+        fn figures(&self, py: Python<'_>) -> BTreeMap<String, String> {
+            let r = self.inner.clone();
+            py.detach(move || {
+                let a = &r.analysis;
+                a.rises
+                    .iter()
+                    .flat_map(|rise| {
+                        sitstand_report::movement_figures(
+                            &a.body,
+                            std::slice::from_ref(&rise.legs[0].detail),
+                        )
+                        .into_iter()
+                        .map(move |f| (format!("rise_{}/{}", rise.index, f.name), f.svg))
+                    })
+                    .collect()
+            })
+        }
         /// Writes `sitstand analyze --motion FILE`'s files under `dir`.
         #[pyo3(signature = (dir, figures=true, overwrite=false))]
         fn write(

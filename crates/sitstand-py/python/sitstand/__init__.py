@@ -9,6 +9,7 @@ arrays inside), dictionaries, SVG figures and the command line's files (byte-ide
     study.summary["movements_adopted"]      # 716
     study.movements                         # movements.csv as a DataFrame
     frames = sitstand.movement(14, 11)      # frames.csv of one movement
+    video = sitstand.from_video("rise.mp4", height_m=1.7, mass_kg=70)  # needs sitstand[video]
 
 Long calls run without the GIL, stop on Ctrl-C (``KeyboardInterrupt``) and take
 ``progress=`` (a callable ``(done, total)`` or a ``tqdm`` bar). Bad input raises
@@ -37,6 +38,7 @@ from ._api import (
     sensitivity,
     sweep,
 )
+from ._video import LANDMARKS, VideoAnalysis, analyze_keypoints, from_video
 from ._results import (
     Advice,
     Analysis,
@@ -57,6 +59,7 @@ __all__ = [
     "ArgumentError",
     "ConfigError",
     "InputError",
+    "LANDMARKS",
     "MotionAdvice",
     "Movement",
     "Muscles",
@@ -66,10 +69,13 @@ __all__ = [
     "Study",
     "Sweep",
     "SweepShard",
+    "VideoAnalysis",
     "__version__",
     "advise",
     "advise_from_motion",
     "analyze",
+    "analyze_keypoints",
+    "from_video",
     "merge_sensitivity",
     "merge_sweep",
     "movement",

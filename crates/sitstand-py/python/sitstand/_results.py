@@ -490,6 +490,25 @@ class Analysis(_Result):
         lines: ``rise(k)["warnings"]``)."""
         return list(self._h.warnings())
 
+    @cached_property
+    def video(self) -> Optional[Dict[str, Any]]:
+        """For keypoints (:func:`sitstand.analyze_keypoints`, :func:`sitstand.from_video`): the
+        video's summary — ``side`` used and ``side_chosen_by``, ``frames`` and ``valid_frames``,
+        the camera's ``roll_deg``, ``scale_m_per_px``, ``obliquity_deg`` (estimated; None when it
+        cannot be), ``expected_angle_error_deg``, ``noise_deg`` (trunk, thigh, shank, foot,
+        measured on the standing frames), ``lowpass_cutoff_hz`` and ``warnings``
+        (docs/video.md). None for a motion file."""
+        text = self._h.video_json()
+        return None if text is None else json.loads(text)
+
+    def figures(self) -> Dict[str, str]:
+        """Each rise's figures (what :meth:`write` puts under ``rise_N/``: Figs 4 and 6 of the
+        rise's first leg), ``"rise_N/NAME"`` → SVG text."""
+        return dict(self._h.figures())
+
+    def __repr__(self) -> str:
+        return f"<sitstand.Analysis: {len(self.legs)} rise legs, {len(self.warnings)} warnings>"
+
     def write(self, dir: PathLike, figures: bool = True, overwrite: bool = False) -> List[str]:
         """Writes ``sitstand analyze --motion FILE``'s files under ``dir`` (byte-identical;
         ``figures=False`` as ``--no-figures``)."""
