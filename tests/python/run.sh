@@ -18,8 +18,10 @@ cd "$(dirname "$0")/../.."
 
 tools=.venv-py
 requirements=("maturin>=1.7,<2" pytest pandas "numpy<2" "dask[distributed]" matplotlib tqdm
-  "protobuf>=4.25.3,<5" absl-py attrs flatbuffers opencv-python-headless)
-# mediapipe 0.10.14 has wheels for CPython 3.9-3.12 only: elsewhere the video tests skip.
+  "protobuf>=4.25.3,<5" absl-py "attrs>=19.1.0" "flatbuffers>=2.0" opencv-python-headless)
+# The video extra's minimal set is sitstand.install_video's (MINIMAL above, with matplotlib and
+# numpy<2; then mediapipe --no-deps). mediapipe 0.10.14 has wheels for CPython 3.9-3.12 only:
+# elsewhere the video tests skip.
 video=(mediapipe==0.10.14)
 if ! python3 -c 'import sys; sys.exit(not (3, 9) <= sys.version_info[:2] <= (3, 12))'; then
   video=()

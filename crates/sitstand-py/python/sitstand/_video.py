@@ -67,9 +67,8 @@ COLUMNS: Tuple[str, ...] = ("time_s",) + tuple(
 
 #: What to install for :func:`from_video` (the error without it says so).
 INSTALL = (
-    "pip install sitstand[video]  (or the minimal set docs/video.md tests: "
-    "pip install --no-deps mediapipe==0.10.14 && pip install 'numpy<2' 'protobuf>=4.25.3,<5' "
-    "absl-py attrs flatbuffers matplotlib opencv-python-headless)"
+    "pip install sitstand[video]  (or the smaller set the tests use, without jax and GUI OpenCV: "
+    "python -m sitstand.install_video)"
 )
 
 #: The highest rate frames are sampled at (Hz): a faster video has every k-th frame read.
