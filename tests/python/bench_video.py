@@ -41,7 +41,7 @@ def main():
                 t2 = time.perf_counter()
                 a = sitstand.analyze_keypoints(k, trials=0)
                 analysis.append(time.perf_counter() - t2)
-                rises = a.rises["rise"].nunique()
+                rises = a.rises["repetition"].nunique()
     print(f"frames read {frames[0]}, a person in {frames[1]}; rises {rises}")
     for complexity, name in ((1, "full"), (0, "lite")):
         xs = pose[complexity]

@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 import sitstand
-from conftest import REPO, run_cli
+from conftest import REPO, assert_same_files, run_cli
 
 VIDEOS = REPO.parent / "shared" / "data" / "videos"
 SIDE = VIDEOS / "side_5xsts" / "five_times_sit_to_stand_left_side.mp4"
@@ -45,7 +45,7 @@ def side_video():
 
 def _seat_offs(analysis):
     rises = analysis.rises
-    return rises.groupby("rise")["seat_off_s"].first().to_numpy()
+    return rises.groupby("repetition")["seat_off_s"].first().to_numpy()
 
 
 def test_side_video_five_rises_and_a_skeleton_in_nearly_every_frame(side_video):
@@ -70,7 +70,7 @@ def test_side_video_five_rises_and_a_skeleton_in_nearly_every_frame(side_video):
     a = v.analysis
     assert isinstance(a, sitstand.Analysis)
     seat_off = _seat_offs(a)
-    assert len(seat_off) == 5, f"rises found: {a.rises['rise'].unique().tolist()}; {a.warnings}"
+    assert len(seat_off) == 5, f"rises found: {a.rises['repetition'].unique().tolist()}; {a.warnings}"
     # The README's rise centres (0.8, 2.5, 4.3, 6.2, 8.0 s): each seat-off within 0.8 s before one.
     for t, centre in zip(seat_off, [0.8, 2.5, 4.3, 6.2, 8.0]):
         assert centre - 0.8 <= t <= centre + 0.3, (t, centre)
@@ -117,16 +117,16 @@ def test_the_result_pickles(side_video):
 
 
 def test_the_keypoints_csv_is_what_the_cli_reads(side_video, tmp_path):
-    """The CSV `from_video` writes, through `sitstand analyze FILE`: the same rises."""
+    """The CSV `from_video` writes, through `sitstand analyze --motion FILE`: the files
+    `analyze_keypoints(FILE).write` writes, byte for byte; the DataFrame gives the same rises."""
     v = side_video[0]
     csv = tmp_path / "side.csv"
     csv.write_text(v.keypoints_csv())
-    run_cli("analyze", csv, "--trials", "0", "--out", tmp_path / "cli")
-    cli = pd.read_csv(tmp_path / "cli" / "recordings.csv")
-    np.testing.assert_allclose(cli.groupby("rise")["seat_off_s"].first().to_numpy(), _seat_offs(v.analysis))
-    # And the DataFrame and the file through analyze_keypoints give the same rises.
-    from_frame = sitstand.analyze_keypoints(v.keypoints, trials=0)
+    run_cli("analyze", "--motion", csv, "--trials", "0", "--out", tmp_path / "cli")
     from_file = sitstand.analyze_keypoints(csv, trials=0)
+    from_file.write(tmp_path / "py")
+    assert_same_files(tmp_path / "py", tmp_path / "cli")
+    from_frame = sitstand.analyze_keypoints(v.keypoints, trials=0)
     for a in (from_frame, from_file):
         np.testing.assert_allclose(_seat_offs(a), _seat_offs(v.analysis))
         np.testing.assert_allclose(
@@ -134,6 +134,8 @@ def test_the_keypoints_csv_is_what_the_cli_reads(side_video, tmp_path):
             v.rises["peak_hjcf_n"].to_numpy(dtype=float),
             equal_nan=True,
         )
+    # And `sitstand.analyze`, which recognises keypoints by content, gives the same.
+    np.testing.assert_allclose(_seat_offs(sitstand.analyze(csv, trials=0)), _seat_offs(v.analysis))
 
 
 def test_without_the_extra_the_error_says_what_to_install(monkeypatch, tmp_path):
@@ -221,7 +223,7 @@ def test_analyze_keypoints_a_dataframe_a_csv_file_and_the_json_form_agree(tmp_pa
     }
     from_json = sitstand.analyze_keypoints(doc, height_m=1.7, mass_kg=70, trials=0)
     a = from_frame.rises
-    assert len(a["rise"].unique()) == 2, from_frame.warnings
+    assert len(a["repetition"].unique()) == 2, from_frame.warnings
     for other in (from_file, from_json):
         b = other.rises
         assert list(b.columns) == list(a.columns)
@@ -276,3 +278,16 @@ def test_the_minimal_set_is_what_this_environment_runs_from_video_with():
             metadata.version(absent)
     lines = [" ".join(c) for c in install_video.commands()]
     assert lines[0].endswith("pip install --no-deps mediapipe==0.10.14")
+
+
+def test_progress_true_is_a_bar(capsys):
+    report, bar = sitstand._video._progress(True)
+    for done in range(1, 11):
+        report(done, 10)
+    if bar is not None:  # tqdm installed: its bar, moved to the total
+        assert (bar.n, bar.total) == (10, 10)
+        bar.close()
+    assert "10/10" in capsys.readouterr().err
+    assert sitstand._video._progress(None) == (None, None)
+    with pytest.raises(TypeError, match="progress"):
+        sitstand._video._progress(3)

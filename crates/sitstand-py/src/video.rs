@@ -5,9 +5,7 @@
 use std::sync::Arc;
 
 use pyo3::prelude::*;
-use sitstand::api::{self, RunId};
-use sitstand::recording::coordinates::Side;
-use sitstand::recording::keypoints::KeypointSeries;
+use sitstand::api::{self, RunId, Side};
 
 use crate::errors::{argument, to_py, InputError};
 use crate::results::AnalysisHandle;
@@ -58,11 +56,11 @@ pub fn analyze_keypoints(
             frame_rate_hz,
         },
     };
-    // The run as `sitstand analyze FILE` names it (the path as given; the side and the frame
-    // rate only when given, as their flags).
-    let mut request = serde_json::json!({
-        "inputs": vec![source.clone()],
-        "motion": null,
+    // The run as `sitstand analyze --motion FILE` names it (the path as given; the side and the
+    // frame rate only when given, as their flags), whose files `write` writes.
+    let request = serde_json::json!({
+        "inputs": Vec::<String>::new(),
+        "motion": source.clone(),
         "grf": null,
         "model": null,
         "height_m": height_m,
@@ -73,23 +71,38 @@ pub fn analyze_keypoints(
         "objective": options.objective,
         "figures": true,
     });
+    let mut request = request;
     if let Some(side) = chosen {
         request["side"] = side.key().into();
     }
     if let Some(hz) = frame_rate_hz {
         request["frame_rate_hz"] = hz.into();
     }
-    let input = match text {
-        Some(text) => api::MotionInput { name: source, text },
-        None => api::MotionInput::read_as(std::path::Path::new(&source), "keypoints")
-            .map_err(to_py)?,
-    };
     let (r, run) = py.detach(|| {
-        let series = KeypointSeries::parse(&input.name, &input.text)
-            .map_err(|e| InputError::new_err(format!("{}: {e}", input.name)))?;
         let subject = crate::subject(&s, height_m, mass_kg, None).map_err(to_py)?;
         let run = RunId::new("analyze", &subject.person.scenario, &request);
-        let r = api::analyze_keypoints(&subject, &input.name, &series, &options).map_err(to_py)?;
+        let r = match text {
+            // A file or an OpenPose folder: as `sitstand analyze FILE` reads it.
+            None => {
+                let input =
+                    api::MotionInput::read_recording(std::path::Path::new(&source)).map_err(to_py)?;
+                if !api::KeypointSeries::looks_like(&input.text) {
+                    return Err(InputError::new_err(format!(
+                        "keypoints: '{source}' is not a keypoint file (sitstand's CSV or JSON form, \
+                         OpenPose BODY_25 frames, a .trc: docs/video.md); a motion file is \
+                         sitstand.analyze's"
+                    )));
+                }
+                let recording = api::RecordingRequest::of(input);
+                api::analyze_motion(&subject, &recording, &options).map_err(to_py)?
+            }
+            // A DataFrame's CSV form or a dict's JSON form, shown as `source`.
+            Some(text) => {
+                let series = api::KeypointSeries::parse(&text)
+                    .map_err(|e| InputError::new_err(format!("keypoints ({source}): {e}")))?;
+                api::analyze_keypoints(&subject, &source, &series, &options).map_err(to_py)?
+            }
+        };
         Ok::<_, PyErr>((r, run))
     })?;
     Ok(AnalysisHandle {
