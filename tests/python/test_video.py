@@ -77,7 +77,7 @@ def test_side_video_five_rises_and_a_skeleton_in_nearly_every_frame(side_video):
     # The filmed side is his left: chosen by visibility.
     assert a.video is not None
     assert a.video["side"] == "left", a.video
-    assert a.video["valid_frames"] >= 0.95 * a.video["frames"]
+    assert a.video["seen_frames"] >= 0.95 * a.video["frames"]
     PYTHON.parent.mkdir(exist_ok=True)
     PYTHON.write_text(
         json.dumps({"video": SIDE.name, "frame_interval_s": FRAME_S, "seat_off_s": seat_off.tolist()}, indent=1)
@@ -179,7 +179,7 @@ def _synthetic(n_rises=2, hz=30.0, seed=1):
     at_ankle = ankle[:, None] * still
     scale, x0, y0 = 900.0, 600.0, 1750.0  # px per m; x forward → image-left, y up → image-up
     cols = {"time_s": t}
-    for side, vis, dx in (("left", 0.99, 0.0), ("right", 0.35, 15.0)):
+    for side, vis, dx in (("left", 0.99, 0.0), ("right", 0.6, 15.0)):
         for name, p in (
             ("shoulder", shoulder),
             ("hip", hip),

@@ -27,7 +27,7 @@ fn side(name: Option<&str>) -> PyResult<Option<Side>> {
 /// with `text`, the name the keypoints are shown by and their text (CSV or JSON form).
 #[pyfunction]
 #[pyo3(signature = (source, text=None, height_m=None, mass_kg=None, side=None, frame_rate_hz=None,
-    from_s=None, to_s=None, trials=None, objective="activation_squared", scenario=None))]
+    keypoint_cutoff_hz=None, from_s=None, to_s=None, trials=None, objective="activation_squared", scenario=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn analyze_keypoints(
     py: Python<'_>,
@@ -37,6 +37,7 @@ pub fn analyze_keypoints(
     mass_kg: Option<f64>,
     side: Option<&str>,
     frame_rate_hz: Option<f64>,
+    keypoint_cutoff_hz: Option<f64>,
     from_s: Option<f64>,
     to_s: Option<f64>,
     trials: Option<u32>,
@@ -54,6 +55,7 @@ pub fn analyze_keypoints(
         video: api::VideoOptions {
             side: chosen,
             frame_rate_hz,
+            lowpass_cutoff_hz: keypoint_cutoff_hz,
         },
     };
     // The run as `sitstand analyze --motion FILE` names it (the path as given; the side and the
@@ -78,6 +80,9 @@ pub fn analyze_keypoints(
     if let Some(hz) = frame_rate_hz {
         request["frame_rate_hz"] = hz.into();
     }
+    if let Some(hz) = keypoint_cutoff_hz {
+        request["keypoint_cutoff_hz"] = hz.into();
+    }
     let (r, run) = py.detach(|| {
         let subject = crate::subject(&s, height_m, mass_kg, None).map_err(to_py)?;
         let run = RunId::new("analyze", &subject.person.scenario, &request);
@@ -98,9 +103,22 @@ pub fn analyze_keypoints(
             }
             // A DataFrame's CSV form or a dict's JSON form, shown as `source`.
             Some(text) => {
-                let series = api::KeypointSeries::parse(&text)
-                    .map_err(|e| InputError::new_err(format!("keypoints ({source}): {e}")))?;
-                api::analyze_keypoints(&subject, &source, &series, &options).map_err(to_py)?
+                let series = sitstand::recording::keypoints::readers::read(&text, frame_rate_hz)
+                    .map_err(|e| {
+                        to_py(api::Error::File {
+                            what: "keypoints",
+                            file: source.clone(),
+                            message: e.to_string(),
+                        })
+                    })?;
+                // Named as `RecordingRequest::of` names a file (its stem), the file as given.
+                let name = std::path::Path::new(&source)
+                    .file_stem()
+                    .map_or_else(|| source.clone(), |s| s.to_string_lossy().into_owned());
+                let mut r =
+                    api::analyze_keypoints(&subject, &name, &series, &options).map_err(to_py)?;
+                r.source.motion_file = source.clone();
+                r
             }
         };
         Ok::<_, PyErr>((r, run))

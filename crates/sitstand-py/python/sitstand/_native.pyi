@@ -133,6 +133,7 @@ def analyze_keypoints(
     mass_kg: Optional[float] = None,
     side: Optional[str] = None,
     frame_rate_hz: Optional[float] = None,
+    keypoint_cutoff_hz: Optional[float] = None,
     from_s: Optional[float] = None,
     to_s: Optional[float] = None,
     trials: Optional[int] = None,

@@ -492,12 +492,16 @@ class Analysis(_Result):
 
     @cached_property
     def video(self) -> Optional[Dict[str, Any]]:
-        """For keypoints (:func:`sitstand.analyze_keypoints`, :func:`sitstand.from_video`): the
-        video's summary — ``side`` used and ``side_chosen_by``, ``frames`` and ``valid_frames``,
-        the camera's ``roll_deg``, ``scale_m_per_px``, ``obliquity_deg`` (estimated; None when it
-        cannot be), ``expected_angle_error_deg``, ``noise_deg`` (trunk, thigh, shank, foot,
-        measured on the standing frames), ``lowpass_cutoff_hz`` and ``warnings``
-        (docs/video.md). None for a motion file."""
+        """For keypoints (:func:`sitstand.analyze_keypoints`, :func:`sitstand.from_video`): what
+        was read from them and how well (docs/video.md) — ``model``; ``side`` analysed and
+        ``side_chosen_by``; ``frames`` and ``seen_frames`` (the side's shoulder, hip, knee and
+        ankle seen); ``from_s``, ``to_s``, ``frame_rate_hz``, ``resampled``; ``interpolated_s``
+        (spans of unseen frames filled, [from, to] s); the camera's ``roll_deg`` and
+        ``roll_from``, ``facing``, ``scale_m_per_px``, ``obliquity_deg`` (None when the far side
+        is not seen) and the ``expected_segment_error_deg``/``expected_joint_error_deg`` it
+        implies; ``lowpass_cutoff_hz``; ``noise`` (each segment angle's noise, deg, measured on
+        the standing frames); ``foot_pitch_deg``; ``rise_noise`` (each rise's peak and seat-off
+        spread over re-analyses with that noise) and ``warnings``. None for a motion file."""
         text = self._h.video_json()
         return None if text is None else json.loads(text)
 

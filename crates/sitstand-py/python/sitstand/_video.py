@@ -132,6 +132,7 @@ def analyze_keypoints(
     mass_kg: Optional[float] = None,
     side: Optional[str] = None,
     frame_rate_hz: Optional[float] = None,
+    keypoint_cutoff_hz: Optional[float] = None,
     from_s: Optional[float] = None,
     to_s: Optional[float] = None,
     trials: Optional[int] = None,
@@ -151,6 +152,8 @@ def analyze_keypoints(
     - ``side``: ``"right"`` or ``"left"``, the side nearer the camera (default: chosen by the
       landmarks' visibility, and stated in ``.video``);
     - ``frame_rate_hz``: the frame rate of files that do not record times (OpenPose);
+    - ``keypoint_cutoff_hz``: the low-pass cutoff of the keypoints' angles (Hz; default the
+      library's for video, ``--keypoint-cutoff-hz``);
     - ``from_s``/``to_s``, ``trials``, ``objective``, ``scenario``: as :func:`sitstand.analyze`;
     - ``name``: the recording's name for a DataFrame or dict (default ``keypoints``).
 
@@ -177,6 +180,7 @@ def analyze_keypoints(
             mass_kg,
             side,
             frame_rate_hz,
+            keypoint_cutoff_hz,
             from_s,
             to_s,
             trials,
@@ -377,6 +381,7 @@ def from_video(
     side: Optional[str] = None,
     progress: Any = None,
     model_complexity: int = 1,
+    keypoint_cutoff_hz: Optional[float] = None,
     from_s: Optional[float] = None,
     to_s: Optional[float] = None,
     trials: Optional[int] = None,
@@ -406,6 +411,7 @@ def from_video(
             mass_kg,
             side,
             None,
+            keypoint_cutoff_hz,
             from_s,
             to_s,
             trials,
