@@ -4,9 +4,9 @@
     target/py-wheel-venv/bin/python tests/python/bench_video.py [ROUNDS]
 
 Pose estimation (decoding and BlazePose on every frame, sampled at ≤ 30 Hz) and the analysis of
-the keypoints, timed apart, on the given side video, for the full model (model_complexity=1,
-from_video's default) and the lite one (0); rounds alternate between them. Prints the median,
-min and max frames/s, and the load average before and after (the machine may be shared)."""
+the keypoints, timed apart, on the given side video, with the full model (model_complexity=1,
+the one mediapipe 0.10.14's wheel ships). Prints the median, min and max frames/s, and the load
+average before and after (the machine may be shared)."""
 
 import os
 import statistics
@@ -27,11 +27,11 @@ def main():
         print(f"{VIDEO.parent} absent: nothing to measure")
         return
     print(f"{VIDEO.name}; {os.cpu_count()} cores; load average {os.getloadavg()[0]:.2f} before")
-    pose = {1: [], 0: []}
+    pose = {1: []}
     analysis = []
     frames = None
     for _ in range(ROUNDS):
-        for complexity in (1, 0):
+        for complexity in (1,):
             t0 = time.perf_counter()
             k = _video.pose_keypoints(VIDEO, model_complexity=complexity)
             t1 = time.perf_counter()
@@ -43,7 +43,7 @@ def main():
                 analysis.append(time.perf_counter() - t2)
                 rises = a.rises["repetition"].nunique()
     print(f"frames read {frames[0]}, a person in {frames[1]}; rises {rises}")
-    for complexity, name in ((1, "full"), (0, "lite")):
+    for complexity, name in ((1, "full"),):
         xs = pose[complexity]
         print(
             f"pose, {name} (model_complexity={complexity}): {statistics.median(xs):.1f} frames/s "

@@ -71,9 +71,11 @@ def test_side_video_five_rises_and_a_skeleton_in_nearly_every_frame(side_video):
     assert isinstance(a, sitstand.Analysis)
     seat_off = _seat_offs(a)
     assert len(seat_off) == 5, f"rises found: {a.rises['repetition'].unique().tolist()}; {a.warnings}"
-    # The README's rise centres (0.8, 2.5, 4.3, 6.2, 8.0 s): each seat-off within 0.8 s before one.
-    for t, centre in zip(seat_off, [0.8, 2.5, 4.3, 6.2, 8.0]):
-        assert centre - 0.8 <= t <= centre + 0.3, (t, centre)
+    # One seat-off before each of the rise centres the data's README gives (0.8, 2.5, 4.3, 6.2,
+    # 8.0 s), after the previous centre.
+    centres = [0.8, 2.5, 4.3, 6.2, 8.0]
+    for i, (t, centre) in enumerate(zip(seat_off, centres)):
+        assert (centres[i - 1] if i else 0.0) < t < centre, (seat_off, centres)
     # The filmed side is his left: chosen by visibility.
     assert a.video is not None
     assert a.video["side"] == "left", a.video
@@ -255,9 +257,17 @@ def test_analyze_keypoints_errors_name_the_argument(tmp_path):
         sitstand.analyze_keypoints(tmp_path / "no-such.csv")
     with pytest.raises(sitstand.InputError, match="bogus_x_px"):
         sitstand.analyze_keypoints(df.assign(bogus_x_px=1.0))
-    with pytest.raises(sitstand.ArgumentError, match="model_complexity"):
-        _extra()
+    _extra()
+    with pytest.raises(sitstand.ArgumentError, match=r"model_complexity: 3; allowed: 0 \(lite\), 1 \(full\), 2"):
+        sitstand.from_video(tmp_path / "x.mp4", model_complexity=3)
+    # mediapipe's wheel ships the full model alone: the others would be downloaded.
+    with pytest.raises(sitstand.ArgumentError, match=r"model_complexity: 2 needs pose_landmark_heavy.tflite.*allowed here: 1"):
         sitstand.from_video(tmp_path / "x.mp4", model_complexity=2)
+    with pytest.raises(sitstand.InputError, match=r"video: .*x.mp4: no such file"):
+        sitstand.from_video(tmp_path / "x.mp4")
+    (tmp_path / "not.mp4").write_text("not a video")
+    with pytest.raises(sitstand.InputError, match=r"not.mp4"):
+        sitstand.from_video(tmp_path / "not.mp4")
 
 
 def test_the_minimal_set_is_what_this_environment_runs_from_video_with():
@@ -291,3 +301,8 @@ def test_progress_true_is_a_bar(capsys):
     assert sitstand._video._progress(None) == (None, None)
     with pytest.raises(TypeError, match="progress"):
         sitstand._video._progress(3)
+
+
+def test_frames_are_sampled_at_most_at_30_hz():
+    step = sitstand._video.frame_step
+    assert [step(f) for f in (24, 25, 30, 30.3, 50, 59.94, 60.04, 90, 120, 240)] == [1, 1, 1, 1, 2, 2, 2, 3, 4, 8]

@@ -75,6 +75,32 @@ INSTALL = (
 MAX_RATE_HZ = 30.0
 
 
+#: BlazePose's landmark models by ``model_complexity``.
+MODELS = {0: "pose_landmark_lite.tflite", 1: "pose_landmark_full.tflite", 2: "pose_landmark_heavy.tflite"}
+
+
+def _check_model(mp_pose: Any, model_complexity: Any) -> None:
+    """The landmark model of ``model_complexity`` is in mediapipe's package: else mediapipe
+    would download it (0.10.14's wheel ships the full model, 1, alone), and sitstand runs
+    offline."""
+    if model_complexity not in MODELS or isinstance(model_complexity, bool):
+        raise ArgumentError(f"model_complexity: {model_complexity!r}; allowed: 0 (lite), 1 (full), 2 (heavy)")
+    folder = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(mp_pose.__file__))), "modules", "pose_landmark")
+    here = [c for c, name in MODELS.items() if os.path.isfile(os.path.join(folder, name))]
+    if model_complexity not in here:
+        raise ArgumentError(
+            f"model_complexity: {model_complexity} needs {MODELS[model_complexity]}, which is not in "
+            f"mediapipe's package ({folder}): mediapipe would download it, and sitstand works offline; "
+            f"allowed here: {', '.join(map(str, here)) or 'none'} (mediapipe 0.10.14's wheel ships 1, full)"
+        )
+
+
+def frame_step(fps: float) -> int:
+    """Every k-th frame is read: k the least that keeps the rate at ``MAX_RATE_HZ`` (1 % over
+    allowed, so that a phone's 60.04 fps is read at 30.02 Hz, not 20)."""
+    return max(1, math.ceil(fps / (MAX_RATE_HZ * 1.01)))
+
+
 def _modules() -> Tuple[Any, Any]:
     """``(cv2, mediapipe.solutions.pose)``, or an ImportError saying what to install."""
     try:
@@ -293,11 +319,7 @@ def pose_keypoints(
     """BlazePose's keypoints of every frame of a video (sampled at ≤ 30 Hz), as the DataFrame
     :attr:`VideoAnalysis.keypoints` describes. Needs the extra ``video``."""
     cv2, mp_pose = _modules()
-    if model_complexity not in (0, 1):
-        raise ArgumentError(
-            f"model_complexity: {model_complexity!r}; allowed: 0 (lite) or 1 (full) — the models "
-            "inside mediapipe's wheel (2, heavy, is downloaded at run time and cannot work offline)"
-        )
+    _check_model(mp_pose, model_complexity)
     shown = os.fspath(path)
     if not os.path.isfile(shown):
         raise InputError(f"video: {shown}: no such file")
@@ -308,7 +330,7 @@ def pose_keypoints(
         fps = float(capture.get(cv2.CAP_PROP_FPS))
         if not (math.isfinite(fps) and 0 < fps <= 1000):
             raise InputError(f"video: {shown}: the container states no usable frame rate ({fps})")
-        step = max(1, math.ceil(fps / MAX_RATE_HZ - 1e-9))
+        step = frame_step(fps)
         count = int(capture.get(cv2.CAP_PROP_FRAME_COUNT))
         total = max(0, -(-count // step))
         report, bar = _progress(progress)
@@ -390,8 +412,9 @@ def from_video(
 ) -> VideoAnalysis:
     """A side-view video of a person standing up → each rise's joint moments, muscle forces and
     hip contact force (docs/video.md), on this machine: BlazePose (MediaPipe 0.10.14's
-    ``pose_landmark_full``, ``model_complexity=1``, or ``lite``, 0; the models ship inside its
-    wheel) finds the 33 landmarks in each frame (sampled at ≤ 30 Hz; times from the frame index
+    ``pose_landmark_full``, ``model_complexity=1``, shipped inside its wheel with the pose
+    detector; 0, lite, and 2, heavy, only when their model files have been put beside it:
+    mediapipe would download them) finds the 33 landmarks in each frame (sampled at ≤ 30 Hz; times from the frame index
     and the container's frame rate), then :func:`analyze_keypoints` analyses them.
 
     ``height_m`` (m; it sets the pixel scale) and ``mass_kg`` (kg): the person (the scenario's
