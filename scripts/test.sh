@@ -109,12 +109,13 @@ fi
 
 # The Python package (docs/python.md): the wheel built with maturin, installed into a fresh
 # virtual environment, its pytest suite against the CLI's outputs (with the Dask shard identity).
-# Creates .venv-py (maturin, pytest, pandas, numpy, dask[distributed], matplotlib, tqdm from
-# PyPI) when missing.
+# Creates .venv-py (maturin, pytest, pandas, numpy, dask[distributed], matplotlib, tqdm and the
+# video extra's smaller set, mediapipe 0.10.14 among them, from PyPI) when missing; the video
+# tests read ../shared/data/videos.
 if [[ "${SITSTAND_SKIP_PYTHON:-0}" != 1 ]]; then
   # The wheel is built from the crates; the tests compare with the binary's files.
   once "Python package (wheel, fresh venv, pytest: tests/python)" \
-    "--files crates Cargo.toml Cargo.lock tests/python tests/fixtures examples/python docs --artefact $binary --venv .venv-py --tool rustc cargo python3" \
+    "--files crates Cargo.toml Cargo.lock tests/python tests/fixtures examples/python docs --artefact $binary --outside ../shared/data/videos --venv .venv-py --tool rustc cargo python3" \
     tests/python/run.sh
 fi
 
