@@ -10,18 +10,13 @@ use sitstand::api::{
 };
 use sitstand::body::BodyModel;
 use sitstand::recording::keypoints::landmarks::index_of;
-use sitstand::recording::keypoints::KeypointFrame;
-
-use rand::Rng;
-use rand_chacha::rand_core::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rand_distr::StandardNormal;
+use sitstand::recording::keypoints::synthetic::{film, repeated_rises, Camera};
 
 const FPS: f64 = 30.0;
 const SEATED_S: f64 = 1.0;
 const STANDING_S: f64 = 1.5;
 
-/// The movement's joint angles (rad) at time t of the padded recording.
+/// The movement's joint angles (rad), held and repeated, at the video's frames.
 struct Truth {
     times: Vec<f64>,
     angles: Vec<[f64; 3]>,
@@ -29,121 +24,45 @@ struct Truth {
 }
 
 impl Truth {
-    fn new() -> Truth {
+    fn rises(n: usize) -> Truth {
         let m = api::run_movement(
             &Scenario::paper_default(),
             &MovementRequest::new(16.0, 17.0),
         )
         .unwrap();
         let d = m.first();
+        let t: Vec<f64> = d.frames.iter().map(|f| f.time_s).collect();
+        let q: Vec<[f64; 3]> = d.frames.iter().map(|f| f.angles_rad.0).collect();
+        let (times, angles) = repeated_rises(&t, &q, n, SEATED_S, STANDING_S, FPS);
         Truth {
-            times: d.frames.iter().map(|f| f.time_s).collect(),
-            angles: d.frames.iter().map(|f| f.angles_rad.0).collect(),
+            times,
+            angles,
             body: m.body.clone(),
         }
     }
-    fn duration(&self) -> f64 {
-        SEATED_S + (self.times[self.times.len() - 1] - self.times[0]) + STANDING_S
+    fn new() -> Truth {
+        Truth::rises(1)
     }
     fn at(&self, t: f64) -> [f64; 3] {
-        let tm =
-            (t - SEATED_S + self.times[0]).clamp(self.times[0], self.times[self.times.len() - 1]);
         let k = self
             .times
-            .partition_point(|x| *x <= tm)
-            .clamp(1, self.times.len() - 1);
-        let w = (tm - self.times[k - 1]) / (self.times[k] - self.times[k - 1]);
-        std::array::from_fn(|j| {
-            self.angles[k - 1][j] + w * (self.angles[k][j] - self.angles[k - 1][j])
-        })
+            .partition_point(|x| *x < t - 1e-9)
+            .min(self.times.len() - 1);
+        self.angles[k]
     }
 }
 
-/// The body's sagittal points (x forward, y up; m): shoulder, hip, knee, ankle, heel, toe.
-fn points(body: &BodyModel, q: [f64; 3]) -> [[f64; 2]; 6] {
-    let (th, tk, ta) = (q[0], q[1], q[2]);
-    let (phi, alpha, beta) = (th - tk + ta, tk - ta, ta);
-    let ankle = [0.0, body.foot.ankle_height_m];
-    let knee = [
-        ankle[0] + body.shank.length_m * beta.sin(),
-        ankle[1] + body.shank.length_m * beta.cos(),
-    ];
-    let hip = [
-        knee[0] - body.thigh.length_m * alpha.sin(),
-        knee[1] + body.thigh.length_m * alpha.cos(),
-    ];
-    let trunk = 0.30 * body.height_m;
-    let shoulder = [hip[0] + trunk * phi.sin(), hip[1] + trunk * phi.cos()];
-    [
-        shoulder,
-        hip,
-        knee,
-        ankle,
-        [body.foot.heel_x_m, 0.0],
-        [body.foot.toe_x_m, 0.0],
-    ]
-}
-
-struct Camera {
-    obliquity_deg: f64,
-    roll_deg: f64,
-    noise_px: f64,
-}
-
-/// Pinhole projection (focal 1500 px, 1080 × 1920 image) of a point (x forward, y up, z toward
-/// the side-on camera), then roll about the image centre.
-fn project(c: &Camera, p: [f64; 3]) -> [f64; 2] {
-    let psi = c.obliquity_deg.to_radians();
-    let target = [0.25, 0.8, 0.0];
-    let d = 4.0;
-    let eye = [
-        target[0] + d * psi.sin(),
-        target[1],
-        target[2] + d * psi.cos(),
-    ];
-    let v = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
-    let fwd = [-psi.sin(), 0.0, -psi.cos()];
-    let right = [psi.cos(), 0.0, -psi.sin()];
-    let depth = v[0] * fwd[0] + v[2] * fwd[2];
-    let x = 1500.0 * (v[0] * right[0] + v[2] * right[2]) / depth;
-    let y = -1500.0 * v[1] / depth;
-    let (s, co) = c.roll_deg.to_radians().sin_cos();
-    [540.0 + co * x - s * y, 960.0 + s * x + co * y]
+fn camera(obliquity_deg: f64, roll_deg: f64, noise_px: f64) -> Camera {
+    Camera {
+        obliquity_deg,
+        roll_deg,
+        noise_px,
+        ..Camera::default()
+    }
 }
 
 fn keypoints(truth: &Truth, c: &Camera, seed: u64) -> KeypointSeries {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let n = (truth.duration() * FPS).floor() as usize;
-    let h = truth.body.height_m;
-    let half_width = [0.105 * h, 0.07 * h, 0.07 * h, 0.07 * h, 0.07 * h, 0.07 * h];
-    let names = ["shoulder", "hip", "knee", "ankle", "heel", "foot_index"];
-    let frames = (0..n)
-        .map(|i| {
-            let t = i as f64 / FPS;
-            let p = points(&truth.body, truth.at(t));
-            let mut out = vec![None; 33];
-            // the left side faces the camera (z > 0); the right is behind it
-            for (side, z_sign, visibility) in [("left", 1.0, 0.95), ("right", -1.0, 0.8)] {
-                for k in 0..6 {
-                    let mut q = project(c, [p[k][0], p[k][1], z_sign * half_width[k]]);
-                    q[0] += c.noise_px * rng.sample::<f64, _>(StandardNormal);
-                    q[1] += c.noise_px * rng.sample::<f64, _>(StandardNormal);
-                    out[index_of(&format!("{side}_{}", names[k])).unwrap()] =
-                        Some([q[0], q[1], visibility]);
-                }
-            }
-            KeypointFrame {
-                time_s: t,
-                points: out,
-            }
-        })
-        .collect();
-    KeypointSeries {
-        model: "blazepose".into(),
-        image_width_px: Some(1080.0),
-        image_height_px: Some(1920.0),
-        frames,
-    }
+    film(&truth.body, &truth.times, &truth.angles, c, seed)
 }
 
 /// Largest joint-angle error (deg) at seat-off, and what the analysis said.
@@ -188,11 +107,7 @@ fn recovered(c: &Camera) -> (f64, api::RecordingResults, Truth) {
 
 #[test]
 fn side_on_camera_recovers_seat_off_angles_within_two_degrees() {
-    let (err, r, _) = recovered(&Camera {
-        obliquity_deg: 0.0,
-        roll_deg: 4.0,
-        noise_px: 1.0,
-    });
+    let (err, r, _) = recovered(&camera(0.0, 4.0, 1.0));
     let v = r.video.as_ref().unwrap();
     println!("0°: seat-off joint angle error {err:.2}°; {v:?}");
     assert!(err < 2.0, "{err}");
@@ -218,11 +133,7 @@ fn side_on_camera_recovers_seat_off_angles_within_two_degrees() {
 #[test]
 fn oblique_cameras_stay_within_the_stated_bound() {
     for psi in [20.0, 40.0] {
-        let (err, r, _) = recovered(&Camera {
-            obliquity_deg: psi,
-            roll_deg: -3.0,
-            noise_px: 1.0,
-        });
+        let (err, r, _) = recovered(&camera(psi, -3.0, 1.0));
         let v = r.video.as_ref().unwrap();
         let est = v.obliquity_deg.unwrap();
         println!(
@@ -248,15 +159,7 @@ fn oblique_cameras_stay_within_the_stated_bound() {
 #[test]
 fn a_long_gap_is_refused_naming_its_span() {
     let truth = Truth::new();
-    let mut series = keypoints(
-        &truth,
-        &Camera {
-            obliquity_deg: 0.0,
-            roll_deg: 0.0,
-            noise_px: 0.0,
-        },
-        1,
-    );
+    let mut series = keypoints(&truth, &camera(0.0, 0.0, 0.0), 1);
     let knee = index_of("left_knee").unwrap();
     for f in series
         .frames
@@ -309,15 +212,7 @@ fn a_long_gap_is_refused_naming_its_span() {
 
 /// The side-on, noiseless keypoint `k` at time t.
 fn series_point(truth: &Truth, t: f64, k: usize) -> Option<[f64; 3]> {
-    let s = keypoints(
-        truth,
-        &Camera {
-            obliquity_deg: 0.0,
-            roll_deg: 0.0,
-            noise_px: 0.0,
-        },
-        1,
-    );
+    let s = keypoints(truth, &camera(0.0, 0.0, 0.0), 1);
     s.frames
         .iter()
         .find(|f| (f.time_s - t).abs() < 1e-9)
@@ -327,15 +222,7 @@ fn series_point(truth: &Truth, t: f64, k: usize) -> Option<[f64; 3]> {
 #[test]
 fn the_csv_form_gives_the_same_analysis() {
     let truth = Truth::new();
-    let series = keypoints(
-        &truth,
-        &Camera {
-            obliquity_deg: 0.0,
-            roll_deg: 2.0,
-            noise_px: 0.5,
-        },
-        3,
-    );
+    let series = keypoints(&truth, &camera(0.0, 2.0, 0.5), 3);
     let subject = api::subject(&Scenario::paper_default(), &PersonRequest::default()).unwrap();
     let options = RecordingOptions {
         trials: Some(0),
@@ -354,4 +241,36 @@ fn the_csv_form_gives_the_same_analysis() {
     .unwrap();
     assert_eq!(direct.analysis, through_file.analysis);
     assert_eq!(through_file.source.name, "k");
+}
+
+#[test]
+fn five_filmed_rises_are_five_rises() {
+    let truth = Truth::rises(5);
+    let series = keypoints(&truth, &camera(0.0, 1.0, 1.5), 11);
+    let subject = api::subject(&Scenario::paper_default(), &PersonRequest::default()).unwrap();
+    let r = api::analyze_keypoints(
+        &subject,
+        "five",
+        &series,
+        &RecordingOptions {
+            trials: Some(0),
+            paper_map: false,
+            ..RecordingOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(r.analysis.rises.len(), 5, "{:?}", r.warnings());
+    let v = r.video.unwrap();
+    assert_eq!(v.rise_noise.len(), 5);
+    // 1.5 px of noise (≈ 0.4° per segment) moves seat-off by about 0.1 s and the peak by
+    // 0.1–0.6 body weights: measured, and stated in each rise's noise spread
+    for n in &v.rise_noise {
+        assert!(n.solved >= 1 && n.trials == api::NOISE_TRIALS, "{n:?}");
+        assert!(n.seat_off_sd_s.unwrap() < 0.25, "{n:?}");
+        assert!(
+            n.peak_hjcf_sd_n
+                .is_none_or(|sd| sd > 0.0 && sd < 0.8 * 73.8 * 9.81),
+            "{n:?}"
+        );
+    }
 }

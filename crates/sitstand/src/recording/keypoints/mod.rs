@@ -8,7 +8,8 @@
 //! - [`camera`]: the side nearer the camera, the camera's roll, the pixel scale and the
 //!   camera's obliquity;
 //! - [`planar`]: segment angles → sitstand's joint angles as a motion table of the legs set,
-//!   with the gaps, the noise and the expected error stated ([`VideoSummary`]).
+//!   with the gaps, the noise and the expected error stated ([`VideoSummary`]);
+//! - [`synthetic`]: keypoints with known truth, the model's body filmed by a pinhole camera.
 //!
 //! The formats are specified in `docs/video.md`; the mapping's assumptions and limits too.
 
@@ -17,6 +18,7 @@ pub mod landmarks;
 pub mod planar;
 pub mod readers;
 pub mod series;
+pub mod synthetic;
 
 pub use planar::{planar_motion, PlanarMotion, VideoOptions, VideoSummary};
 pub use series::{KeypointError, KeypointFrame, KeypointSeries, MAX_KEYPOINT_FRAMES};
