@@ -257,7 +257,48 @@ pub fn planar_motion(
         ));
     }
 
-    // Roll: the floor line from either foot, else the standing frames, else level.
+    // Scale and obliquity from distances in the image (the roll does not change them).
+    let dist = |a: Point, b: Point| (a[0] - b[0]).hypot(a[1] - b[1]);
+    let raw = |p: Option<[f64; 3]>| seen(p).map(up);
+    let leg_px = median(
+        mine.iter()
+            .zip(&chain_seen)
+            .filter(|(_, s)| **s)
+            .filter_map(|(p, _)| {
+                let (h, k, a) = (
+                    raw(p[slot(Part::Hip)])?,
+                    raw(p[slot(Part::Knee)])?,
+                    raw(p[slot(Part::Ankle)])?,
+                );
+                Some(dist(h, k) + dist(k, a))
+            })
+            .collect(),
+    )
+    .filter(|v| *v > 0.0)
+    .ok_or_else(|| {
+        KeypointError::Unusable("the hip, knee and ankle coincide in every frame".into())
+    })?;
+    let scale = (body.thigh.length_m + body.shank.length_m) / leg_px;
+    let mut separations = Vec::new();
+    for f in first..=last {
+        for (part, width) in [
+            (Part::Shoulder, SHOULDER_WIDTH_PER_HEIGHT),
+            (Part::Hip, HIP_WIDTH_PER_HEIGHT),
+        ] {
+            // the horizontal separation: a camera roll of ρ shortens it by cos ρ only
+            if let (Some(r), Some(l)) = (raw(both[0][f][slot(part)]), raw(both[1][f][slot(part)])) {
+                separations.push(((r[0] - l[0]).abs() * scale, width));
+            }
+        }
+    }
+    let psi = obliquity(&separations, body.height_m);
+    let oblique = psi.is_some_and(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG);
+
+    // Roll: the standing frames' ankle → hip line (vertical lines stay vertical when a level
+    // camera turns; a person stands within a few degrees of it), else the floor line (heel →
+    // toe, tilted by perspective when the view is oblique or the feet point at the camera, and
+    // by the estimator's heel and toe points: 6° on the given side video, whose camera is
+    // level), else level.
     let feet = both.iter().flat_map(|s| {
         s.iter().filter_map(|p| {
             Some((
@@ -266,30 +307,33 @@ pub fn planar_motion(
             ))
         })
     });
-    let (roll, roll_from) = match floor_roll(feet) {
-        Some(r) => (r, "the floor line (heel → toe)".to_string()),
-        None => {
-            let chain: Vec<(Point, Point)> = mine
-                .iter()
-                .filter_map(|p| {
-                    Some((
-                        up(seen(p[slot(Part::Ankle)])?),
-                        up(seen(p[slot(Part::Hip)])?),
-                    ))
-                })
-                .collect();
-            match standing_roll(&chain) {
-                Some(r) => {
-                    warnings.push("no foot seen: the camera's roll is taken from the standing frames (ankle → hip vertical)".into());
-                    (r, "the standing frames (ankle → hip)".to_string())
-                }
-                None => {
-                    warnings.push(
-                        "no foot nor standing frame seen: the camera is taken as level".into(),
-                    );
-                    (0.0, "none found: taken as level".to_string())
-                }
+    let floor = floor_roll(feet);
+    let standing_chain: Vec<(Point, Point)> = mine
+        .iter()
+        .filter_map(|p| Some((raw(p[slot(Part::Ankle)])?, raw(p[slot(Part::Hip)])?)))
+        .collect();
+    let standing = standing_roll(&standing_chain);
+    let (roll, roll_from) = match (standing, floor) {
+        (Some(s), f) => {
+            if let Some(f) = f.filter(|f| (f - s).abs().to_degrees() > 5.0 && !oblique) {
+                warnings.push(format!(
+                    "the standing frames give a camera roll of {:.1}°, the floor line {:.1}°: the standing frames are used (check that the camera is level)",
+                    s.to_degrees(),
+                    f.to_degrees()
+                ));
             }
+            (s, "the standing frames (ankle → hip vertical)".to_string())
+        }
+        (None, Some(f)) => {
+            warnings.push(
+                "no standing frame: the camera's roll is taken from the floor line (heel → toe)"
+                    .into(),
+            );
+            (f, "the floor line (heel → toe)".to_string())
+        }
+        (None, None) => {
+            warnings.push("no standing frame nor foot seen: the camera is taken as level".into());
+            (0.0, "none found: taken as level".to_string())
         }
     };
     if roll.to_degrees().abs() > 10.0 {
@@ -366,30 +410,6 @@ pub fn planar_motion(
         .collect();
     let knee_x: Vec<f64> = chain.iter().map(|c| c[2][0] - c[1][0]).collect();
     let forward = facing(&feet_x, &knee_x).unwrap_or(1.0);
-    let dist = |a: Point, b: Point| (a[0] - b[0]).hypot(a[1] - b[1]);
-    let leg_px = median(
-        chain
-            .iter()
-            .map(|c| dist(c[1], c[2]) + dist(c[2], c[3]))
-            .collect(),
-    )
-    .filter(|v| *v > 0.0)
-    .ok_or_else(|| {
-        KeypointError::Unusable("the hip, knee and ankle coincide in every frame".into())
-    })?;
-    let scale = (body.thigh.length_m + body.shank.length_m) / leg_px;
-    let mut separations = Vec::new();
-    for f in first..=last {
-        for (part, width) in [
-            (Part::Shoulder, SHOULDER_WIDTH_PER_HEIGHT),
-            (Part::Hip, HIP_WIDTH_PER_HEIGHT),
-        ] {
-            if let (Some(r), Some(l)) = (lv(both[0][f][slot(part)]), lv(both[1][f][slot(part)])) {
-                separations.push(((r[0] - l[0]).abs() * scale, width));
-            }
-        }
-    }
-    let psi = obliquity(&separations, body.height_m);
     let (seg_err, joint_err) = psi.map_or((0.0, 0.0), expected_errors);
     if let Some(p) = psi.filter(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG) {
         warnings.push(format!(
