@@ -306,3 +306,21 @@ def test_progress_true_is_a_bar(capsys):
 def test_frames_are_sampled_at_most_at_30_hz():
     step = sitstand._video.frame_step
     assert [step(f) for f in (24, 25, 30, 30.3, 50, 59.94, 60.04, 90, 120, 240)] == [1, 1, 1, 1, 2, 2, 2, 3, 4, 8]
+
+
+def test_the_video_example_runs(tmp_path):
+    """examples/python/video.py on the side video, as written."""
+    if not SIDE.is_file():
+        pytest.skip(f"{SIDE.parent} absent: the example is not run")
+    _extra()
+    import subprocess
+
+    env = dict(os.environ, MPLBACKEND="Agg")
+    p = subprocess.run(
+        [sys.executable, str(REPO / "examples" / "python" / "video.py"), str(SIDE), str(tmp_path / "out"), "1.75", "70"],
+        capture_output=True, text=True, timeout=900, env=env, cwd=tmp_path,
+    )
+    assert p.returncode == 0, p.stdout + p.stderr
+    for f in ("keypoints.csv", "video.png", "analysis/recording.json", "analysis/manifest.json"):
+        assert (tmp_path / "out" / f).is_file(), f
+    assert "286 frames, a person in 286" in p.stdout
