@@ -324,3 +324,13 @@ def test_the_video_example_runs(tmp_path):
     for f in ("keypoints.csv", "video.png", "analysis/recording.json", "analysis/manifest.json"):
         assert (tmp_path / "out" / f).is_file(), f
     assert "286 frames, a person in 286" in p.stdout
+
+
+def test_a_video_longer_than_a_keypoint_series_is_refused_before_pose(monkeypatch):
+    if not SIDE.is_file():
+        pytest.skip(f"{SIDE.parent} absent: the side video test is skipped")
+    _extra()
+    assert sitstand._native.MAX_KEYPOINT_FRAMES == 200_000
+    monkeypatch.setattr(sitstand._video._native, "MAX_KEYPOINT_FRAMES", 100)
+    with pytest.raises(sitstand.InputError, match=r"286 frames to read at 30 Hz, more than the 100 a keypoint series may hold"):
+        sitstand.from_video(SIDE)

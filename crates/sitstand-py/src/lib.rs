@@ -451,6 +451,10 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DEFAULT_TOML", api::DEFAULT_TOML)?;
+    m.add(
+        "MAX_KEYPOINT_FRAMES",
+        sitstand::recording::keypoints::MAX_KEYPOINT_FRAMES,
+    )?;
     m.add("InputError", py.get_type::<errors::InputError>())?;
     m.add("ConfigError", py.get_type::<errors::ConfigError>())?;
     m.add("ArgumentError", py.get_type::<errors::ArgumentError>())?;

@@ -6,6 +6,7 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 __version__: str
 DEFAULT_TOML: str
+MAX_KEYPOINT_FRAMES: int
 
 class InputError(ValueError):
     """Bad input (a configuration value, an argument, a file): nothing was computed."""

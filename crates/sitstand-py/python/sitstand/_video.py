@@ -333,6 +333,11 @@ def pose_keypoints(
         step = frame_step(fps)
         count = int(capture.get(cv2.CAP_PROP_FRAME_COUNT))
         total = max(0, -(-count // step))
+        if total > _native.MAX_KEYPOINT_FRAMES:
+            raise InputError(
+                f"video: {shown}: {total} frames to read at {fps / step:.4g} Hz, more than the "
+                f"{_native.MAX_KEYPOINT_FRAMES} a keypoint series may hold: give a shorter video"
+            )
         report, bar = _progress(progress)
         rows: List[np.ndarray] = []
         size: Optional[Tuple[int, int]] = None
@@ -368,6 +373,11 @@ def pose_keypoints(
                                 for v in (p.x * w, p.y * h, p.visibility)
                             ]
                         rows.append(row)
+                        if len(rows) > _native.MAX_KEYPOINT_FRAMES:
+                            raise InputError(
+                                f"video: {shown}: more than {_native.MAX_KEYPOINT_FRAMES} frames "
+                                "to read, the most a keypoint series may hold: give a shorter video"
+                            )
                         if report is not None:
                             report(len(rows), max(total, len(rows)))
                     index += 1
