@@ -59,6 +59,9 @@ pub const STILL_RAD_PER_S: f64 = 0.25;
 /// Obliquity (deg) beyond which the expected angle error is warned about.
 pub const OBLIQUITY_WARNING_DEG: f64 = 20.0;
 
+/// Obliquity (deg) from which the camera counts as facing the person: the bound exceeds 30°.
+pub const FACING_DEG: f64 = 45.0;
+
 /// How a keypoint series is read.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -411,7 +414,13 @@ pub fn planar_motion(
     let knee_x: Vec<f64> = chain.iter().map(|c| c[2][0] - c[1][0]).collect();
     let forward = facing(&feet_x, &knee_x).unwrap_or(1.0);
     let (seg_err, joint_err) = psi.map_or((0.0, 0.0), expected_errors);
-    if let Some(p) = psi.filter(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG) {
+    if let Some(p) = psi.filter(|p| p.to_degrees() >= FACING_DEG) {
+        warnings.push(format!(
+            "the camera is ≈ {:.0}° from side-on — it nearly faces the person: sagittal joint angles cannot be read from this view \
+             (errors of tens of degrees; the left–right separation of the shoulders and hips gives the angle, ±30 %) — film from the side",
+            p.to_degrees()
+        ));
+    } else if let Some(p) = psi.filter(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG) {
         warnings.push(format!(
             "the camera is ≈ {:.0}° from side-on (from the left–right separation of the shoulders and hips, ±30 %): \
              segment angles may be off by up to {:.1}°, joint angles by up to {:.1}° — film from the side",
