@@ -283,13 +283,13 @@ pub fn planar_motion(
     })?;
     let scale = (body.thigh.length_m + body.shank.length_m) / leg_px;
     let mut separations = Vec::new();
-    for f in first..=last {
+    for (right, left) in both[0][first..=last].iter().zip(&both[1][first..=last]) {
         for (part, width) in [
             (Part::Shoulder, SHOULDER_WIDTH_PER_HEIGHT),
             (Part::Hip, HIP_WIDTH_PER_HEIGHT),
         ] {
             // the horizontal separation: a camera roll of ρ shortens it by cos ρ only
-            if let (Some(r), Some(l)) = (raw(both[0][f][slot(part)]), raw(both[1][f][slot(part)])) {
+            if let (Some(r), Some(l)) = (raw(right[slot(part)]), raw(left[slot(part)])) {
                 separations.push(((r[0] - l[0]).abs() * scale, width));
             }
         }
@@ -449,7 +449,9 @@ pub fn planar_motion(
     // Uniform times.
     let steps: Vec<f64> = span_time.windows(2).map(|w| w[1] - w[0]).collect();
     let dt = median(steps.clone()).unwrap_or(0.0);
-    if !(dt > 0.0) || span_time.len() < MIN_SEEN_FRAMES {
+    if dt.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater)
+        || span_time.len() < MIN_SEEN_FRAMES
+    {
         return Err(KeypointError::Unusable(format!(
             "{} frames with the side seen; at least {MIN_SEEN_FRAMES} are needed",
             span_time.len()
