@@ -59,6 +59,9 @@ pub const STILL_RAD_PER_S: f64 = 0.25;
 /// Obliquity (deg) beyond which the expected angle error is warned about.
 pub const OBLIQUITY_WARNING_DEG: f64 = 20.0;
 
+/// Obliquity (deg) from which the camera counts as facing the person: the bound exceeds 30°.
+pub const FACING_DEG: f64 = 45.0;
+
 /// How a keypoint series is read.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -280,13 +283,13 @@ pub fn planar_motion(
     })?;
     let scale = (body.thigh.length_m + body.shank.length_m) / leg_px;
     let mut separations = Vec::new();
-    for f in first..=last {
+    for (right, left) in both[0][first..=last].iter().zip(&both[1][first..=last]) {
         for (part, width) in [
             (Part::Shoulder, SHOULDER_WIDTH_PER_HEIGHT),
             (Part::Hip, HIP_WIDTH_PER_HEIGHT),
         ] {
             // the horizontal separation: a camera roll of ρ shortens it by cos ρ only
-            if let (Some(r), Some(l)) = (raw(both[0][f][slot(part)]), raw(both[1][f][slot(part)])) {
+            if let (Some(r), Some(l)) = (raw(right[slot(part)]), raw(left[slot(part)])) {
                 separations.push(((r[0] - l[0]).abs() * scale, width));
             }
         }
@@ -411,7 +414,13 @@ pub fn planar_motion(
     let knee_x: Vec<f64> = chain.iter().map(|c| c[2][0] - c[1][0]).collect();
     let forward = facing(&feet_x, &knee_x).unwrap_or(1.0);
     let (seg_err, joint_err) = psi.map_or((0.0, 0.0), expected_errors);
-    if let Some(p) = psi.filter(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG) {
+    if let Some(p) = psi.filter(|p| p.to_degrees() >= FACING_DEG) {
+        warnings.push(format!(
+            "the camera is ≈ {:.0}° from side-on — it nearly faces the person: sagittal joint angles cannot be read from this view \
+             (errors of tens of degrees; the left–right separation of the shoulders and hips gives the angle, ±30 %) — film from the side",
+            p.to_degrees()
+        ));
+    } else if let Some(p) = psi.filter(|p| p.to_degrees() > OBLIQUITY_WARNING_DEG) {
         warnings.push(format!(
             "the camera is ≈ {:.0}° from side-on (from the left–right separation of the shoulders and hips, ±30 %): \
              segment angles may be off by up to {:.1}°, joint angles by up to {:.1}° — film from the side",
@@ -440,7 +449,9 @@ pub fn planar_motion(
     // Uniform times.
     let steps: Vec<f64> = span_time.windows(2).map(|w| w[1] - w[0]).collect();
     let dt = median(steps.clone()).unwrap_or(0.0);
-    if !(dt > 0.0) || span_time.len() < MIN_SEEN_FRAMES {
+    if dt.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater)
+        || span_time.len() < MIN_SEEN_FRAMES
+    {
         return Err(KeypointError::Unusable(format!(
             "{} frames with the side seen; at least {MIN_SEEN_FRAMES} are needed",
             span_time.len()
