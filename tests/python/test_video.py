@@ -334,3 +334,32 @@ def test_a_video_longer_than_a_keypoint_series_is_refused_before_pose(monkeypatc
     monkeypatch.setattr(sitstand._video._native, "MAX_KEYPOINT_FRAMES", 100)
     with pytest.raises(sitstand.InputError, match=r"286 frames to read at 30 Hz, more than the 100 a keypoint series may hold"):
         sitstand.from_video(SIDE)
+
+
+BODY_25 = {2: "right_shoulder", 5: "left_shoulder", 9: "right_hip", 12: "left_hip", 10: "right_knee",
+           13: "left_knee", 11: "right_ankle", 14: "left_ankle", 24: "right_heel", 21: "left_heel",
+           22: "right_foot_index", 19: "left_foot_index"}
+
+
+def test_analyze_keypoints_reads_an_openpose_folder_and_refuses_a_motion_file(tmp_path):
+    df = _synthetic()
+    frames = tmp_path / "openpose"
+    frames.mkdir()
+    for i, row in df.iterrows():
+        flat = [0.0] * 75
+        for k, name in BODY_25.items():
+            flat[3 * k: 3 * k + 3] = [row[f"{name}_x_px"], row[f"{name}_y_px"], row[f"{name}_visibility"]]
+        doc = {"version": 1.3, "people": [{"person_id": [-1], "pose_keypoints_2d": flat}]}
+        (frames / f"video_{i:012d}_keypoints.json").write_text(json.dumps(doc))
+    a = sitstand.analyze_keypoints(frames, frame_rate_hz=30, height_m=1.7, mass_kg=70, trials=0)
+    b = sitstand.analyze_keypoints(df, height_m=1.7, mass_kg=70, trials=0)
+    assert len(_seat_offs(a)) == 2
+    np.testing.assert_allclose(_seat_offs(a), _seat_offs(b), atol=1e-6)
+    # Named as the command line names them: the folder's name; the DataFrame's `keypoints`.
+    assert (a.recording["recording"], a.recording["motion_file"]) == ("openpose", str(frames))
+    assert (b.recording["recording"], b.recording["motion_file"]) == ("keypoints", "keypoints")
+    assert a.recording["video"] == a.video
+    with pytest.raises(sitstand.InputError, match="frame"):
+        sitstand.analyze_keypoints(frames, height_m=1.7, mass_kg=70, trials=0)
+    with pytest.raises(sitstand.InputError, match="is not a keypoint file"):
+        sitstand.analyze_keypoints(REPO / "tests" / "fixtures" / "recordings" / "opencap.mot")
