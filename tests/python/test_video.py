@@ -288,6 +288,8 @@ def test_the_minimal_set_is_what_this_environment_runs_from_video_with():
             metadata.version(absent)
     lines = [" ".join(c) for c in install_video.commands()]
     assert lines[0].endswith("pip install --no-deps mediapipe==0.10.14")
+    # pandas resolved again beside numpy<2 (a NumPy-2-only pandas would be left broken).
+    assert install_video.commands()[1][-len(install_video.MINIMAL) - 1:] == install_video.MINIMAL + ["pandas>=1.5"]
 
 
 def test_progress_true_is_a_bar(capsys):

@@ -8,8 +8,9 @@ Python"), into the running interpreter's environment, with pip::
 (jax, jaxlib, matplotlib, opencv-contrib-python, sounddevice). Pose estimation through
 ``mediapipe.solutions.pose`` imports none of jax, jaxlib and sounddevice, and reads frames
 with any OpenCV: this installs MediaPipe without its declared dependencies, then those it
-imports, with the headless OpenCV (no GUI libraries, no libGL). It is the set the test suite
-runs ``from_video`` with (tests/python/run.sh)."""
+imports, with the headless OpenCV (no GUI libraries, no libGL), and pandas again, so that pip
+picks one that works with NumPy 1. It is the set the test suite runs ``from_video`` with
+(tests/python/run.sh)."""
 
 from __future__ import annotations
 
@@ -31,10 +32,15 @@ MINIMAL: List[str] = [
 ]
 
 
+#: sitstand's own requirement that depends on NumPy, resolved again beside ``numpy<2`` (a
+#: pandas built for NumPy 2 only, installed with sitstand, would otherwise be left broken).
+AGAIN: List[str] = ["pandas>=1.5"]
+
+
 def commands() -> List[List[str]]:
     """The pip commands, for this interpreter."""
     pip = [sys.executable, "-m", "pip", "install"]
-    return [pip + ["--no-deps", MEDIAPIPE], pip + MINIMAL]
+    return [pip + ["--no-deps", MEDIAPIPE], pip + MINIMAL + AGAIN]
 
 
 def main(argv: List[str]) -> int:
