@@ -105,7 +105,11 @@ def test_seat_off_equals_the_browser_paths_within_one_frame(side_video):
     browser = _browser_seat_offs(json.loads(path.read_text()))
     python = _seat_offs(side_video[0].analysis)
     assert len(browser) == len(python), (browser, python)
-    assert np.abs(browser - python).max() <= FRAME_S + 1e-9, (browser, python)
+    frames = np.abs(browser - python) / FRAME_S
+    assert frames.max() <= 1 + 1e-6, (
+        f"seat-off differs by {np.round(frames, 1).tolist()} frames: browser {np.round(browser, 3).tolist()} s, "
+        f"Python {np.round(python, 3).tolist()} s"
+    )
 
 
 def test_the_result_pickles(side_video):
