@@ -45,7 +45,6 @@
 
 mod advice;
 mod error;
-mod keypoints;
 pub mod limits;
 mod motion;
 mod movement;
@@ -54,14 +53,14 @@ mod study;
 mod sweep;
 
 pub use crate::recording::coordinates::Side;
+pub use crate::recording::keypoints::analysis::NOISE_TRIALS;
 pub use crate::recording::keypoints::{KeypointSeries, VideoOptions, VideoSummary};
 pub use advice::{advice_trials, advise, AdviceResults};
 pub use error::{Error, ErrorKind};
-pub use keypoints::{analyze_keypoints, NOISE_TRIALS};
 pub use motion::{
-    advise_from_motion, analyze_motion, motion_advice_run, openpose_files, plates_identity,
-    subject, MotionAdviceResults, MotionInput, PersonRequest, RecordingOptions, RecordingRequest,
-    RecordingResults, RecordingSource, RiseWindow, Subject, MAX_RECORDING_TRIALS,
+    advise_from_motion, analyze_keypoints, analyze_motion, motion_advice_run, openpose_files,
+    plates_identity, subject, MotionAdviceResults, MotionInput, PersonRequest, RecordingOptions,
+    RecordingRequest, RecordingResults, RecordingSource, RiseWindow, Subject, MAX_RECORDING_TRIALS,
 };
 pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,

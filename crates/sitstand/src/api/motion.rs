@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::recording::keypoints::analysis::keypoint_analysis;
 use crate::recording::keypoints::{KeypointSeries, VideoOptions, VideoSummary};
 use crate::recording::plausibility::OpensimHipReaction;
 
@@ -392,8 +393,8 @@ fn analysis(
 ) -> Result<RecordingAnalysis, Error> {
     if KeypointSeries::looks_like(&recording.motion.text) {
         let video = VideoOptions::default();
-        let series = super::keypoints::read_series(recording, &video)?;
-        return super::keypoints::keypoint_analysis(
+        let series = read_series(recording, &video)?;
+        return keypoint_analysis_checked(
             subject,
             &series,
             &recording.motion.name,
@@ -456,7 +457,7 @@ pub fn analyze_motion(
     options: &RecordingOptions,
 ) -> Result<RecordingResults, Error> {
     if KeypointSeries::looks_like(&recording.motion.text) {
-        return super::keypoints::analyze_keypoint_file(subject, recording, options);
+        return analyze_keypoint_file(subject, recording, options);
     }
     let scenario = &subject.person.scenario;
     let trials = recording_trials(scenario, options)?;
@@ -689,4 +690,144 @@ pub fn motion_advice_run(
         }
     }
     crate::output::RunId::new("advise", base, &r)
+}
+
+// ---- a video's keypoints (docs/video.md) ----
+
+fn keypoints_error(name: &str, message: String) -> Error {
+    Error::File {
+        what: "keypoints",
+        file: name.to_string(),
+        message,
+    }
+}
+
+/// Analyses a keypoint series for `subject` (`name`: how the recording is shown). Only the side
+/// nearer the camera is analysed (or `options.video.side`); the results' `video` says what was
+/// read and how well. Errors name the keypoints (`name`) and the frame or time span.
+///
+/// ```
+/// use sitstand::api::{self, PersonRequest, RecordingOptions, Scenario};
+/// use sitstand::recording::keypoints::KeypointSeries;
+///
+/// let subject = api::subject(&Scenario::paper_default(), &PersonRequest::default())?;
+/// // No person in view: a clear error, not a panic.
+/// let empty = KeypointSeries::from_json(
+///     r#"{"format":"sitstand-keypoints","version":1,"frames":[{"time_s":0,"points":[null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null,null]}]}"#,
+/// ).unwrap();
+/// let e = api::analyze_keypoints(&subject, "phone", &empty, &RecordingOptions::default()).unwrap_err();
+/// assert!(e.to_string().contains("no person"), "{e}");
+/// # Ok::<(), api::Error>(())
+/// ```
+pub fn analyze_keypoints(
+    subject: &Subject,
+    name: &str,
+    series: &KeypointSeries,
+    options: &RecordingOptions,
+) -> Result<RecordingResults, Error> {
+    let source = RecordingSource {
+        name: name.to_string(),
+        motion_file: name.to_string(),
+        grf_file: None,
+        table_name: format!("keypoints ({})", series.model),
+        in_degrees: Some(true),
+    };
+    analyze_series(subject, series, options, source)
+}
+
+/// [`analyze_motion`] of a keypoint file.
+fn analyze_keypoint_file(
+    subject: &Subject,
+    recording: &RecordingRequest,
+    options: &RecordingOptions,
+) -> Result<RecordingResults, Error> {
+    let series = read_series(recording, &options.video)?;
+    let source = RecordingSource {
+        name: recording.name.clone(),
+        motion_file: recording.motion.name.clone(),
+        grf_file: None,
+        table_name: format!("keypoints ({})", series.model),
+        in_degrees: Some(true),
+    };
+    analyze_series(subject, &series, options, source)
+}
+
+fn analyze_series(
+    subject: &Subject,
+    series: &KeypointSeries,
+    options: &RecordingOptions,
+    source: RecordingSource,
+) -> Result<RecordingResults, Error> {
+    let scenario = &subject.person.scenario;
+    let trials = recording_trials(scenario, options)?;
+    RiseWindow {
+        from_s: options.from_s,
+        to_s: options.to_s,
+    }
+    .check()?;
+    let analysis_options = AnalysisOptions {
+        objective: options.objective,
+        trials,
+        from_s: options.from_s,
+        to_s: options.to_s,
+        paper_map: options.paper_map,
+        plates: Vec::new(),
+    };
+    let (analysis, summary, person) = keypoint_analysis_checked(
+        subject,
+        series,
+        &source.motion_file,
+        &analysis_options,
+        &options.video,
+        true,
+    )?;
+    Ok(results(subject, &person, source, analysis, Some(summary)))
+}
+
+/// [`keypoint_analysis`] with the video options checked and its errors naming `file`.
+fn keypoint_analysis_checked(
+    subject: &Subject,
+    series: &KeypointSeries,
+    file: &str,
+    options: &AnalysisOptions,
+    video: &VideoOptions,
+    noise: bool,
+) -> Result<(RecordingAnalysis, VideoSummary, Person), Error> {
+    if let Some(c) = video
+        .lowpass_cutoff_hz
+        .filter(|c| !(c.is_finite() && *c > 0.0))
+    {
+        return Err(Error::OutOfRange {
+            argument: "lowpass_cutoff_hz",
+            value: c.to_string(),
+            allowed: "(0, half the frame rate)".into(),
+        });
+    }
+    keypoint_analysis(
+        &subject.person,
+        &subject.table,
+        series,
+        options,
+        video,
+        noise,
+    )
+    .map_err(|e| keypoints_error(file, e.to_string()))
+}
+
+/// A keypoint recording's text read as a series (OpenPose frames at `video.frame_rate_hz`).
+fn read_series(
+    recording: &RecordingRequest,
+    video: &VideoOptions,
+) -> Result<KeypointSeries, Error> {
+    if let Some(g) = &recording.grf {
+        return Err(Error::Argument {
+            argument: "grf",
+            message: format!(
+                "'{}' is a video's keypoints; force plates are not combined with keypoints (the feet's place on them is not known)",
+                g.name
+            ),
+        });
+    }
+    crate::recording::keypoints::readers::read(&recording.motion.text, video.frame_rate_hz)
+        .map_err(|e| keypoints_error(&recording.motion.name, e.to_string()))
 }

@@ -9,10 +9,12 @@
 //!   camera's obliquity;
 //! - [`planar`]: segment angles → sitstand's joint angles as a motion table of the legs set,
 //!   with the gaps, the noise and the expected error stated ([`VideoSummary`]);
+//! - [`analysis`]: the planar motion through the recording analysis, with the noise's spread;
 //! - [`synthetic`]: keypoints with known truth, the model's body filmed by a pinhole camera.
 //!
 //! The formats are specified in `docs/video.md`; the mapping's assumptions and limits too.
 
+pub mod analysis;
 pub mod camera;
 pub mod landmarks;
 pub mod planar;

@@ -11,6 +11,19 @@
 use super::landmarks::{index_of, BLAZEPOSE};
 use super::series::{KeypointError, KeypointFrame, KeypointSeries, MAX_KEYPOINT_FRAMES};
 
+impl KeypointSeries {
+    /// Reads any keypoint file recognised by its content ([`read`]; OpenPose
+    /// frames, which carry no time, need [`read`] with a frame rate).
+    pub fn parse(text: &str) -> Result<KeypointSeries, KeypointError> {
+        read(text, None)
+    }
+
+    /// Whether `text` is a keypoint file ([`recognise`]).
+    pub fn looks_like(text: &str) -> bool {
+        recognise(text).is_some()
+    }
+}
+
 /// The kinds of keypoint file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Form {

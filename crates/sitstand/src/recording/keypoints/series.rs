@@ -193,17 +193,6 @@ impl KeypointSeries {
         }
         out
     }
-
-    /// Reads any keypoint file recognised by its content ([`super::readers::read`]; OpenPose
-    /// frames, which carry no time, need [`super::readers::read`] with a frame rate).
-    pub fn parse(text: &str) -> Result<KeypointSeries, KeypointError> {
-        super::readers::read(text, None)
-    }
-
-    /// Whether `text` is a keypoint file ([`super::readers::recognise`]).
-    pub fn looks_like(text: &str) -> bool {
-        super::readers::recognise(text).is_some()
-    }
 }
 
 #[cfg(test)]
