@@ -173,6 +173,10 @@ pub const REACH_OVER_DISTANCE: f64 = 1.0 / 6.0;
 /// 3 m away).
 pub const FLOOR_DEPTH_OVER_DISTANCE: f64 = 1.0 / 3.0;
 
+/// Largest lateral offset of the shoulder joints from the hip joints (0.1 m) over the camera's
+/// least distance (3 m).
+pub const SHOULDER_DEPTH_OVER_DISTANCE: f64 = 0.1 / 3.0;
+
 /// The errors expected at obliquity ψ (rad): (segment, joint), each the largest over the
 /// segments and joints.
 ///
@@ -186,10 +190,15 @@ pub const FLOOR_DEPTH_OVER_DISTANCE: f64 = 1.0 / 3.0;
 ///   0.30 H: e_t = atan(0.117 sin ψ);
 /// - the roll: the floor line lies below the camera, so perspective tilts it toward the
 ///   vanishing point of the sagittal direction by atan((h/D) tan ψ) ≤ atan(tan ψ / 3); it
-///   moves the shank's and trunk's leans (θ_a, φ) and cancels in θ_h and θ_k.
+///   moves the shank's and trunk's leans (θ_a, φ) and cancels in θ_h and θ_k;
+/// - the shoulders' depth, even side-on: the shoulder joints lie up to 0.1 m further out than the
+///   hips, so perspective draws them toward the image centre by up to that over the distance
+///   times their offset from it; with the trunk within a trunk's length of the optical axis,
+///   e_d = atan([`SHOULDER_DEPTH_OVER_DISTANCE`]) (1.9°; measured 1.8–2.4° on the given
+///   recording's bodies from 4 m, 1.0–1.6° from 8 m: VALIDATION.md §7).
 ///
-/// Segment: e_o + e_p + e_t. Joint: the larger of the hip's 2(e_o + e_p) + e_t (trunk and
-/// thigh), the knee's 2(e_o + e_p) and the ankle's e_o + e_p + e_r.
+/// Segment: e_o + e_p + e_t + e_d. Joint: the larger of the hip's 2(e_o + e_p) + e_t + e_d
+/// (trunk and thigh), the knee's 2(e_o + e_p) and the ankle's e_o + e_p + e_r.
 pub fn expected_errors(obliquity_rad: f64) -> (f64, f64) {
     let s = obliquity_rad.sin();
     let e_o = segment_angle_error(obliquity_rad);
@@ -197,8 +206,9 @@ pub fn expected_errors(obliquity_rad: f64) -> (f64, f64) {
     let half_gap = 0.5 * (SHOULDER_WIDTH_PER_HEIGHT - HIP_WIDTH_PER_HEIGHT) / 0.30;
     let e_t = (half_gap * s).atan();
     let e_r = (FLOOR_DEPTH_OVER_DISTANCE * obliquity_rad.tan()).atan();
-    let joint = (2.0 * (e_o + e_p) + e_t).max(e_o + e_p + e_r);
-    (e_o + e_p + e_t, joint)
+    let e_d = SHOULDER_DEPTH_OVER_DISTANCE.atan();
+    let joint = (2.0 * (e_o + e_p) + e_t + e_d).max(e_o + e_p + e_r);
+    (e_o + e_p + e_t + e_d, joint)
 }
 
 #[cfg(test)]

@@ -413,7 +413,7 @@ pub fn planar_motion(
         .collect();
     let knee_x: Vec<f64> = chain.iter().map(|c| c[2][0] - c[1][0]).collect();
     let forward = facing(&feet_x, &knee_x).unwrap_or(1.0);
-    let (seg_err, joint_err) = psi.map_or((0.0, 0.0), expected_errors);
+    let (seg_err, joint_err) = expected_errors(psi.unwrap_or(0.0));
     if let Some(p) = psi.filter(|p| p.to_degrees() >= FACING_DEG) {
         warnings.push(format!(
             "the camera is ≈ {:.0}° from side-on — it nearly faces the person: sagittal joint angles cannot be read from this view \
