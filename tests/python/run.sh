@@ -17,13 +17,15 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 tools=.venv-py
-requirements=("maturin>=1.7,<2" pytest pandas "numpy<2" "dask[distributed]" matplotlib tqdm
-  "protobuf>=4.25.3,<5" absl-py "attrs>=19.1.0" "flatbuffers>=2.0" opencv-python-headless)
-# The video extra's minimal set is sitstand.install_video's (MINIMAL above, with matplotlib and
-# numpy<2; then mediapipe --no-deps). mediapipe 0.10.14 has wheels for CPython 3.9-3.12 only:
-# elsewhere the video tests skip.
-video=(mediapipe==0.10.14)
-if ! python3 -c 'import sys; sys.exit(not (3, 9) <= sys.version_info[:2] <= (3, 12))'; then
+requirements=("maturin>=1.7,<2" pytest pandas "dask[distributed]" matplotlib tqdm)
+# The video extra's smaller set, as `python -m sitstand.install_video` installs it (its MINIMAL;
+# matplotlib and pandas are above), then mediapipe --no-deps. mediapipe 0.10.14 has wheels for
+# CPython 3.9-3.12 only: elsewhere NumPy is not pinned and the video tests skip.
+if python3 -c 'import sys; sys.exit(not (3, 9) <= sys.version_info[:2] <= (3, 12))'; then
+  requirements+=("numpy<2" "protobuf>=4.25.3,<5" absl-py "attrs>=19.1.0" "flatbuffers>=2.0" opencv-python-headless)
+  video=(mediapipe==0.10.14)
+else
+  requirements+=(numpy)
   video=()
 fi
 if [[ ! -x $tools/bin/maturin || ! -f $tools/.requirements ]] ||
