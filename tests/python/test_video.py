@@ -267,6 +267,11 @@ def test_analyze_keypoints_errors_name_the_argument(tmp_path):
     # mediapipe's wheel ships the full model alone: the others would be downloaded.
     with pytest.raises(sitstand.ArgumentError, match=r"model_complexity: 2 needs pose_landmark_heavy.tflite.*allowed here: 1"):
         sitstand.from_video(tmp_path / "x.mp4", model_complexity=2)
+    # Checked before the pose estimation (no video needed to see them).
+    with pytest.raises(sitstand.ArgumentError, match=r"side: 'up' is not a side; allowed: right, left"):
+        sitstand.from_video(tmp_path / "x.mp4", side="up")
+    with pytest.raises(sitstand.ArgumentError, match=r"objective: 'J3' is not an objective"):
+        sitstand.from_video(tmp_path / "x.mp4", objective="J3")
     with pytest.raises(sitstand.InputError, match=r"video: .*x.mp4: no such file"):
         sitstand.from_video(tmp_path / "x.mp4")
     (tmp_path / "not.mp4").write_text("not a video")

@@ -433,6 +433,16 @@ def from_video(
     ``True`` for a bar on stderr; the other arguments as :func:`sitstand.analyze`.
 
     Needs the optional extra: ``pip install sitstand[video]`` (else an ImportError saying so)."""
+    # Arguments checked before the pose estimation, not after it (the native call checks them
+    # again, with the person's ranges).
+    if side not in (None, "auto", "right", "left"):
+        raise ArgumentError(
+            f"side: '{side}' is not a side; allowed: right, left, auto (the side nearer the camera, by visibility)"
+        )
+    if objective not in ("activation_squared", "J1", "stress_squared", "J2"):
+        raise ArgumentError(
+            f"objective: '{objective}' is not an objective; allowed: activation_squared (J1), stress_squared (J2)"
+        )
     t0 = time.perf_counter()
     keypoints = pose_keypoints(path, progress=progress, model_complexity=model_complexity)
     seconds = time.perf_counter() - t0
