@@ -101,10 +101,11 @@ def _browser_seat_offs(data):
 def test_seat_off_equals_the_browser_paths_within_one_frame_or_the_stated_spread(side_video):
     """The issue's target is one frame. Where the two paths' keypoints (7-10 px apart) put a rise
     on different sides of the seat-off rule's decision (the zero-moment point against the hip's
-    speed, issue 19), they differ by more; the analysis states that sensitivity as the seat-off's
-    spread under the keypoints' measured noise (video.rise_noise[].seat_off_sd_s), and the paths
-    must agree within one frame or within twice that spread. Every rise beyond one frame is
-    printed (the closing note of issue 20 reports them)."""
+    speed, which runs 0.1-0.2 s early: issue 19), they differ by more. The analysis states where
+    that can happen: a rise whose seat-off moves under the keypoints' measured noise
+    (video.rise_noise[].seat_off_sd_s at least half a frame). There the paths must agree within
+    0.1 s (the hip-speed rule's smallest documented bias), elsewhere within one frame. Every
+    difference is printed (the closing note of issue 20 reports those beyond one frame)."""
     path = BROWSER
     if not path.is_file():
         pytest.skip(f"{path.relative_to(REPO)} absent (the browser test writes it): nothing to compare")
@@ -114,7 +115,7 @@ def test_seat_off_equals_the_browser_paths_within_one_frame_or_the_stated_spread
     assert len(browser) == len(python), (browser, python)
     frames = np.abs(browser - python) / FRAME_S
     spread = np.array([n["seat_off_sd_s"] or 0.0 for n in analysis.video["rise_noise"]])
-    allowed = np.maximum(1.0, 2.0 * spread / FRAME_S)
+    allowed = np.where(spread >= 0.5 * FRAME_S, 0.1 / FRAME_S, 1.0)
     print(
         f"seat-off: browser {np.round(browser, 3).tolist()} s, Python {np.round(python, 3).tolist()} s; "
         f"differences {np.round(frames, 1).tolist()} frames; allowed {np.round(allowed, 1).tolist()}"
