@@ -363,7 +363,13 @@ def pose_keypoints(
                             size = (w, h)
                         found = pose.process(cv2.cvtColor(image, cv2.COLOR_BGR2RGB)).pose_landmarks
                         row = np.empty(1 + 3 * len(LANDMARKS))
-                        row[0] = index / fps
+                        # The frame's own timestamp (variable-frame-rate phone videos), unless
+                        # the container gives none that increases: then index / fps.
+                        stamp = capture.get(cv2.CAP_PROP_POS_MSEC) / 1000.0
+                        previous = rows[-1][0] if rows else -math.inf
+                        row[0] = stamp if math.isfinite(stamp) and stamp > previous and (index == 0 or stamp > 0) else index / fps
+                        if row[0] <= previous:
+                            row[0] = index / fps
                         if found is None:
                             row[1:] = missing
                         else:
