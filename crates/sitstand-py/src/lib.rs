@@ -9,6 +9,7 @@ mod results;
 mod run;
 mod scenario;
 mod tables;
+mod video;
 
 use std::sync::Arc;
 
@@ -450,6 +451,10 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DEFAULT_TOML", api::DEFAULT_TOML)?;
+    m.add(
+        "MAX_KEYPOINT_FRAMES",
+        sitstand::recording::keypoints::MAX_KEYPOINT_FRAMES,
+    )?;
     m.add("InputError", py.get_type::<errors::InputError>())?;
     m.add("ConfigError", py.get_type::<errors::ConfigError>())?;
     m.add("ArgumentError", py.get_type::<errors::ArgumentError>())?;
@@ -471,6 +476,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(merge_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(advise, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
+    m.add_function(wrap_pyfunction!(video::analyze_keypoints, m)?)?;
     m.add_function(wrap_pyfunction!(muscles, m)?)?;
     Ok(())
 }

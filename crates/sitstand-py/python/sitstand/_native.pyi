@@ -6,6 +6,7 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 
 __version__: str
 DEFAULT_TOML: str
+MAX_KEYPOINT_FRAMES: int
 
 class InputError(ValueError):
     """Bad input (a configuration value, an argument, a file): nothing was computed."""
@@ -109,6 +110,8 @@ class AnalysisHandle:
     def legs(self) -> List[Tuple[int, str]]: ...
     def frames(self, rise: int, leg: str) -> Columns: ...
     def warnings(self) -> List[str]: ...
+    def video_json(self) -> Optional[str]: ...
+    def figures(self) -> Dict[str, str]: ...
     def write(self, dir: str, figures: bool = True, overwrite: bool = False) -> List[str]: ...
 
 def analyze(
@@ -123,6 +126,20 @@ def analyze(
     objective: str = "activation_squared",
     scenario: Optional[Scenario] = None,
     plates: List[str] = ...,
+) -> AnalysisHandle: ...
+def analyze_keypoints(
+    source: str,
+    text: Optional[str] = None,
+    height_m: Optional[float] = None,
+    mass_kg: Optional[float] = None,
+    side: Optional[str] = None,
+    frame_rate_hz: Optional[float] = None,
+    keypoint_cutoff_hz: Optional[float] = None,
+    from_s: Optional[float] = None,
+    to_s: Optional[float] = None,
+    trials: Optional[int] = None,
+    objective: str = "activation_squared",
+    scenario: Optional[Scenario] = None,
 ) -> AnalysisHandle: ...
 def reproduce(scenario: Optional[Scenario] = None, progress: ProgressFn = None) -> StudyHandle: ...
 def movement(hip_x_cm: float, trunk_deg: float, objectives: List[str], scenario: Optional[Scenario] = None) -> MovementHandle: ...

@@ -490,6 +490,29 @@ class Analysis(_Result):
         lines: ``rise(k)["warnings"]``)."""
         return list(self._h.warnings())
 
+    @cached_property
+    def video(self) -> Optional[Dict[str, Any]]:
+        """For keypoints (:func:`sitstand.analyze_keypoints`, :func:`sitstand.from_video`): what
+        was read from them and how well (docs/video.md) — ``model``; ``side`` analysed and
+        ``side_chosen_by``; ``frames`` and ``seen_frames`` (the side's shoulder, hip, knee and
+        ankle seen); ``from_s``, ``to_s``, ``frame_rate_hz``, ``resampled``; ``interpolated_s``
+        (spans of unseen frames filled, [from, to] s); the camera's ``roll_deg`` and
+        ``roll_from``, ``facing``, ``scale_m_per_px``, ``obliquity_deg`` (None when the far side
+        is not seen) and the ``expected_segment_error_deg``/``expected_joint_error_deg`` it
+        implies; ``lowpass_cutoff_hz``; ``noise`` (each segment angle's noise, deg, measured on
+        the standing frames); ``foot_pitch_deg``; ``rise_noise`` (each rise's peak and seat-off
+        spread over re-analyses with that noise) and ``warnings``. None for a motion file."""
+        text = self._h.video_json()
+        return None if text is None else json.loads(text)
+
+    def figures(self) -> Dict[str, str]:
+        """Each rise's figures (what :meth:`write` puts under ``rise_N/``: Figs 4 and 6 of the
+        rise's first leg), ``"rise_N/NAME"`` → SVG text."""
+        return dict(self._h.figures())
+
+    def __repr__(self) -> str:
+        return f"<sitstand.Analysis: {len(self.legs)} rise legs, {len(self.warnings)} warnings>"
+
     def write(self, dir: PathLike, figures: bool = True, overwrite: bool = False) -> List[str]:
         """Writes ``sitstand analyze --motion FILE``'s files under ``dir`` (byte-identical;
         ``figures=False`` as ``--no-figures``)."""
