@@ -50,6 +50,8 @@
   let stats = null;
   let stopRequested = false;
   let blobURL = null;
+  let stampBase = 0; // ms: the first frame's timestamp of the video being estimated
+  let stampLast = -1000; // ms: the last timestamp sent
   let videoName = null;
 
   fetch('/api/defaults').then((r) => r.json()).then((d) => {
@@ -271,6 +273,9 @@
     progress.max = n; progress.value = 0;
     status.textContent = 'Loading the pose estimator…';
     const pose = await getPose(model, cpu);
+    // A new video: the tracking of the last one forgotten, and its timestamps after the last's.
+    pose.reset();
+    stampBase = stampLast + 1000;
     scrub.max = String(n - 1);
     const t0 = performance.now();
     for (let i = 0; i < n; i++) {
@@ -284,7 +289,14 @@
       lastResults = null;
       // The video's own time as the timestamp (ms): the landmarks' smoothing then depends on the
       // frames, not on how long each took here.
-      await pose.send({ image: video }, time * 1000);
+      // MediaPipe's timestamps must increase across videos too: each video starts after the last.
+      try {
+        await pose.send({ image: video }, stampBase + time * 1000);
+      } catch (e) {
+        poseReady = null; // the estimator is not usable after a failure: made anew next time
+        throw e;
+      }
+      stampLast = stampBase + time * 1000;
       stats.seek_s += (s1 - s0) / 1000;
       stats.pose_s += (performance.now() - s1) / 1000;
       const lm = lastResults && lastResults.poseLandmarks;
