@@ -2,7 +2,7 @@
 """sitstand's reading of the given oblique video beside its marker mocap, and beside OpenCap-
 monocular's and WHAM's estimates from the same video (../shared/data/videos/opencap_lab_oblique_5sts).
 
-    python3 tools/video/oblique_check.py KINEMATICS_CSV
+    python3 tools/video/oblique_check.py KINEMATICS_CSV [RECORDING_JSON]
 
 KINEMATICS_CSV is the kinematics.csv that `sitstand analyze KEYPOINTS` wrote for the video's
 keypoints (from `sitstand.from_video`, or the browser's "download keypoints"). Printed: each
@@ -10,7 +10,9 @@ source's rise times (the hip's height crossing the midpoint between seated and s
 data's README defines them from the pelvis) and its hip and knee flexion when seated and standing
 (medians over the frames below 10 % and above 90 % of the rise), with the error against the mocap.
 Joint angles of the JSON bodies are the sagittal (Z) rotation of the child body relative to the
-parent (body rotations are Euler XYZ, radians, Y up). Standard library only.
+parent (body rotations are Euler XYZ, radians, Y up). With RECORDING_JSON (the same run's
+recording.json) each source's hip and knee flexion at sitstand's seat-off times are printed too,
+beside the mocap's at those instants. Standard library only.
 """
 import csv
 import json
@@ -89,6 +91,29 @@ def main():
             + " / ".join(f"{a:.0f}" for a in angles)
             + " | "
             + " / ".join(f"{a - b:+.0f}" for a, b in zip(angles, ref))
+        )
+    if len(sys.argv) > 2:
+        seat_off_table(sources, sys.argv[2])
+
+
+def at(t, values, when):
+    """values at the sample nearest each time of `when`."""
+    return [values[min(range(len(t)), key=lambda i: abs(t[i] - w))] for w in when]
+
+
+def seat_off_table(sources, recording_json):
+    seat_offs = [r["seat_off_s"] for r in json.loads(Path(recording_json).read_text())["rises"]]
+    print()
+    print("at sitstand's seat-off times " + ", ".join(f"{s:.2f}" for s in seat_offs) + " s: hip / knee flexion (deg), error vs mocap (mean abs)")
+    ref = sources["mocap"]
+    ref_hip, ref_knee = at(ref[0], ref[2], seat_offs), at(ref[0], ref[3], seat_offs)
+    for name, s in sources.items():
+        hip, knee = at(s[0], s[2], seat_offs), at(s[0], s[3], seat_offs)
+        e_hip = statistics.mean(abs(a - b) for a, b in zip(hip, ref_hip))
+        e_knee = statistics.mean(abs(a - b) for a, b in zip(knee, ref_knee))
+        print(
+            f"{name} | hip " + ", ".join(f"{h:.0f}" for h in hip) + " | knee " + ", ".join(f"{k:.0f}" for k in knee)
+            + f" | error hip {e_hip:.1f}, knee {e_knee:.1f}"
         )
 
 
