@@ -233,3 +233,33 @@ fn bad_keypoint_files_are_refused_naming_the_fault() {
         assert!(!out.exists(), "{name}");
     }
 }
+
+/// Regression: a bad `--keypoint-cutoff-hz` was reported as `--lowpass-cutoff-hz`, a flag that
+/// does not exist, and one above Nyquist named the library's field with a long float.
+#[test]
+fn keypoint_cutoff_errors_name_the_flag() {
+    let tmp = tempfile::tempdir().unwrap();
+    let csv = tmp.path().join("video.csv");
+    std::fs::write(&csv, filmed().to_csv()).unwrap();
+    for (value, says) in [
+        ("0", "--keypoint-cutoff-hz 0 is out of range"),
+        (
+            "100",
+            "keypoint_cutoff_hz 100 is out of range; allowed (0, 15.00) Hz",
+        ),
+    ] {
+        let out = tmp.path().join(format!("out_{value}"));
+        let o = sitstand(&[
+            "analyze",
+            "--motion",
+            p(&csv),
+            "--keypoint-cutoff-hz",
+            value,
+            "--out",
+            p(&out),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert!(stderr(&o).contains(says), "{}", stderr(&o));
+        assert!(!out.exists());
+    }
+}

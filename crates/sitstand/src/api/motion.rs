@@ -798,7 +798,7 @@ fn keypoint_analysis_checked(
         .filter(|c| !(c.is_finite() && *c > 0.0))
     {
         return Err(Error::OutOfRange {
-            argument: "lowpass_cutoff_hz",
+            argument: "keypoint_cutoff_hz",
             value: c.to_string(),
             allowed: "(0, half the frame rate)".into(),
         });

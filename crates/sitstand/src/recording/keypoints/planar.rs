@@ -71,7 +71,7 @@ pub struct VideoOptions {
     /// Frame rate of frames that carry no time (OpenPose), Hz.
     pub frame_rate_hz: Option<f64>,
     /// Low-pass cutoff of the keypoints' angles (Hz; `None`: [`VIDEO_CUTOFF_HZ`], or the
-    /// scenario's `analyze.lowpass_cutoff_hz` when lower).
+    /// scenario's `analyze.lowpass_cutoff_hz` or 0.4 × the frame rate when lower).
     pub lowpass_cutoff_hz: Option<f64>,
 }
 
@@ -520,19 +520,27 @@ pub fn planar_motion(
     ];
 
     // Filter and noise.
-    let cutoff = options
-        .lowpass_cutoff_hz
-        .unwrap_or(if scenario_cutoff_hz > 0.0 {
-            VIDEO_CUTOFF_HZ.min(scenario_cutoff_hz)
-        } else {
-            VIDEO_CUTOFF_HZ
-        });
-    if !(cutoff > 0.0 && cutoff < 0.5 * rate) {
-        return Err(KeypointError::Unusable(format!(
-            "lowpass_cutoff_hz {cutoff} is out of range; allowed (0, {}) below the Nyquist frequency of {rate:.2} frames/s",
-            0.5 * rate
-        )));
-    }
+    // The default adapts to a slow video (at most 0.4 of the frame rate: a 5 frames/s video
+    // is filtered at 2 Hz, and warned about above); a cutoff given must lie below Nyquist.
+    let cutoff = match options.lowpass_cutoff_hz {
+        Some(c) => {
+            if !(c > 0.0 && c < 0.5 * rate) {
+                return Err(KeypointError::Unusable(format!(
+                    "keypoint_cutoff_hz {c} is out of range; allowed (0, {:.2}) Hz, below the Nyquist frequency of the video's {rate:.2} frames/s",
+                    0.5 * rate
+                )));
+            }
+            c
+        }
+        None => {
+            let scenario = if scenario_cutoff_hz > 0.0 {
+                scenario_cutoff_hz
+            } else {
+                VIDEO_CUTOFF_HZ
+            };
+            VIDEO_CUTOFF_HZ.min(scenario).min(0.4 * rate)
+        }
+    };
     let filter = LowPass {
         cutoff_hz: cutoff,
         order: filter_order,
