@@ -341,13 +341,20 @@ fn advise(
     );
     let r = run_long(py, progress, |c| {
         let subject = subject(&s, request.height_m, request.mass_kg, model.as_deref())?;
-        let mut recording = api::RecordingRequest::of(api::MotionInput::read(&motion)?);
+        let mut recording = api::RecordingRequest::of(api::MotionInput::read_recording(&motion)?);
         recording.grf = grf
             .as_deref()
             .map(|g| api::MotionInput::read_as(g, "force"))
             .transpose()?;
         recording.plates = plates.clone();
-        api::advise_from_motion(&subject, &recording, &request, &window, c)
+        api::advise_from_motion(
+            &subject,
+            &recording,
+            &request,
+            &window,
+            &api::VideoOptions::default(),
+            c,
+        )
     })?;
     Ok(Py::new(
         py,

@@ -424,36 +424,6 @@ impl RecordingInput {
     }
 }
 
-/// The series with only `side`'s landmarks (the other side's `left_…`/`right_…` points
-/// missing), or the series itself when no side is given.
-pub fn only_side(
-    series: &KeypointSeries,
-    side: Option<Side>,
-) -> std::borrow::Cow<'_, KeypointSeries> {
-    let Some(side) = side else {
-        return std::borrow::Cow::Borrowed(series);
-    };
-    let other = match side {
-        Side::Left => "right_",
-        Side::Right => "left_",
-    };
-    let drop: Vec<usize> = sitstand::recording::keypoints::landmarks::BLAZEPOSE
-        .iter()
-        .enumerate()
-        .filter(|(_, n)| n.starts_with(other))
-        .map(|(i, _)| i)
-        .collect();
-    let mut s = series.clone();
-    for f in &mut s.frames {
-        for &i in &drop {
-            if let Some(p) = f.points.get_mut(i) {
-                *p = None;
-            }
-        }
-    }
-    std::borrow::Cow::Owned(s)
-}
-
 impl KeypointsInput {
     /// The recording's name: the video's file name without its extension.
     pub fn name(&self) -> Result<String, ApiError> {
@@ -605,34 +575,10 @@ mod tests {
     }
 
     #[test]
-    fn a_side_given_leaves_the_other_sides_points_out() {
-        let points: Vec<Option<[f64; 3]>> = (0..33).map(|i| Some([i as f64, 0.0, 1.0])).collect();
-        let series = KeypointSeries {
-            model: "blazepose".into(),
-            image_width_px: None,
-            image_height_px: None,
-            frames: vec![sitstand::recording::keypoints::KeypointFrame {
-                time_s: 0.0,
-                points,
-            }],
-        };
-        assert_eq!(*only_side(&series, None), series);
-        let left = only_side(&series, Some(Side::Left));
-        let p = &left.frames[0].points;
-        assert!(
-            p[11].is_some() && p[23].is_some() && p[31].is_some(),
-            "left kept"
-        );
-        assert!(
-            p[12].is_none() && p[24].is_none() && p[32].is_none(),
-            "right gone"
-        );
-        assert!(p[0].is_some(), "the nose is neither side's");
+    fn the_keypoints_csv_is_named_after_the_video() {
         assert_eq!(KeypointsInput::csv_name("clip.mp4"), "clip_keypoints.csv");
         assert_eq!(KeypointsInput::csv_name("video"), "video_keypoints.csv");
         assert_eq!(KeypointsInput::csv_name(".mp4"), ".mp4_keypoints.csv");
-        let right = only_side(&series, Some(Side::Right));
-        assert!(right.frames[0].points[11].is_none() && right.frames[0].points[12].is_some());
     }
 
     #[test]

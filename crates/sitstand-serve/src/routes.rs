@@ -394,6 +394,7 @@ async fn recording(State(st): Shared, body: Body) -> Result<Response, ApiError> 
             &recording,
             &advice,
             &api::RiseWindow::default(),
+            &options.video,
             control,
         )?;
         to_json(&RecordingAnswer::of(&r, &a, command)?)
@@ -411,25 +412,24 @@ async fn keypoints(State(st): Shared, body: Body) -> Result<Response, ApiError> 
     let options = input.options()?;
     let advice = input.advice()?;
     let command = input.command(&name);
-    let side = input.side;
     let base = st.base.clone();
     let answer = cached(&st, key("keypoints", &input), move |control| {
         let subject = api::subject(&base, &person)?;
         control.check()?;
         let r = api::analyze_keypoints(&subject, &name, &series, &options)?;
         control.check()?;
-        // As `advise --from-motion KEYPOINTS.csv`: the keypoints' CSV form read as a motion
-        // (which takes the side nearer the camera: a side given is kept by leaving the other
-        // side's points out of the advice's copy).
+        // As `advise --from-motion KEYPOINTS.csv`: the keypoints' CSV form read as the analysis
+        // read them (the same side).
         let recording = api::RecordingRequest::of(api::MotionInput {
             name: KeypointsInput::csv_name(&name),
-            text: inputs::only_side(&series, side).to_csv(),
+            text: series.to_csv(),
         });
         let a = api::advise_from_motion(
             &subject,
             &recording,
             &advice,
             &api::RiseWindow::default(),
+            &options.video,
             control,
         )?;
         to_json(&RecordingAnswer::of(&r, &a, command)?)

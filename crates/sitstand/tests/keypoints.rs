@@ -274,3 +274,39 @@ fn five_filmed_rises_are_five_rises() {
         );
     }
 }
+
+/// Regression: the advice from a keypoint file always took the side nearer the camera, so a
+/// side given (`VideoOptions::side`) held for the analysis and not for the advice beside it
+/// (the web server worked around it by deleting the other side's points).
+#[test]
+fn advice_from_keypoints_reads_the_side_given() {
+    let truth = Truth::new();
+    let text = keypoints(&truth, &camera(0.0, 0.0, 0.5), 2).to_csv();
+    let subject = api::subject(&Scenario::paper_default(), &PersonRequest::default()).unwrap();
+    let recording = api::RecordingRequest::of(api::MotionInput {
+        name: "k.csv".into(),
+        text,
+    });
+    for (side, expect) in [
+        (None, api::Side::Left),
+        (Some(api::Side::Right), api::Side::Right),
+    ] {
+        let a = api::advise_from_motion(
+            &subject,
+            &recording,
+            &api::AdviceRequest::default(),
+            &api::RiseWindow::default(),
+            &api::VideoOptions {
+                side,
+                ..api::VideoOptions::default()
+            },
+            &api::Control::default(),
+        )
+        .unwrap();
+        assert!(!a.from_motion.rises.is_empty());
+        assert!(
+            a.from_motion.rises.iter().all(|r| r.leg == expect),
+            "{side:?}"
+        );
+    }
+}

@@ -118,7 +118,14 @@ fn from_motion(
         .map(|g| MotionInput::read_as(g, "force"))
         .transpose()?;
     recording.plates = crate::common::plate_choices(&a.plate)?;
-    let results = api::advise_from_motion(&subject, &recording, request, window, control)?;
+    let results = api::advise_from_motion(
+        &subject,
+        &recording,
+        request,
+        window,
+        &api::VideoOptions::default(),
+        control,
+    )?;
     for w in &results.warnings {
         eprintln!("sitstand: warning: {}: {w}", recording.name);
     }

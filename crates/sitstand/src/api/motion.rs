@@ -386,20 +386,21 @@ fn parse(
     })
 }
 
+/// The recording analysis of a motion or keypoint file (`video`: how keypoints are read).
 fn analysis(
     subject: &Subject,
     recording: &RecordingRequest,
     options: &AnalysisOptions,
+    video: &VideoOptions,
 ) -> Result<RecordingAnalysis, Error> {
     if KeypointSeries::looks_like(&recording.motion.text) {
-        let video = VideoOptions::default();
-        let series = read_series(recording, &video)?;
+        let series = read_series(recording, video)?;
         return keypoint_analysis_checked(
             subject,
             &series,
             &recording.motion.name,
             options,
-            &video,
+            video,
             false,
         )
         .map(|(a, _, _)| a);
@@ -497,6 +498,7 @@ pub fn analyze_motion(
             paper_map: options.paper_map,
             plates: recording.plates.clone(),
         },
+        &options.video,
     )?;
     if let Some(reaction) = &reaction {
         let weight = analysis.body.mass_kg * analysis.body.gravity_m_per_s2;
@@ -582,13 +584,15 @@ pub struct MotionAdviceResults {
 
 /// What `advise` would change for the person of a recording: the recording is analysed (no
 /// intervals, no map; seat-off from the force file when the recording has one; every rise found,
-/// or the one in `window`), the seat taken from its seat-off hip heights unless `request` names
-/// one, and the advice for that body and seat is set beside each rise.
+/// or the one in `window`; a keypoint file read as `video` says), the seat taken from its
+/// seat-off hip heights unless `request` names one, and the advice for that body and seat is set
+/// beside each rise.
 pub fn advise_from_motion(
     subject: &Subject,
     recording: &RecordingRequest,
     request: &AdviceRequest,
     window: &RiseWindow,
+    video: &VideoOptions,
     control: &Control,
 ) -> Result<MotionAdviceResults, Error> {
     window.check()?;
@@ -603,6 +607,7 @@ pub fn advise_from_motion(
             paper_map: false,
             plates: recording.plates.clone(),
         },
+        video,
     )?;
     control.check()?;
     let from_motion =
