@@ -158,7 +158,7 @@ pub struct PersonRequest {
 #[derive(Debug, Clone)]
 pub struct Subject {
     pub person: Person,
-    pub(super) table: MuscleTable,
+    table: MuscleTable,
 }
 
 /// The person of `scenario` with the body `request` gives.
@@ -328,7 +328,7 @@ pub struct RiseWindow {
 
 impl RiseWindow {
     /// An input error naming `from_s` or `to_s` when it is not a finite time.
-    pub(super) fn check(&self) -> Result<(), Error> {
+    fn check(&self) -> Result<(), Error> {
         for (argument, v) in [("from_s", self.from_s), ("to_s", self.to_s)] {
             if let Some(v) = v.filter(|v| !v.is_finite()) {
                 return Err(Error::Argument {
@@ -528,7 +528,7 @@ pub fn analyze_motion(
 }
 
 /// The random parameter sets of each rise's interval, checked.
-pub(super) fn recording_trials(
+fn recording_trials(
     scenario: &Scenario,
     options: &RecordingOptions,
 ) -> Result<u32, Error> {
@@ -545,7 +545,7 @@ pub(super) fn recording_trials(
 
 /// A recording's results with every parameter as used (`person`: the subject's, or its
 /// variant for video).
-pub(super) fn results(
+fn results(
     subject: &Subject,
     person: &Person,
     source: RecordingSource,
@@ -730,14 +730,7 @@ pub fn analyze_keypoints(
     series: &KeypointSeries,
     options: &RecordingOptions,
 ) -> Result<RecordingResults, Error> {
-    let source = RecordingSource {
-        name: name.to_string(),
-        motion_file: name.to_string(),
-        grf_file: None,
-        table_name: format!("keypoints ({})", series.model),
-        in_degrees: Some(true),
-    };
-    analyze_series(subject, series, options, source)
+    analyze_series(subject, series, options, name, name)
 }
 
 /// [`analyze_motion`] of a keypoint file.
@@ -747,22 +740,30 @@ fn analyze_keypoint_file(
     options: &RecordingOptions,
 ) -> Result<RecordingResults, Error> {
     let series = read_series(recording, &options.video)?;
-    let source = RecordingSource {
-        name: recording.name.clone(),
-        motion_file: recording.motion.name.clone(),
-        grf_file: None,
-        table_name: format!("keypoints ({})", series.model),
-        in_degrees: Some(true),
-    };
-    analyze_series(subject, &series, options, source)
+    analyze_series(
+        subject,
+        &series,
+        options,
+        &recording.name,
+        &recording.motion.name,
+    )
 }
 
+/// A keypoint series analysed as the recording `name`, from the file `motion_file`.
 fn analyze_series(
     subject: &Subject,
     series: &KeypointSeries,
     options: &RecordingOptions,
-    source: RecordingSource,
+    name: &str,
+    motion_file: &str,
 ) -> Result<RecordingResults, Error> {
+    let source = RecordingSource {
+        name: name.to_string(),
+        motion_file: motion_file.to_string(),
+        grf_file: None,
+        table_name: format!("keypoints ({})", series.model),
+        in_degrees: Some(true),
+    };
     let scenario = &subject.person.scenario;
     let trials = recording_trials(scenario, options)?;
     RiseWindow {
