@@ -350,6 +350,7 @@ pub fn planar_motion(
     let lv = |p: Option<[f64; 3]>| seen(p).map(|q| level(up(q), roll));
     let mut chain: Vec<[Point; 4]> = Vec::with_capacity(last - first + 1);
     let mut interpolated = Vec::new();
+    let mut longest_gap_s: f64 = 0.0;
     let mut i = first;
     while i <= last {
         if chain_seen[i] {
@@ -382,27 +383,14 @@ pub fn planar_motion(
             }));
         }
         interpolated.push([time[i], time[gap_end - 1]]);
+        longest_gap_s = longest_gap_s.max(t1 - t0);
         i = gap_end;
     }
     let span_time = &time[first..=last];
     if !interpolated.is_empty() {
         warnings.push(format!(
-            "{} span(s) of unseen frames interpolated (longest {:.2} s)",
-            interpolated.len(),
-            interpolated
-                .iter()
-                .map(|s| {
-                    let a = span_time
-                        .iter()
-                        .rposition(|t| *t < s[0])
-                        .map_or(s[0], |k| span_time[k]);
-                    let b = span_time
-                        .iter()
-                        .position(|t| *t > s[1])
-                        .map_or(s[1], |k| span_time[k]);
-                    b - a
-                })
-                .fold(0.0, f64::max)
+            "{} span(s) of unseen frames interpolated (longest {longest_gap_s:.2} s)",
+            interpolated.len()
         ));
     }
 
