@@ -441,8 +441,8 @@ impl VideoArgs {
     pub fn options(&self) -> sitstand::api::VideoOptions {
         sitstand::api::VideoOptions {
             side: self.side.map(|s| match s {
-                SideArg::Right => sitstand::recording::coordinates::Side::Right,
-                SideArg::Left => sitstand::recording::coordinates::Side::Left,
+                SideArg::Right => sitstand::api::Side::Right,
+                SideArg::Left => sitstand::api::Side::Left,
             }),
             frame_rate_hz: self.frame_rate_hz,
             lowpass_cutoff_hz: self.keypoint_cutoff_hz,

@@ -263,3 +263,25 @@ fn keypoint_cutoff_errors_name_the_flag() {
         assert!(!out.exists());
     }
 }
+
+/// Regression: in a folder, a keypoint CSV named as the browser's download names it
+/// (`NAME_keypoints.csv`) was skipped as if it were an OpenPose frame.
+#[test]
+fn a_downloaded_keypoints_csv_in_a_folder_is_a_recording() {
+    let tmp = tempfile::tempdir().unwrap();
+    let inputs = tmp.path().join("inputs");
+    std::fs::create_dir_all(&inputs).unwrap();
+    std::fs::write(inputs.join("clip_keypoints.csv"), filmed().to_csv()).unwrap();
+    let out = tmp.path().join("out");
+    let o = sitstand(&[
+        "analyze",
+        p(&inputs),
+        "--trials",
+        "0",
+        "--no-figures",
+        "--out",
+        p(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(out.join("clip_keypoints").join("recording.json").is_file());
+}

@@ -458,10 +458,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DEFAULT_TOML", api::DEFAULT_TOML)?;
-    m.add(
-        "MAX_KEYPOINT_FRAMES",
-        sitstand::recording::keypoints::MAX_KEYPOINT_FRAMES,
-    )?;
+    m.add("MAX_KEYPOINT_FRAMES", api::MAX_KEYPOINT_FRAMES)?;
+    m.add("BLAZEPOSE_LANDMARKS", api::BLAZEPOSE_LANDMARKS.to_vec())?;
     m.add("InputError", py.get_type::<errors::InputError>())?;
     m.add("ConfigError", py.get_type::<errors::ConfigError>())?;
     m.add("ArgumentError", py.get_type::<errors::ArgumentError>())?;

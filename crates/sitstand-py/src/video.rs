@@ -86,41 +86,26 @@ pub fn analyze_keypoints(
     let (r, run) = py.detach(|| {
         let subject = crate::subject(&s, height_m, mass_kg, None).map_err(to_py)?;
         let run = RunId::new("analyze", &subject.person.scenario, &request);
-        let r = match text {
-            // A file or an OpenPose folder: as `sitstand analyze FILE` reads it.
+        // A file or an OpenPose folder as `sitstand analyze FILE` reads it; a DataFrame's CSV
+        // form or a dict's JSON form as that text, shown as `source`.
+        let input = match text {
             None => {
-                let input =
-                    api::MotionInput::read_recording(std::path::Path::new(&source)).map_err(to_py)?;
-                if !api::KeypointSeries::looks_like(&input.text) {
-                    return Err(InputError::new_err(format!(
-                        "keypoints: '{source}' is not a keypoint file (sitstand's CSV or JSON form, \
-                         OpenPose BODY_25 frames, a .trc: docs/video.md); a motion file is \
-                         sitstand.analyze's"
-                    )));
-                }
-                let recording = api::RecordingRequest::of(input);
-                api::analyze_motion(&subject, &recording, &options).map_err(to_py)?
+                api::MotionInput::read_recording(std::path::Path::new(&source)).map_err(to_py)?
             }
-            // A DataFrame's CSV form or a dict's JSON form, shown as `source`.
-            Some(text) => {
-                let series = sitstand::recording::keypoints::readers::read(&text, frame_rate_hz)
-                    .map_err(|e| {
-                        to_py(api::Error::File {
-                            what: "keypoints",
-                            file: source.clone(),
-                            message: e.to_string(),
-                        })
-                    })?;
-                // Named as `RecordingRequest::of` names a file (its stem), the file as given.
-                let name = std::path::Path::new(&source)
-                    .file_stem()
-                    .map_or_else(|| source.clone(), |s| s.to_string_lossy().into_owned());
-                let mut r =
-                    api::analyze_keypoints(&subject, &name, &series, &options).map_err(to_py)?;
-                r.source.motion_file = source.clone();
-                r
-            }
+            Some(text) => api::MotionInput {
+                name: source.clone(),
+                text,
+            },
         };
+        if !api::KeypointSeries::looks_like(&input.text) {
+            return Err(InputError::new_err(format!(
+                "keypoints: '{source}' is not a keypoint file (sitstand's CSV or JSON form, \
+                 OpenPose BODY_25 frames, a .trc: docs/video.md); a motion file is \
+                 sitstand.analyze's"
+            )));
+        }
+        let r = api::analyze_motion(&subject, &api::RecordingRequest::of(input), &options)
+            .map_err(to_py)?;
         Ok::<_, PyErr>((r, run))
     })?;
     Ok(AnalysisHandle {

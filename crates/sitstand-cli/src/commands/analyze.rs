@@ -182,7 +182,7 @@ fn is_motion(p: &Path) -> bool {
         "mot" | "sto" | "trc" => true,
         "csv" | "json" => {
             // `*_keypoints.json` are OpenPose frames: their folder is the recording.
-            !stem(p).ends_with("_keypoints") && begins_like_keypoints(p)
+            !api::is_openpose_frame(p) && begins_like_keypoints(p)
         }
         _ => false,
     }
@@ -201,15 +201,7 @@ fn begins_like_keypoints(p: &Path) -> bool {
 /// A folder of OpenPose frames (`*_keypoints.json`): one recording.
 fn is_openpose_folder(dir: &Path) -> bool {
     std::fs::read_dir(dir).is_ok_and(|mut entries| {
-        entries.any(|e| {
-            e.ok()
-                .and_then(|e| {
-                    e.file_name()
-                        .to_str()
-                        .map(|n| n.ends_with("_keypoints.json"))
-                })
-                .unwrap_or(false)
-        })
+        entries.any(|e| e.is_ok_and(|e| api::is_openpose_frame(&e.path())))
     })
 }
 

@@ -7,6 +7,8 @@ from typing import Any, Callable, Dict, List, Optional, Tuple, Union
 __version__: str
 DEFAULT_TOML: str
 MAX_KEYPOINT_FRAMES: int
+#: BlazePose's 33 landmark names in their order (the keypoints' ``NAME`` columns).
+BLAZEPOSE_LANDMARKS: List[str]
 
 class InputError(ValueError):
     """Bad input (a configuration value, an argument, a file): nothing was computed."""

@@ -24,41 +24,7 @@ PathLike = Union[str, "os.PathLike[str]"]
 
 #: BlazePose's 33 landmarks in their order (MediaPipe's ``PoseLandmark``, lower case): the
 #: ``NAME`` of the keypoint columns ``NAME_x_px``, ``NAME_y_px``, ``NAME_visibility``.
-LANDMARKS: Tuple[str, ...] = (
-    "nose",
-    "left_eye_inner",
-    "left_eye",
-    "left_eye_outer",
-    "right_eye_inner",
-    "right_eye",
-    "right_eye_outer",
-    "left_ear",
-    "right_ear",
-    "mouth_left",
-    "mouth_right",
-    "left_shoulder",
-    "right_shoulder",
-    "left_elbow",
-    "right_elbow",
-    "left_wrist",
-    "right_wrist",
-    "left_pinky",
-    "right_pinky",
-    "left_index",
-    "right_index",
-    "left_thumb",
-    "right_thumb",
-    "left_hip",
-    "right_hip",
-    "left_knee",
-    "right_knee",
-    "left_ankle",
-    "right_ankle",
-    "left_heel",
-    "right_heel",
-    "left_foot_index",
-    "right_foot_index",
-)
+LANDMARKS: Tuple[str, ...] = tuple(_native.BLAZEPOSE_LANDMARKS)
 
 #: The columns of the keypoints' CSV form, in order.
 COLUMNS: Tuple[str, ...] = ("time_s",) + tuple(

@@ -54,13 +54,17 @@ mod sweep;
 
 pub use crate::recording::coordinates::Side;
 pub use crate::recording::keypoints::analysis::NOISE_TRIALS;
-pub use crate::recording::keypoints::{KeypointSeries, VideoOptions, VideoSummary};
+pub use crate::recording::keypoints::landmarks::BLAZEPOSE as BLAZEPOSE_LANDMARKS;
+pub use crate::recording::keypoints::{
+    KeypointSeries, VideoOptions, VideoSummary, MAX_KEYPOINT_FRAMES,
+};
 pub use advice::{advice_trials, advise, AdviceResults};
 pub use error::{Error, ErrorKind};
 pub use motion::{
-    advise_from_motion, analyze_keypoints, analyze_motion, motion_advice_run, openpose_files,
-    plates_identity, subject, MotionAdviceResults, MotionInput, PersonRequest, RecordingOptions,
-    RecordingRequest, RecordingResults, RecordingSource, RiseWindow, Subject, MAX_RECORDING_TRIALS,
+    advise_from_motion, analyze_keypoints, analyze_motion, is_openpose_frame, motion_advice_run,
+    openpose_files, plates_identity, subject, MotionAdviceResults, MotionInput, PersonRequest,
+    RecordingOptions, RecordingRequest, RecordingResults, RecordingSource, RiseWindow, Subject,
+    MAX_RECORDING_TRIALS,
 };
 pub use movement::{
     export_opensim, run_movement, ExportRequest, MovementRequest, MovementResults, OpenSimExport,

@@ -102,6 +102,13 @@ impl MotionInput {
     }
 }
 
+/// Whether `path` names one of OpenPose's per-frame files (`*_keypoints.json`).
+pub fn is_openpose_frame(path: &std::path::Path) -> bool {
+    path.file_name()
+        .and_then(|n| n.to_str())
+        .is_some_and(|n| n.ends_with("_keypoints.json"))
+}
+
 /// The `*_keypoints.json` files of an OpenPose folder, in file-name order.
 pub fn openpose_files(dir: &std::path::Path) -> Result<Vec<std::path::PathBuf>, Error> {
     let not_read = |e: std::io::Error| Error::Argument {
@@ -111,11 +118,7 @@ pub fn openpose_files(dir: &std::path::Path) -> Result<Vec<std::path::PathBuf>, 
     let mut files = Vec::new();
     for entry in std::fs::read_dir(dir).map_err(not_read)? {
         let p = entry.map_err(not_read)?.path();
-        if p.is_file()
-            && p.file_name()
-                .and_then(|n| n.to_str())
-                .is_some_and(|n| n.ends_with("_keypoints.json"))
-        {
+        if p.is_file() && is_openpose_frame(&p) {
             files.push(p);
         }
         if files.len() > crate::recording::keypoints::MAX_KEYPOINT_FRAMES {
@@ -528,10 +531,7 @@ pub fn analyze_motion(
 }
 
 /// The random parameter sets of each rise's interval, checked.
-fn recording_trials(
-    scenario: &Scenario,
-    options: &RecordingOptions,
-) -> Result<u32, Error> {
+fn recording_trials(scenario: &Scenario, options: &RecordingOptions) -> Result<u32, Error> {
     let trials = options.trials.unwrap_or(scenario.sensitivity.trials);
     if trials > MAX_RECORDING_TRIALS {
         return Err(Error::OutOfRange {
