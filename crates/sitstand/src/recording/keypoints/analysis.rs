@@ -14,6 +14,7 @@ use crate::interop::sto::{Layout, StoTable};
 use crate::muscle::table::MuscleTable;
 use crate::recording::analysis::{
     analyze_recording, AnalysisOptions, RecordingAnalysis, RecordingError, RecordingInput,
+    RiseAnalysis,
 };
 use crate::recording::Person;
 use crate::study::stats::MeanSd;
@@ -127,32 +128,29 @@ fn rise_noise(
         .collect();
     let mut out = Vec::new();
     for rise in &analysis.rises {
+        // The same rise in each re-analysis: the nearest seat-off, within 0.5 s.
+        let apart = |o: &&RiseAnalysis| (o.phase.seat_off_s - rise.phase.seat_off_s).abs();
+        let matched: Vec<&RiseAnalysis> = reruns
+            .iter()
+            .flatten()
+            .filter_map(|r| {
+                r.rises
+                    .iter()
+                    .filter(|o| apart(o) < 0.5)
+                    .min_by(|a, b| apart(a).total_cmp(&apart(b)))
+            })
+            .collect();
+        let seat_offs: Vec<f64> = matched.iter().map(|o| o.phase.seat_off_s).collect();
         for leg in &rise.legs {
-            let mut peaks = Vec::new();
-            let mut seat_offs = Vec::new();
-            for r in reruns.iter().flatten() {
-                let Some(other) = r
-                    .rises
-                    .iter()
-                    .filter(|o| (o.phase.seat_off_s - rise.phase.seat_off_s).abs() < 0.5)
-                    .min_by(|a, b| {
-                        (a.phase.seat_off_s - rise.phase.seat_off_s)
-                            .abs()
-                            .total_cmp(&(b.phase.seat_off_s - rise.phase.seat_off_s).abs())
-                    })
-                else {
-                    continue;
-                };
-                seat_offs.push(other.phase.seat_off_s);
-                if let Some(p) = other
-                    .legs
-                    .iter()
-                    .find(|l| l.side == leg.side)
-                    .and_then(|l| l.after_seat_off.peak_hjcf_n)
-                {
-                    peaks.push(p);
-                }
-            }
+            let peaks: Vec<f64> = matched
+                .iter()
+                .filter_map(|o| {
+                    o.legs
+                        .iter()
+                        .find(|l| l.side == leg.side)
+                        .and_then(|l| l.after_seat_off.peak_hjcf_n)
+                })
+                .collect();
             out.push(RiseNoise {
                 rise: rise.index,
                 side: leg.side,
